@@ -1,0 +1,1 @@
+# control/math is header-only: fixed-size types and inline kernels.

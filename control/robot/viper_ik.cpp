@@ -1,0 +1,172 @@
+#include "control/robot/viper_ik.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace isc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+/// a into (-pi, pi] for |a| < 3 pi (atan2 plus offsets never exceed that); two
+/// compares instead of std::remainder's libm call, 48 times per solve.
+inline double wrapPi(double a) noexcept {
+  if (a > kPi) a -= 2.0 * kPi;
+  if (a > kPi) a -= 2.0 * kPi;
+  if (a <= -kPi) a += 2.0 * kPi;
+  if (a <= -kPi) a += 2.0 * kPi;
+  return a;
+}
+
+/// Orientation of frame 3 from (cos, sin) of theta1, theta2 and phi = theta2 + theta3,
+/// with alpha = (-90°, 0, -90°) as the model checked: no trigonometric call.
+inline Mat3 frame3Rotation(double c1, double s1, double cphi, double sphi) noexcept {
+  const Vec3 x1(c1, s1, 0.0);
+  const Vec3 y1(0.0, 0.0, -1.0);
+  const Vec3 z1(-s1, c1, 0.0);
+  Mat3 R;
+  R.col(0) = cphi * x1 + sphi * y1;
+  R.col(1) = -z1;  // alpha3 = -90°: y3 = -z2 = -z1
+  R.col(2) = cphi * y1 - sphi * x1;
+  return R;
+}
+
+struct Appender {
+  const ViperModel& model;
+  const JointVector& reference;
+  IkSolutions& out;
+
+  void add(const std::array<double, 6>& theta) noexcept {
+    JointVector q;
+    for (int i = 0; i < 6; ++i) {
+      q[i] = wrapPi(theta[static_cast<std::size_t>(i)] - model.dh(i).theta_offset);
+      if (!model.limits().wrapNearest(i, reference[i], q[i])) return;
+    }
+    out.q[static_cast<std::size_t>(out.count++)] = q;
+  }
+};
+
+}  // namespace
+
+const char* toString(IkStatus status) noexcept {
+  switch (status) {
+    case IkStatus::kOk: return "ok";
+    case IkStatus::kUnreachable: return "pose out of reach";
+    case IkStatus::kNoSolutionWithinLimits: return "no solution within joint limits";
+  }
+  return "unknown";
+}
+
+IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVector& reference,
+                    IkSolutions& out, const IkTolerances& tol) noexcept {
+  out.count = 0;
+  if (!flange.R.allFinite() || !flange.p.allFinite() || !reference.allFinite()) return IkStatus::kUnreachable;
+
+  const double a1 = model.dh(0).a;
+  const double d1 = model.dh(0).d;
+  const double a2 = model.dh(1).a;
+  const double L = model.forearmLength();
+  const double sa1 = model.sinAlpha(0);
+
+  const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
+  const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
+
+  // Shoulder: the wrist centre must lie in the plane of joints 2 and 3.
+  double theta1[2];
+  double c1s[2];
+  double s1s[2];
+  if (rho < tol.shoulder) {
+    theta1[0] = reference[0] + model.dh(0).theta_offset;
+    c1s[0] = std::cos(theta1[0]);
+    s1s[0] = std::sin(theta1[0]);
+  } else {
+    theta1[0] = std::atan2(pw.y(), pw.x());
+    c1s[0] = pw.x() / rho;
+    s1s[0] = pw.y() / rho;
+  }
+  theta1[1] = theta1[0] + kPi;
+  c1s[1] = -c1s[0];
+  s1s[1] = -s1s[0];
+
+  bool reachable = false;
+  Appender append{model, reference, out};
+  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+    const double c1 = c1s[shoulder];
+    const double s1 = s1s[shoulder];
+    // Wrist centre in the (x1, y1) plane, relative to frame 1's origin.
+    const double X = c1 * pw.x() + s1 * pw.y() - a1;
+    const double Y = sa1 * (pw.z() - d1);
+    const double r2 = X * X + Y * Y;
+    double D = (r2 - a2 * a2 - L * L) / (2.0 * a2 * L);  // cos(delta), delta = theta3 + beta
+    if (std::fabs(D) > 1.0 + tol.elbow) continue;
+    reachable = true;
+    D = std::fmin(1.0, std::fmax(-1.0, D));
+    const double sinDeltaAbs = std::sqrt(1.0 - D * D);
+    const double r = std::sqrt(r2);
+    const double delta0 = std::atan2(sinDeltaAbs, D);
+    const int elbowCount = sinDeltaAbs == 0.0 ? 1 : 2;  // both elbows coincide at full stretch/fold
+
+    for (int elbow = 0; elbow < elbowCount; ++elbow) {
+      const double sd = elbow == 0 ? sinDeltaAbs : -sinDeltaAbs;
+      const double delta = elbow == 0 ? delta0 : -delta0;
+      // theta2 = atan2(Y, X) - atan2(L sd, a2 + L D); the second triangle has hypotenuse r.
+      const double ca = X / r, sa = Y / r;
+      const double cg = (a2 + L * D) / r, sg = L * sd / r;
+      const double c2 = ca * cg + sa * sg;
+      const double s2 = sa * cg - ca * sg;
+      const double theta2 = std::atan2(s2, c2);
+      const double theta3 = delta - model.forearmAngle();
+      // phi = theta2 + theta3 = theta2 + delta - beta
+      const double cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
+      const double sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
+      const double cphi = c2 * cdb - s2 * sdb;
+      const double sphi = s2 * cdb + c2 * sdb;
+
+      const Mat3 M = frame3Rotation(c1, s1, cphi, sphi).transpose() * flange.R;  // 3_R_6
+      const double s5abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2));
+      if (s5abs < tol.wrist) {
+        // Wrist singular: only theta4 +/- theta6 is determined; keep the reference q4.
+        const double theta4 = reference[3] + model.dh(3).theta_offset;
+        const double theta5 = M(2, 2) > 0.0 ? 0.0 : kPi;
+        const double theta6 = M(2, 2) > 0.0 ? std::atan2(M(1, 0), M(0, 0)) - theta4
+                                            : theta4 + std::atan2(M(1, 0), -M(0, 0));
+        append.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
+        continue;
+      }
+      const double theta4 = std::atan2(-M(1, 2), -M(0, 2));
+      const double theta5 = std::atan2(s5abs, M(2, 2));
+      // theta6 from 5_R_6 = (3_R_5)^T 3_R_6 with the theta4 just computed, not from
+      // row 2 of M alone: near the singularity both atan2 see tiny arguments, and only
+      // this keeps their errors cancelling in theta4 + theta6.
+      const double c4 = -M(0, 2) / s5abs, s4 = -M(1, 2) / s5abs;
+      const double c5 = M(2, 2), s5 = s5abs;
+      const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
+      const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
+      const double theta6 = std::atan2(r10, r00);
+      append.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
+      append.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
+    }
+  }
+  if (!reachable) return IkStatus::kUnreachable;
+  return out.count > 0 ? IkStatus::kOk : IkStatus::kNoSolutionWithinLimits;
+}
+
+IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const JointVector& reference,
+                        JointVector& out, const IkTolerances& tol) noexcept {
+  IkSolutions all;
+  const IkStatus status = solveIkAll(model, flange, reference, all, tol);
+  if (status != IkStatus::kOk) return status;
+  int best = 0;
+  double bestDistance = (all.q[0] - reference).squaredNorm();
+  for (int i = 1; i < all.count; ++i) {
+    const double distance = (all.q[static_cast<std::size_t>(i)] - reference).squaredNorm();
+    if (distance < bestDistance) {
+      best = i;
+      bestDistance = distance;
+    }
+  }
+  out = all.q[static_cast<std::size_t>(best)];
+  return IkStatus::kOk;
+}
+
+}  // namespace isc

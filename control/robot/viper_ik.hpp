@@ -1,0 +1,44 @@
+#pragma once
+// Closed-form inverse kinematics of the Viper (spherical wrist): up to 8 solutions,
+// 2 shoulder (q1) x 2 elbow (q3) x 2 wrist flips (q4, q5, q6). Fixed work, no
+// iteration, no allocation; an unreachable pose is a status, never a NaN.
+#include <array>
+#include <cstdint>
+
+#include "control/math/types.hpp"
+#include "control/robot/viper_model.hpp"
+
+namespace isc {
+
+enum class IkStatus : std::uint8_t {
+  kOk = 0,
+  kUnreachable,             ///< the wrist centre is out of the arm's reach (or the pose is not finite)
+  kNoSolutionWithinLimits,  ///< reachable, but every solution violates a joint limit
+};
+
+const char* toString(IkStatus status) noexcept;
+
+struct IkSolutions {
+  std::array<JointVector, 8> q{};
+  int count = 0;
+};
+
+/// Thresholds below which a configuration is treated as exactly singular.
+struct IkTolerances {
+  double wrist = 1e-10;     ///< |sin q5|: only q4 + q6 is determined; q4 is kept from the reference
+  double shoulder = 1e-10;  ///< m, wrist centre distance from the joint-1 axis: q1 kept from the reference
+  double elbow = 1e-12;     ///< slack on |cos| of the elbow angle before a pose counts as out of reach
+};
+
+/// All solutions for 0_T_flange within the joint limits. Each joint is shifted by
+/// ±2pi to the in-range value nearest `reference`. The reference also fixes q1 at the
+/// shoulder singularity and q4 at the wrist singularity.
+IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVector& reference,
+                    IkSolutions& out, const IkTolerances& tol = {}) noexcept;
+
+/// The solution within limits nearest (Euclidean, rad) to `reference`; `out` is left
+/// untouched unless the status is kOk.
+IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const JointVector& reference,
+                        JointVector& out, const IkTolerances& tol = {}) noexcept;
+
+}  // namespace isc

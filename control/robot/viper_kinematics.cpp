@@ -1,0 +1,107 @@
+#include "control/robot/viper_kinematics.hpp"
+
+#include "control/math/fast_trig.hpp"
+
+namespace isc {
+namespace {
+
+/// sin/cos of every joint's DH angle, all six in one SIMD batch.
+struct JointTrig {
+  double s[6];
+  double c[6];
+  SinCos operator[](int i) const noexcept { return {s[i], c[i]}; }
+};
+
+inline JointTrig jointTrig(const ViperModel& model, const JointVector& q) noexcept {
+  double theta[6];
+  for (int i = 0; i < 6; ++i) theta[i] = q[i] + model.dh(i).theta_offset;
+  JointTrig t;
+  fastSinCos<6>(theta, t.s, t.c);
+  return t;
+}
+
+// Standard DH step applied column-wise: R' = R Rz(theta) Rx(alpha), p' = p + R (a c, a s, d).
+// alpha is a compile-time quarter turn (-1, 0, +1: the model checked the table is
+// (-90, 0, -90, 90, -90, 0) deg), so Rx(alpha) is a column swap and a sign, not a
+// multiplication on FK's critical path.
+template <int kAlphaQuarterTurns>
+inline void dhStep(const DhRow& row, SinCos t, Mat3& R, Vec3& p) noexcept {
+  const Vec3 r0 = R.col(0);
+  const Vec3 r1 = R.col(1);
+  const Vec3 r2 = R.col(2);
+  const Vec3 x = t.c * r0 + t.s * r1;
+  const Vec3 u = t.c * r1 - t.s * r0;
+  p += row.d * r2 + row.a * x;
+  R.col(0) = x;
+  if constexpr (kAlphaQuarterTurns == 0) {
+    R.col(1) = u;
+  } else if constexpr (kAlphaQuarterTurns == 1) {
+    R.col(1) = r2;
+    R.col(2) = -u;
+  } else {
+    R.col(1) = -r2;
+    R.col(2) = u;
+  }
+}
+
+template <typename Visit>
+inline void chain(const ViperModel& model, const JointTrig& t, Mat3& R, Vec3& p, Visit&& visit) noexcept {
+  dhStep<-1>(model.dh(0), t[0], R, p);
+  visit(0);
+  dhStep<0>(model.dh(1), t[1], R, p);
+  visit(1);
+  dhStep<-1>(model.dh(2), t[2], R, p);
+  visit(2);
+  dhStep<1>(model.dh(3), t[3], R, p);
+  visit(3);
+  dhStep<-1>(model.dh(4), t[4], R, p);
+  visit(4);
+  dhStep<0>(model.dh(5), t[5], R, p);
+  visit(5);
+}
+
+
+}  // namespace
+
+Pose flangePose(const ViperModel& model, const JointVector& q) noexcept {
+  Pose T;
+  chain(model, jointTrig(model, q), T.R, T.p, [](int) {});
+  T.p += model.flangeOffset() * T.R.col(2);
+  return T;
+}
+
+void linkFrames(const ViperModel& model, const JointVector& q, LinkFrames& out) noexcept {
+  Pose T;
+  chain(model, jointTrig(model, q), T.R, T.p, [&](int i) { out.frame[static_cast<std::size_t>(i)] = T; });
+  T.p += model.flangeOffset() * T.R.col(2);
+  out.frame[6] = T;
+}
+
+Mat6 flangeJacobian(const LinkFrames& frames) noexcept {
+  Mat6 J;
+  const Vec3 pe = frames.flange().p;
+  for (int k = 0; k < 6; ++k) {
+    const Vec3 z = frames.jointAxis(k);
+    J.block<3, 1>(0, k) = z.cross(pe - frames.jointOrigin(k));
+    J.block<3, 1>(3, k) = z;
+  }
+  return J;
+}
+
+Mat6 flangeJacobian(const ViperModel& model, const JointVector& q) noexcept {
+  LinkFrames frames;
+  linkFrames(model, q, frames);
+  return flangeJacobian(frames);
+}
+
+Eigen::Matrix<double, 3, 6> pointJacobian(const LinkFrames& frames, int link, const Vec3& point) noexcept {
+  Eigen::Matrix<double, 3, 6> J = Eigen::Matrix<double, 3, 6>::Zero();
+  // The flange moves with joint 6; a point on link `link` moves with joints 1..link.
+  const int moving = link > 6 ? 6 : link;
+  for (int k = 0; k < moving; ++k) {
+    J.col(k) = frames.jointAxis(k).cross(point - frames.jointOrigin(k));
+  }
+  return J;
+}
+
+}  // namespace isc

@@ -1,0 +1,14 @@
+# isc::firmware — owns the loop: reads the HAL, runs one control step, writes the
+# HAL. Also owns configuration loading (start-up only; may throw).
+add_library(isc_firmware)
+add_library(isc::firmware ALIAS isc_firmware)
+file(GLOB isc_firmware_lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/sources.cmake")
+foreach(list IN LISTS isc_firmware_lists)
+  include("${list}")
+endforeach()
+isc_embed_text(isc_firmware default_robot_config "${PROJECT_SOURCE_DIR}/config/robot/viper850.toml")
+target_include_directories(isc_firmware PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
+target_link_libraries(isc_firmware PUBLIC isc::control isc::hal tomlplusplus::tomlplusplus PRIVATE isc_warnings)
+install(TARGETS isc_firmware EXPORT iscTargets)

@@ -1,0 +1,204 @@
+#include "firmware/config/toml_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace isc {
+namespace {
+
+std::string describe(Range r) {
+  std::ostringstream s;
+  s << "[" << r.min << ", " << r.max << "]";
+  return s.str();
+}
+
+const char* typeName(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a number";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date/time";
+  }
+}
+
+}  // namespace
+
+TomlReader TomlReader::parse(std::string_view text, std::string file) {
+  std::shared_ptr<const toml::table> root;
+  try {
+    root = std::make_shared<const toml::table>(toml::parse(text, file));
+  } catch (const toml::parse_error& err) {
+    std::ostringstream s;
+    s << "line " << err.source().begin.line << ", column " << err.source().begin.column << ": "
+      << err.description();
+    throw ConfigError(file, "", "TOML syntax error at " + s.str());
+  }
+  const toml::table& table = *root;
+  return TomlReader(std::move(root), table, std::move(file), "");
+}
+
+TomlReader TomlReader::parseFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", "cannot open the file");
+  std::ostringstream content;
+  content << in.rdbuf();
+  return parse(content.str(), path);
+}
+
+TomlReader::TomlReader(std::shared_ptr<const toml::table> root, const toml::table& table, std::string file,
+                       std::string prefix)
+    : root_(std::move(root)), table_(&table), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+std::string TomlReader::path(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+void TomlReader::fail(std::string_view key, const std::string& problem) const {
+  throw ConfigError(file_, path(key), problem);
+}
+
+bool TomlReader::has(std::string_view key) const { return table_->contains(key); }
+
+const toml::node* TomlReader::find(std::string_view key) {
+  const toml::node* n = table_->get(key);
+  if (n) used_.emplace(key);
+  return n;
+}
+
+const toml::node& TomlReader::require(std::string_view key) {
+  const toml::node* n = find(key);
+  if (!n) fail(key, "missing required key");
+  return *n;
+}
+
+namespace {
+
+bool asNumber(const toml::node& n, double& out) {
+  if (auto f = n.value_exact<double>()) {
+    out = *f;
+    return true;
+  }
+  if (auto i = n.value_exact<int64_t>()) {
+    out = static_cast<double>(*i);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+double TomlReader::number(std::string_view key, Range range) {
+  const toml::node& n = require(key);
+  double v = 0.0;
+  if (!asNumber(n, v)) fail(key, std::string("expected a number, found ") + typeName(n));
+  if (!std::isfinite(v)) fail(key, "must be finite");
+  if (v < range.min || v > range.max) {
+    std::ostringstream s;
+    s << "value " << v << " out of range " << describe(range);
+    fail(key, s.str());
+  }
+  return v;
+}
+
+double TomlReader::numberOr(std::string_view key, double fallback, Range range) {
+  return has(key) ? number(key, range) : fallback;
+}
+
+long TomlReader::integer(std::string_view key, long min, long max) {
+  const toml::node& n = require(key);
+  const auto v = n.value_exact<int64_t>();
+  if (!v) fail(key, std::string("expected an integer, found ") + typeName(n));
+  if (*v < min || *v > max) {
+    fail(key, "value " + std::to_string(*v) + " out of range [" + std::to_string(min) + ", " +
+                  std::to_string(max) + "]");
+  }
+  return static_cast<long>(*v);
+}
+
+long TomlReader::integerOr(std::string_view key, long fallback, long min, long max) {
+  return has(key) ? integer(key, min, max) : fallback;
+}
+
+bool TomlReader::boolean(std::string_view key) {
+  const toml::node& n = require(key);
+  const auto v = n.value_exact<bool>();
+  if (!v) fail(key, std::string("expected a boolean, found ") + typeName(n));
+  return *v;
+}
+
+bool TomlReader::booleanOr(std::string_view key, bool fallback) { return has(key) ? boolean(key) : fallback; }
+
+std::string TomlReader::string(std::string_view key) {
+  const toml::node& n = require(key);
+  const auto v = n.value_exact<std::string>();
+  if (!v) fail(key, std::string("expected a string, found ") + typeName(n));
+  return *v;
+}
+
+std::string TomlReader::stringOr(std::string_view key, std::string fallback) {
+  return has(key) ? string(key) : std::move(fallback);
+}
+
+std::string TomlReader::choice(std::string_view key, const std::vector<std::string>& allowed) {
+  std::string v = string(key);
+  for (const auto& a : allowed) {
+    if (a == v) return v;
+  }
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + ("\"" + a + "\"");
+  fail(key, "\"" + v + "\" is not one of " + list);
+}
+
+std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count, Range range) {
+  const toml::node& n = require(key);
+  const toml::array* arr = n.as_array();
+  if (!arr) fail(key, std::string("expected an array of ") + std::to_string(count) + " numbers, found " + typeName(n));
+  if (arr->size() != count) {
+    fail(key, "expected " + std::to_string(count) + " numbers, found " + std::to_string(arr->size()));
+  }
+  std::vector<double> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
+    double v = 0.0;
+    if (!asNumber((*arr)[i], v)) fail(where, std::string("expected a number, found ") + typeName((*arr)[i]));
+    if (!std::isfinite(v)) fail(where, "must be finite");
+    if (v < range.min || v > range.max) {
+      std::ostringstream s;
+      s << "value " << v << " out of range " << describe(range);
+      fail(where, s.str());
+    }
+    out[i] = v;
+  }
+  return out;
+}
+
+TomlReader TomlReader::table(std::string_view key) {
+  const toml::node& n = require(key);
+  const toml::table* t = n.as_table();
+  if (!t) fail(key, std::string("expected a table, found ") + typeName(n));
+  return TomlReader(root_, *t, file_, path(key));
+}
+
+std::vector<TomlReader> TomlReader::tables(std::string_view key) {
+  std::vector<TomlReader> out;
+  const toml::node* n = find(key);
+  if (!n) return out;
+  const toml::array* arr = n->as_array();
+  if (!arr || !arr->is_array_of_tables()) fail(key, "expected an array of tables ([[" + std::string(key) + "]])");
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    out.emplace_back(root_, *(*arr)[i].as_table(), file_, path(key) + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+void TomlReader::finish() const {
+  for (const auto& [k, v] : *table_) {
+    if (!used_.contains(k.str())) fail(k.str(), "unknown key");
+  }
+}
+
+}  // namespace isc

@@ -1,0 +1,74 @@
+#pragma once
+// A checked view of one TOML table: every read names its key, type and range, and
+// finish() rejects the keys nobody asked for, so a typo in a config file is an
+// error naming the key instead of a silently ignored setting.
+#include <array>
+#include <memory>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "firmware/config/config_error.hpp"
+
+namespace isc {
+
+struct Range {
+  double min;
+  double max;
+};
+
+class TomlReader {
+ public:
+  /// Parses `text` (named `file` in errors); throws ConfigError on a syntax error.
+  static TomlReader parse(std::string_view text, std::string file);
+  /// Reads and parses a file; throws ConfigError when it cannot be read.
+  static TomlReader parseFile(const std::string& path);
+
+  TomlReader(std::shared_ptr<const toml::table> root, const toml::table& table, std::string file,
+             std::string prefix);
+
+  bool has(std::string_view key) const;
+  double number(std::string_view key, Range range);
+  double numberOr(std::string_view key, double fallback, Range range);
+  long integer(std::string_view key, long min, long max);
+  long integerOr(std::string_view key, long fallback, long min, long max);
+  bool boolean(std::string_view key);
+  bool booleanOr(std::string_view key, bool fallback);
+  std::string string(std::string_view key);
+  std::string stringOr(std::string_view key, std::string fallback);
+  /// A string that must be one of `allowed`.
+  std::string choice(std::string_view key, const std::vector<std::string>& allowed);
+  std::vector<double> numbers(std::string_view key, std::size_t count, Range range);
+  template <std::size_t N>
+  std::array<double, N> numbers(std::string_view key, Range range) {
+    const std::vector<double> v = numbers(key, N, range);
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = v[i];
+    return out;
+  }
+  TomlReader table(std::string_view key);
+  /// An array of tables ([[key]]); empty when the key is absent.
+  std::vector<TomlReader> tables(std::string_view key);
+
+  /// Throws for any key of this table that was never read.
+  void finish() const;
+
+  [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
+  const std::string& file() const noexcept { return file_; }
+  std::string path(std::string_view key) const;
+
+ private:
+  const toml::node* find(std::string_view key);
+  const toml::node& require(std::string_view key);
+
+  std::shared_ptr<const toml::table> root_;  // keeps the parsed document alive for sub-readers
+  const toml::table* table_;
+  std::string file_;
+  std::string prefix_;
+  std::set<std::string, std::less<>> used_;
+};
+
+}  // namespace isc

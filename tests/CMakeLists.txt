@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Counts heap allocations (operator new and, outside sanitizer builds, malloc) so
+# tests can prove that real-time calls never allocate.
+add_library(isc_test_support STATIC support/alloc_counter.cpp support/test_data.cpp)
+target_link_libraries(isc_test_support PUBLIC isc::control GTest::gtest PRIVATE isc_warnings)
+target_include_directories(isc_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(isc_test_support PUBLIC ISC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# One test executable per top-level folder under test; each subfolder lists its
+# own files in sources.cmake (target_sources on the executable named there).
+function(isc_test_executable name)
+  add_executable(${name})
+  file(GLOB lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${ARGV1}/*/sources.cmake"
+                                    "${CMAKE_CURRENT_SOURCE_DIR}/${ARGV1}/sources.cmake")
+  foreach(list IN LISTS lists)
+    include("${list}")
+  endforeach()
+  target_link_libraries(${name} PRIVATE isc_test_support GTest::gtest_main GTest::gmock isc_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+if(ISC_BUILD_TESTS)
+  isc_test_executable(isc_control_tests control)
+  isc_test_executable(isc_firmware_tests firmware)
+  target_link_libraries(isc_firmware_tests PRIVATE isc::firmware)
+  target_compile_definitions(isc_firmware_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  isc_test_executable(isc_tools_tests tools)
+  target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli)
+endif()
+
+if(ISC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

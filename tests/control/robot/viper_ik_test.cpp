@@ -1,0 +1,218 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "control/robot/manipulability.hpp"
+#include "control/robot/viper_ik.hpp"
+#include "control/robot/viper_kinematics.hpp"
+#include "tests/support/alloc_counter.hpp"
+#include "tests/support/test_data.hpp"
+
+namespace isc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+double poseError(const Pose& a, const Pose& b) {
+  return std::max((a.p - b.p).cwiseAbs().maxCoeff(), (a.R - b.R).cwiseAbs().maxCoeff());
+}
+
+JointVector randomWithinLimits(const JointLimits& lim, std::mt19937_64& rng) {
+  JointVector q;
+  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
+  return q;
+}
+
+/// Distance of q from the three singular sets (wrist, elbow, shoulder), each in its own unit.
+struct SingularDistance {
+  double wrist;     // |sin q5|
+  double elbow;     // |sin(theta3 + beta)|
+  double shoulder;  // m, wrist centre from the joint-1 axis
+};
+
+SingularDistance singularDistance(const ViperModel& m, const JointVector& q) {
+  LinkFrames f;
+  linkFrames(m, q, f);
+  return {std::fabs(std::sin(q[4])), std::fabs(std::sin(q[2] + m.dh(2).theta_offset + m.forearmAngle())),
+          f.frame[3].p.head<2>().norm()};
+}
+
+class ViperIk : public ::testing::Test {
+ protected:
+  ViperModel model = test::viper850();
+};
+
+TEST_F(ViperIk, EverySolutionReproducesThePoseAndRespectsLimits) {
+  std::mt19937_64 rng(21);
+  double worst = 0.0;
+  int total = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const JointVector q = randomWithinLimits(model.limits(), rng);
+    const Pose T = flangePose(model, q);
+    IkSolutions all;
+    ASSERT_EQ(solveIkAll(model, T, q, all), IkStatus::kOk) << q.transpose();
+    ASSERT_GE(all.count, 1);
+    ASSERT_LE(all.count, 8);
+    bool containsQ = false;
+    for (int i = 0; i < all.count; ++i) {
+      const JointVector& s = all.q[static_cast<std::size_t>(i)];
+      EXPECT_TRUE(model.limits().contains(s)) << s.transpose();
+      worst = std::max(worst, poseError(flangePose(model, s), T));
+      containsQ = containsQ || (s - q).cwiseAbs().maxCoeff() < 1e-7;
+    }
+    total += all.count;
+    EXPECT_TRUE(containsQ) << "q = " << q.transpose();
+  }
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_GT(total, 3000 * 2);  // most poses have several solutions
+}
+
+TEST_F(ViperIk, NearestFromASeedCloseByReturnsTheConfiguration) {
+  std::mt19937_64 rng(22);
+  std::uniform_int_distribution<int> sign(0, 1);
+  int checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const JointVector q = randomWithinLimits(model.limits(), rng);
+    const SingularDistance s = singularDistance(model, q);
+    // Within ~0.2 rad of a singular set two solutions are closer than the seed offset.
+    if (s.wrist < 0.2 || s.elbow < 0.2 || s.shoulder < 0.1) continue;
+    JointVector seed = q;
+    for (int i = 0; i < 6; ++i) seed[i] += sign(rng) ? 0.05 : -0.05;
+    JointVector out;
+    ASSERT_EQ(solveIkNearest(model, flangePose(model, q), seed, out), IkStatus::kOk);
+    EXPECT_LT((out - q).cwiseAbs().maxCoeff(), 1e-8) << "q = " << q.transpose();
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST_F(ViperIk, AtTheWristSingularityKeepsTheReferenceQ4) {
+  const JointVector q = (JointVector() << 0.3, -0.9, 2.0, 0.7, 0.0, -0.4).finished();
+  const Pose T = flangePose(model, q);
+  // Any q4 works here, only q4 + q6 is fixed by the pose: the reference's q4 is kept.
+  JointVector reference = q;
+  reference[3] = -1.1;
+  reference[5] = q[5] + (q[3] - reference[3]);
+  JointVector out;
+  ASSERT_EQ(solveIkNearest(model, T, reference, out), IkStatus::kOk);
+  EXPECT_DOUBLE_EQ(out[3], -1.1);
+  EXPECT_NEAR(out[4], 0.0, 1e-12);
+  EXPECT_NEAR(out[3] + out[5], q[3] + q[5], 1e-9);
+  EXPECT_LE(poseError(flangePose(model, out), T), 1e-9);
+}
+
+TEST_F(ViperIk, NearTheWristSingularityStaysExact) {
+  for (const double q5 : {1e-4, 1e-6, 1e-8, -1e-7}) {
+    const JointVector q = (JointVector() << 0.3, -0.9, 2.0, 0.7, q5, -0.4).finished();
+    const Pose T = flangePose(model, q);
+    IkSolutions all;
+    ASSERT_EQ(solveIkAll(model, T, q, all), IkStatus::kOk);
+    for (int i = 0; i < all.count; ++i) {
+      EXPECT_LE(poseError(flangePose(model, all.q[static_cast<std::size_t>(i)]), T), 1e-9) << q5;
+      EXPECT_TRUE(all.q[static_cast<std::size_t>(i)].allFinite());
+    }
+  }
+}
+
+TEST_F(ViperIk, AtAndNearTheElbowSingularity) {
+  // theta3 + beta = 0: forearm in line with the upper arm (full stretch).
+  const double q3 = -model.forearmAngle() - model.dh(2).theta_offset;
+  for (const double eps : {0.0, 1e-9, 1e-5, -1e-5}) {
+    JointVector q = (JointVector() << 0.2, -1.2, q3 + eps, 0.3, 0.8, 0.1).finished();
+    const Pose T = flangePose(model, q);
+    IkSolutions all;
+    const IkStatus status = solveIkAll(model, T, q, all);
+    ASSERT_EQ(status, IkStatus::kOk) << eps;
+    for (int i = 0; i < all.count; ++i) {
+      EXPECT_LE(poseError(flangePose(model, all.q[static_cast<std::size_t>(i)]), T), 1e-7) << eps;
+    }
+  }
+  // Just beyond full stretch: out of reach, a status and no NaN.
+  const Pose Tstretch = flangePose(model, (JointVector() << 0.2, -1.2, q3, 0.3, 0.8, 0.1).finished());
+  Pose beyond = Tstretch;
+  const Vec3 pw = Tstretch.p - model.flangeOffset() * Tstretch.R.col(2);
+  const Vec3 shoulder(model.dh(0).a * std::cos(0.2), model.dh(0).a * std::sin(0.2), model.dh(0).d);
+  beyond.p += (pw - shoulder).normalized() * 1e-4;
+  IkSolutions none;
+  EXPECT_EQ(solveIkAll(model, beyond, JointVector::Zero(), none), IkStatus::kUnreachable);
+  EXPECT_EQ(none.count, 0);
+}
+
+TEST_F(ViperIk, AtTheShoulderSingularityKeepsTheReferenceQ1) {
+  // Upper arm vertical (theta2 = -90 deg) and the forearm angled so that the wrist
+  // centre lands on the joint-1 axis: X = a2 cos(theta2) + L cos(psi) = -a1.
+  const double psi = -std::acos(-model.dh(0).a / model.forearmLength());
+  const double theta2 = -kPi / 2;
+  const double q3 = psi - theta2 - model.forearmAngle() - model.dh(2).theta_offset;
+  const JointVector q = (JointVector() << 0.4, theta2, q3, 0.3, 0.8, 0.1).finished();
+  LinkFrames frames;
+  linkFrames(model, q, frames);
+  ASSERT_LT(frames.frame[3].p.head<2>().norm(), 1e-12);
+  ASSERT_TRUE(model.limits().contains(q));
+  const Pose T = frames.flange();
+  JointVector reference = q;
+  IkSolutions all;
+  ASSERT_EQ(solveIkAll(model, T, reference, all), IkStatus::kOk);
+  for (int i = 0; i < all.count; ++i) {
+    const JointVector& s = all.q[static_cast<std::size_t>(i)];
+    EXPECT_LE(poseError(flangePose(model, s), T), 1e-9);
+    EXPECT_NEAR(std::remainder(s[0] - 0.4, kPi), 0.0, 1e-12);
+  }
+  JointVector nearest;
+  ASSERT_EQ(solveIkNearest(model, T, reference, nearest), IkStatus::kOk);
+  EXPECT_NEAR(nearest[0], 0.4, 1e-12);
+}
+
+TEST_F(ViperIk, OutOfReachAndNonFinitePosesReturnAStatus) {
+  Pose far;
+  far.p = Vec3(2.0, 0.0, 0.3);
+  JointVector out = JointVector::Constant(7.0);
+  EXPECT_EQ(solveIkNearest(model, far, JointVector::Zero(), out), IkStatus::kUnreachable);
+  EXPECT_EQ(out, JointVector::Constant(7.0));
+  Pose bad;
+  bad.p.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solveIkNearest(model, bad, JointVector::Zero(), out), IkStatus::kUnreachable);
+  EXPECT_EQ(out, JointVector::Constant(7.0));
+}
+
+TEST_F(ViperIk, ReachableButBeyondTheLimitsReturnsAStatus) {
+  ViperParameters narrow = model.parameters();
+  narrow.limits.lower.setConstant(-0.1);
+  narrow.limits.upper.setConstant(0.1);
+  const ViperModel tight(narrow);
+  const Pose T = flangePose(tight, JointVector::Constant(1.0));
+  JointVector out;
+  EXPECT_EQ(solveIkNearest(tight, T, JointVector::Zero(), out), IkStatus::kNoSolutionWithinLimits);
+}
+
+TEST_F(ViperIk, ShiftsJointsByTwoPiTowardsTheReference) {
+  // Joint 6 spans +-360 deg: q6 and q6 - 2pi are both valid; the reference decides.
+  const JointVector q = (JointVector() << 0.1, -1.0, 2.0, 0.2, 0.9, 1.0).finished();
+  const Pose T = flangePose(model, q);
+  JointVector reference = q;
+  reference[5] = 1.0 - 2.0 * kPi + 0.01;
+  JointVector out;
+  ASSERT_EQ(solveIkNearest(model, T, reference, out), IkStatus::kOk);
+  EXPECT_NEAR(out[5], 1.0 - 2.0 * kPi, 1e-9);
+}
+
+TEST_F(ViperIk, DoesNotAllocate) {
+  const JointVector q = (JointVector() << 0.1, -1.0, 2.0, 0.2, 0.9, 1.0).finished();
+  const Pose T = flangePose(model, q);
+  JointVector out;
+  IkSolutions all;
+  test::NoAllocGuard guard;
+  const IkStatus a = solveIkAll(model, T, q, all);
+  const IkStatus b = solveIkNearest(model, T, q, out);
+  const Manipulability m = manipulability(model, q);
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_EQ(a, IkStatus::kOk);
+  EXPECT_EQ(b, IkStatus::kOk);
+  EXPECT_GT(m.w, 0.0);
+}
+
+}  // namespace
+}  // namespace isc
