@@ -10,10 +10,10 @@ target_compile_definitions(isc_test_support PUBLIC ISC_TEST_DATA_DIR="${CMAKE_CU
 
 # One test executable per top-level folder under test; each subfolder lists its
 # own files in sources.cmake (target_sources on the executable named there).
-function(isc_test_executable name)
+function(isc_test_executable name folder)
+  file(GLOB lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*/sources.cmake"
+                                    "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/sources.cmake")
   add_executable(${name})
-  file(GLOB lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${ARGV1}/*/sources.cmake"
-                                    "${CMAKE_CURRENT_SOURCE_DIR}/${ARGV1}/sources.cmake")
   foreach(list IN LISTS lists)
     include("${list}")
   endforeach()
@@ -28,6 +28,10 @@ if(ISC_BUILD_TESTS)
   target_compile_definitions(isc_firmware_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   isc_test_executable(isc_tools_tests tools)
   target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/drivers/sources.cmake")
+    isc_test_executable(isc_drivers_tests drivers)
+    target_link_libraries(isc_drivers_tests PRIVATE isc::drivers)
+  endif()
 endif()
 
 if(ISC_BUILD_BENCHMARKS)

@@ -6,3 +6,10 @@ target_include_directories(isc_kin_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 add_executable(isc-kin kin/main.cpp)
 target_link_libraries(isc-kin PRIVATE isc_kin_cli isc_warnings)
 install(TARGETS isc-kin)
+
+# Tools owned by other areas add their own folder with a CMakeLists.txt.
+foreach(tool vision_sim)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
+    add_subdirectory(${tool})
+  endif()
+endforeach()

@@ -1,6 +1,7 @@
 #include "control/robot/viper_ik.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace isc {
@@ -31,37 +32,74 @@ inline Mat3 frame3Rotation(double c1, double s1, double cphi, double sphi) noexc
   return R;
 }
 
-struct Appender {
+/// Wrapped, range-checked joint value: q_i = theta_i - offset_i, shifted by 2 pi into
+/// the limits nearest the reference; false when no shift is within the limits.
+inline bool jointValue(const ViperModel& model, const JointVector& reference, int i, double theta,
+                       double& q) noexcept {
+  q = wrapPi(theta - model.dh(i).theta_offset);
+  return model.limits().wrapNearest(i, reference[i], q);
+}
+
+/// Collects every solution within limits.
+struct CollectAll {
   const ViperModel& model;
   const JointVector& reference;
   IkSolutions& out;
 
+  bool worthExploring(double /*lowerBound*/) const noexcept { return true; }
   void add(const std::array<double, 6>& theta) noexcept {
     JointVector q;
     for (int i = 0; i < 6; ++i) {
-      q[i] = wrapPi(theta[static_cast<std::size_t>(i)] - model.dh(i).theta_offset);
-      if (!model.limits().wrapNearest(i, reference[i], q[i])) return;
+      if (!jointValue(model, reference, i, theta[static_cast<std::size_t>(i)], q[i])) return;
     }
     out.q[static_cast<std::size_t>(out.count++)] = q;
   }
 };
 
-}  // namespace
+/// Keeps only the solution nearest the reference, and skips branches whose first
+/// joints alone are already farther than the best so far (exact branch and bound:
+/// the squared distance only grows with more joints).
+struct KeepNearest {
+  const ViperModel& model;
+  const JointVector& reference;
+  JointVector best = JointVector::Zero();
+  double bestDistance = std::numeric_limits<double>::infinity();
+  bool found = false;
 
-const char* toString(IkStatus status) noexcept {
-  switch (status) {
-    case IkStatus::kOk: return "ok";
-    case IkStatus::kUnreachable: return "pose out of reach";
-    case IkStatus::kNoSolutionWithinLimits: return "no solution within joint limits";
+  bool worthExploring(double lowerBound) const noexcept { return lowerBound < bestDistance; }
+  void add(const std::array<double, 6>& theta) noexcept {
+    JointVector q;
+    for (int i = 0; i < 6; ++i) {
+      if (!jointValue(model, reference, i, theta[static_cast<std::size_t>(i)], q[i])) return;
+    }
+    const double d = (q - reference).squaredNorm();
+    if (d < bestDistance) {
+      best = q;
+      bestDistance = d;
+      found = true;
+    }
   }
-  return "unknown";
+};
+
+/// Squared distance of the first `n` joints from the reference, +inf when one of them
+/// has no in-range value: a lower bound on the distance of any completion.
+inline double partialDistance(const ViperModel& model, const JointVector& reference, const double* theta,
+                              int n) noexcept {
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double q = 0.0;
+    if (!jointValue(model, reference, i, theta[i], q)) return std::numeric_limits<double>::infinity();
+    d += (q - reference[i]) * (q - reference[i]);
+  }
+  return d;
 }
 
-IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVector& reference,
-                    IkSolutions& out, const IkTolerances& tol) noexcept {
-  out.count = 0;
-  if (!flange.R.allFinite() || !flange.p.allFinite() || !reference.allFinite()) return IkStatus::kUnreachable;
-
+/// The closed form, shared by both entry points; `sink` decides which branches to
+/// explore and what to keep. Returns false when the wrist centre is out of reach of
+/// both shoulder configurations.
+template <typename Sink>
+bool solve(const ViperModel& model, const Pose& flange, const JointVector& reference, const IkTolerances& tol,
+           Sink& sink) noexcept {
   const double a1 = model.dh(0).a;
   const double d1 = model.dh(0).d;
   const double a2 = model.dh(1).a;
@@ -87,10 +125,13 @@ IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVect
   theta1[1] = theta1[0] + kPi;
   c1s[1] = -c1s[0];
   s1s[1] = -s1s[0];
+  // Explore the shoulder nearer the reference first, so the other one is often pruned.
+  const double bound1[2] = {partialDistance(model, reference, &theta1[0], 1),
+                            partialDistance(model, reference, &theta1[1], 1)};
+  const int order[2] = {bound1[1] < bound1[0] ? 1 : 0, bound1[1] < bound1[0] ? 0 : 1};
 
   bool reachable = false;
-  Appender append{model, reference, out};
-  for (int shoulder = 0; shoulder < 2; ++shoulder) {
+  for (const int shoulder : order) {
     const double c1 = c1s[shoulder];
     const double s1 = s1s[shoulder];
     // Wrist centre in the (x1, y1) plane, relative to frame 1's origin.
@@ -100,6 +141,7 @@ IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVect
     double D = (r2 - a2 * a2 - L * L) / (2.0 * a2 * L);  // cos(delta), delta = theta3 + beta
     if (std::fabs(D) > 1.0 + tol.elbow) continue;
     reachable = true;
+    if (!sink.worthExploring(bound1[shoulder])) continue;
     D = std::fmin(1.0, std::fmax(-1.0, D));
     const double sinDeltaAbs = std::sqrt(1.0 - D * D);
     const double r = std::sqrt(r2);
@@ -114,8 +156,10 @@ IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVect
       const double cg = (a2 + L * D) / r, sg = L * sd / r;
       const double c2 = ca * cg + sa * sg;
       const double s2 = sa * cg - ca * sg;
-      const double theta2 = std::atan2(s2, c2);
-      const double theta3 = delta - model.forearmAngle();
+      const double arm[3] = {theta1[shoulder], std::atan2(s2, c2), delta - model.forearmAngle()};
+      if (!sink.worthExploring(partialDistance(model, reference, arm, 3))) continue;
+      const double theta2 = arm[1];
+      const double theta3 = arm[2];
       // phi = theta2 + theta3 = theta2 + delta - beta
       const double cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
       const double sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
@@ -130,7 +174,7 @@ IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVect
         const double theta5 = M(2, 2) > 0.0 ? 0.0 : kPi;
         const double theta6 = M(2, 2) > 0.0 ? std::atan2(M(1, 0), M(0, 0)) - theta4
                                             : theta4 + std::atan2(M(1, 0), -M(0, 0));
-        append.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
+        sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
         continue;
       }
       const double theta4 = std::atan2(-M(1, 2), -M(0, 2));
@@ -143,29 +187,40 @@ IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVect
       const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
       const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
       const double theta6 = std::atan2(r10, r00);
-      append.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
-      append.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
+      sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
+      sink.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
     }
   }
-  if (!reachable) return IkStatus::kUnreachable;
+  return reachable;
+}
+
+}  // namespace
+
+const char* toString(IkStatus status) noexcept {
+  switch (status) {
+    case IkStatus::kOk: return "ok";
+    case IkStatus::kUnreachable: return "pose out of reach";
+    case IkStatus::kNoSolutionWithinLimits: return "no solution within joint limits";
+  }
+  return "unknown";
+}
+
+IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVector& reference,
+                    IkSolutions& out, const IkTolerances& tol) noexcept {
+  out.count = 0;
+  if (!flange.R.allFinite() || !flange.p.allFinite() || !reference.allFinite()) return IkStatus::kUnreachable;
+  CollectAll sink{model, reference, out};
+  if (!solve(model, flange, reference, tol, sink)) return IkStatus::kUnreachable;
   return out.count > 0 ? IkStatus::kOk : IkStatus::kNoSolutionWithinLimits;
 }
 
 IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const JointVector& reference,
                         JointVector& out, const IkTolerances& tol) noexcept {
-  IkSolutions all;
-  const IkStatus status = solveIkAll(model, flange, reference, all, tol);
-  if (status != IkStatus::kOk) return status;
-  int best = 0;
-  double bestDistance = (all.q[0] - reference).squaredNorm();
-  for (int i = 1; i < all.count; ++i) {
-    const double distance = (all.q[static_cast<std::size_t>(i)] - reference).squaredNorm();
-    if (distance < bestDistance) {
-      best = i;
-      bestDistance = distance;
-    }
-  }
-  out = all.q[static_cast<std::size_t>(best)];
+  if (!flange.R.allFinite() || !flange.p.allFinite() || !reference.allFinite()) return IkStatus::kUnreachable;
+  KeepNearest sink{model, reference};
+  if (!solve(model, flange, reference, tol, sink)) return IkStatus::kUnreachable;
+  if (!sink.found) return IkStatus::kNoSolutionWithinLimits;
+  out = sink.best;
   return IkStatus::kOk;
 }
 

@@ -76,8 +76,9 @@ TEST_F(ViperFk, LinkFramesAgreeWithFlangePose) {
     LinkFrames frames;
     linkFrames(model, q, frames);
     const Pose T = flangePose(model, q);
-    EXPECT_LT((frames.flange().R - T.R).norm(), 1e-15);
-    EXPECT_LT((frames.flange().p - T.p).norm(), 1e-15);
+    // Two evaluation orders (one chain, or arm and wrist composed): rounding only.
+    EXPECT_LT((frames.flange().R - T.R).norm(), 1e-14);
+    EXPECT_LT((frames.flange().p - T.p).norm(), 1e-14);
     for (const Pose& F : frames.frame) {
       EXPECT_LT((F.R.transpose() * F.R - Mat3::Identity()).norm(), 1e-14);
     }

@@ -89,6 +89,25 @@ TEST_F(ViperIk, NearestFromASeedCloseByReturnsTheConfiguration) {
   EXPECT_GT(checked, 1000);
 }
 
+TEST_F(ViperIk, NearestIsTheClosestOfAllSolutionsForAnyReference) {
+  // solveIkNearest prunes branches; it must still agree with a full search.
+  std::mt19937_64 rng(23);
+  for (int n = 0; n < 3000; ++n) {
+    const JointVector q = randomWithinLimits(model.limits(), rng);
+    const JointVector reference = randomWithinLimits(model.limits(), rng);
+    const Pose T = flangePose(model, q);
+    IkSolutions all;
+    ASSERT_EQ(solveIkAll(model, T, reference, all), IkStatus::kOk);
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < all.count; ++i) {
+      best = std::min(best, (all.q[static_cast<std::size_t>(i)] - reference).squaredNorm());
+    }
+    JointVector out;
+    ASSERT_EQ(solveIkNearest(model, T, reference, out), IkStatus::kOk);
+    EXPECT_NEAR((out - reference).squaredNorm(), best, 1e-12);
+  }
+}
+
 TEST_F(ViperIk, AtTheWristSingularityKeepsTheReferenceQ4) {
   const JointVector q = (JointVector() << 0.3, -0.9, 2.0, 0.7, 0.0, -0.4).finished();
   const Pose T = flangePose(model, q);
