@@ -1,0 +1,56 @@
+#pragma once
+// Image-based visual servo of the camera arm (Sect. III-E): keeps the object and the
+// gripper centred and spread in the image. Camera twist from the damped pseudo-inverse
+// of the task Jacobian A = L · J_cam (features w.r.t. camera-arm joint rates), a
+// feed-forward term for the gripper's known motion, and joint-limit avoidance in the
+// task's null space; the result is rate- and range-limited joint targets.
+#include <cstdint>
+
+#include "control/camera/image_features.hpp"
+#include "control/math/types.hpp"
+#include "control/robot/viper_kinematics.hpp"
+#include "control/robot/viper_model.hpp"
+
+namespace isc {
+
+struct CameraServoParameters {
+  Pose flangeToCamera;              ///< eMc: camera frame in the camera arm's flange frame
+  double gain = 1.0;                ///< lambda (1/s): feature error decay rate
+  double spread = 0.3;              ///< desired image distance of object and gripper (normalised units)
+  double damping = 0.05;            ///< mu of the damped pseudo-inverse (rad/s scale)
+  double maxJointSpeed = 0.5;       ///< rad/s, every joint
+  double jointLimitGain = 1.0;      ///< 1/s: pull away from the soft limits, in the null space
+  double jointLimitBand = 0.3;      ///< rad: the pull acts within this band of a soft limit
+  double minDepth = 0.05;           ///< m: a point closer than this (or behind) is not servoed on
+
+  /// Empty when valid, else what is wrong.
+  const char* validate() const noexcept;
+};
+
+enum class CameraServoStatus : std::uint8_t {
+  kServoing = 0,
+  kFeaturesInvalid,  ///< a point behind the camera or both points coincide: hold
+};
+
+struct CameraServoOutput {
+  JointVector qdot = JointVector::Zero();     ///< rad/s, rate-limited
+  JointVector qTarget = JointVector::Zero();  ///< rad: q + qdot dt, inside the soft limits
+  Vec3 error = Vec3::Zero();                  ///< s - s*
+  CameraServoStatus status = CameraServoStatus::kFeaturesInvalid;
+};
+
+/// One servo step.
+/// - q: camera arm joints (rad); cameraArm: its model; the camera arm's frames are
+///   its own base frame.
+/// - objectInCamera, gripperInCamera: the two points (m) in the camera frame (from vision).
+/// - gripperVelocityInCamera: the gripper origin's known velocity (m/s) in the camera
+///   frame, from the gripper arm's commanded motion (feed-forward); zero if unknown.
+CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServoParameters& params,
+                                  const JointVector& q, const Vec3& objectInCamera, const Vec3& gripperInCamera,
+                                  const Vec3& gripperVelocityInCamera, double dt) noexcept;
+
+/// Geometric Jacobian of the camera frame in the camera frame: [v; w] of the camera
+/// (m/s, rad/s) per joint rate.
+Mat6 cameraJacobian(const LinkFrames& frames, const Pose& flangeToCamera) noexcept;
+
+}  // namespace isc
