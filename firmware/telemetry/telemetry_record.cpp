@@ -1,0 +1,66 @@
+#include "firmware/telemetry/telemetry_record.hpp"
+
+#include <cstdio>
+
+namespace isc {
+
+std::string_view telemetryCsvHeader() noexcept {
+  return "t,u,lambda_1,lambda_2,lambda_3,lambda_u,f_1,f_2,f_3,H,H_JL,H_S,H_C,H_traj,"
+         "q_1,q_2,q_3,q_4,q_5,q_6,qcmd_1,qcmd_2,qcmd_3,qcmd_4,qcmd_5,qcmd_6,"
+         "qc_1,qc_2,qc_3,qc_4,qc_5,qc_6,y_1,y_2,y_3,y_4,tau_1,tau_2,tau_3,tau_4,"
+         "psi_1,psi_2,psi_3,psibar_1,psibar_2,psibar_3,tank,"
+         "grip_x,grip_y,grip_z,grip_qw,grip_qx,grip_qy,grip_qz,fault,vision_age_ms";
+}
+
+namespace {
+
+struct Writer {
+  char* buf;
+  std::size_t size;
+  std::size_t used = 0;
+  bool ok = true;
+
+  void number(double v) noexcept {
+    if (!ok) return;
+    // %.17g round-trips a double; -0 printed as 0 so equal runs compare byte-equal.
+    const int n = std::snprintf(buf + used, size - used, used ? ",%.17g" : "%.17g", v == 0.0 ? 0.0 : v);
+    if (n < 0 || static_cast<std::size_t>(n) >= size - used) {
+      ok = false;
+      return;
+    }
+    used += static_cast<std::size_t>(n);
+  }
+  template <std::size_t N>
+  void numbers(const std::array<double, N>& a) noexcept {
+    for (const double v : a) number(v);
+  }
+};
+
+}  // namespace
+
+std::size_t formatTelemetryCsv(const TelemetryRecord& r, char* buf, std::size_t size) noexcept {
+  Writer w{buf, size};
+  w.number(r.t);
+  w.number(r.u);
+  w.numbers(r.lambda);
+  w.number(r.lambda_u);
+  w.numbers(r.f);
+  for (const double v : {r.H, r.H_JL, r.H_S, r.H_C, r.H_traj}) w.number(v);
+  w.numbers(r.q);
+  w.numbers(r.qcmd);
+  w.numbers(r.qc);
+  w.numbers(r.y);
+  w.numbers(r.tau);
+  w.numbers(r.psi);
+  w.numbers(r.psibar);
+  w.number(r.tank);
+  w.numbers(r.grip);
+  w.number(static_cast<double>(r.fault));
+  w.number(r.vision_age_ms);
+  if (!w.ok || w.used + 2 > size) return 0;
+  buf[w.used++] = '\n';
+  buf[w.used] = '\0';
+  return w.used;
+}
+
+}  // namespace isc

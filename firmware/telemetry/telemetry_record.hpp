@@ -1,0 +1,56 @@
+#pragma once
+// One tick of telemetry: what integrators' scripts read from telemetry.csv. The column
+// names are a contract (issue "simulated cell"): add columns at the end, never rename.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace isc {
+
+/// Fault codes in the `fault` column (0 = none). Documented in docs/telemetry.md.
+enum class FaultCode : std::uint16_t {
+  kNone = 0,
+  kVisionStale = 1,        ///< no new vision pose for the freeze timeout: edits and motion frozen
+  kVisionLost = 2,         ///< vision stale beyond the stop timeout: arms stopped
+  kHapticLinkLost = 3,     ///< no haptic datagram within its timeout: force zeroed, slave held
+  kDeadmanReleased = 4,    ///< operator let go of the enable button: force zeroed, slave held
+  kDriveFault = 5,         ///< a drive reported a fault, EMCY or following error: quick stop
+  kDriveLinkLost = 6,      ///< heartbeat or datagrams from a drive lost: quick stop
+  kNonFiniteInput = 7,     ///< NaN/Inf in an input: input rejected, last good value held
+  kOutputRejected = 8,     ///< a command beyond limits or a jump: clamped or held
+  kDeadlineMisses = 9,     ///< too many consecutive missed deadlines: safe stop
+  kEStop = 10,             ///< e-stop input: safe stop until an explicit reset
+};
+
+struct TelemetryRecord {
+  std::uint64_t tick = 0;
+  double t = 0.0;  ///< s since start
+  double u = 0.0;
+  std::array<double, 3> lambda{};
+  double lambda_u = 0.0;
+  std::array<double, 3> f{};  ///< N
+  double H = 0.0, H_JL = 0.0, H_S = 0.0, H_C = 0.0, H_traj = 0.0;
+  std::array<double, 6> q{};     ///< measured gripper arm joints (rad)
+  std::array<double, 6> qcmd{};  ///< commanded gripper arm joints (rad)
+  std::array<double, 6> qc{};    ///< measured camera arm joints (rad)
+  std::array<double, 4> y{};     ///< device positions of the 4 used DOFs
+  std::array<double, 4> tau{};   ///< device forces/torques (N, Nm)
+  std::array<double, 3> psi{};
+  std::array<double, 3> psibar{};
+  double tank = 0.0;                           ///< PSPM reservoir (J)
+  std::array<double, 7> grip{};                ///< commanded gripper pose in the object frame: x y z (m) qw qx qy qz
+  std::uint16_t fault = 0;                     ///< FaultCode of the most severe active fault
+  double vision_age_ms = 0.0;
+};
+
+/// The CSV header line (without newline), columns in the record's order.
+std::string_view telemetryCsvHeader() noexcept;
+
+/// Formats one record as a CSV line with '\n' into buf (no allocation, deterministic:
+/// 17 significant digits for doubles). Returns the length, or 0 if buf is too small.
+std::size_t formatTelemetryCsv(const TelemetryRecord& r, char* buf, std::size_t size) noexcept;
+
+inline constexpr std::size_t kTelemetryCsvLineMax = 2048;
+
+}  // namespace isc
