@@ -7,6 +7,10 @@ add_executable(isc-kin kin/main.cpp)
 target_link_libraries(isc-kin PRIVATE isc_kin_cli isc_warnings)
 install(TARGETS isc-kin)
 
+add_executable(isc-record record/main.cpp)
+target_link_libraries(isc-record PRIVATE isc::firmware isc_warnings)
+install(TARGETS isc-record)
+
 # Tools owned by other areas add their own folder with a CMakeLists.txt.
 foreach(tool vision_sim)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
