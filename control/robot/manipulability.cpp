@@ -39,30 +39,24 @@ Manipulability manipulability(const LinkFrames& frames) noexcept {
   m.det = f.detA * f.detB;
   m.w = std::abs(m.det);
   const double sign = m.det >= 0.0 ? 1.0 : -1.0;
-  for (int k = 0; k < 6; ++k) {
+  // A triple product is invariant under a rotation of all three vectors. Joint 1 turns
+  // every a_i rigidly and joints 4–6 leave the wrist centre in place, so det A depends on
+  // q2 and q3 only; joints 1–4 turn z4, z5, z6 rigidly (joint 4 about z4 itself) and
+  // joint 6 spins z6 about itself, so det B depends on q5 only. Three derivatives remain.
+  for (int k = 1; k < 3; ++k) {
     const Vec3& zk = f.z[k];
-    // d a_i / d q_k: a rigid rotation of a_i about joint k when k precedes i;
-    // otherwise only the wrist centre moves, by z_k x (pw - o_k) (zero for the wrist joints).
     Vec3 da[3];
     for (int i = 0; i < 3; ++i) {
-      if (k < i) {
-        da[i] = zk.cross(f.a[i]);
-      } else if (k < 3) {
-        da[i] = f.z[i].cross(zk.cross(f.r[k]));
-      } else {
-        da[i].setZero();
-      }
+      // k < i: a rigid rotation of a_i about joint k; k >= i: only the wrist centre moves.
+      da[i] = k < i ? Vec3(zk.cross(f.a[i])) : Vec3(f.z[i].cross(zk.cross(f.r[k])));
     }
     const double dDetA = da[0].dot(f.a[1].cross(f.a[2])) + f.a[0].dot(da[1].cross(f.a[2])) +
                          f.a[0].dot(f.a[1].cross(da[2]));
-    Vec3 dz[3];
-    for (int j = 0; j < 3; ++j) {
-      dz[j] = k < j + 3 ? Vec3(zk.cross(f.z[j + 3])) : Vec3::Zero();
-    }
-    const double dDetB = dz[0].dot(f.z[4].cross(f.z[5])) + f.z[3].dot(dz[1].cross(f.z[5])) +
-                         f.z[3].dot(f.z[4].cross(dz[2]));
-    m.gradient[k] = sign * (dDetA * f.detB + f.detA * dDetB);
+    m.gradient[k] = sign * dDetA * f.detB;
   }
+  // Joint 5 turns z6 only: d z6 / d q5 = z5 x z6.
+  const double dDetB = f.z[3].dot(f.z[4].cross(f.z[4].cross(f.z[5])));
+  m.gradient[4] = sign * f.detA * dDetB;
   return m;
 }
 

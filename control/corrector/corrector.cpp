@@ -1,0 +1,182 @@
+#include "control/corrector/corrector.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "control/robot/manipulability.hpp"
+#include "control/robot/reach.hpp"
+#include "control/robot/viper_ik.hpp"
+
+namespace isc {
+namespace {
+
+ViperModel relaxedLimits(const ViperModel& model) {
+  ViperParameters p = model.parameters();
+  // Just inside ±3π, the widest range ViperModel accepts: every IK branch then has a value.
+  p.limits.lower.setConstant(-3.0 * std::numbers::pi + 1e-9);
+  p.limits.upper.setConstant(3.0 * std::numbers::pi - 1e-9);
+  p.limits.margin.setZero();
+  return ViperModel(p);
+}
+
+const CorrectorParameters& checked(const CorrectorParameters& p) {
+  const std::string why = p.validate();
+  if (!why.empty()) throw std::invalid_argument("corrector." + why);
+  return p;
+}
+
+}  // namespace
+
+std::string CorrectorParameters::validate() const {
+  if (samples < 2 || samples > kMaxSamples) return "samples: must be in [2, " + std::to_string(kMaxSamples) + "]";
+  if (samplesPerTick < 1 || samplesPerTick > samples) return "samples_per_tick: must be in [1, samples]";
+  if (!(gain >= 0.0 && gain < 1e6)) return "gain: must be in [0, 1e6)";
+  if (!(damping >= 0.0 && damping < 1.0)) return "damping: must be in [0, 1)";
+  if (!(dampingBand > 0.0 && dampingBand < 1.0)) return "damping_band: must be in (0, 1) m^3";
+  if (!(reachWeight > 0.0 && reachWeight < 1e9)) return "reach_weight: must be in (0, 1e9)";
+  if (!(reachMargin > 0.0 && reachMargin < 0.1)) return "reach_margin: must be in (0, 0.1) m";
+  if (!flangeToGripper.R.allFinite() || !flangeToGripper.p.allFinite() ||
+      !(flangeToGripper.R.transpose() * flangeToGripper.R).isApprox(Mat3::Identity(), 1e-9)) {
+    return "flange_to_gripper: must be a finite rigid transform";
+  }
+  return "";
+}
+
+Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, const CorrectorParameters& parameters)
+    : model_(gripperArm),
+      relaxed_(relaxedLimits(gripperArm)),
+      cost_(cost),
+      p_(checked(parameters)),
+      gripperToFlange_(parameters.flangeToGripper.inverse()) {}
+
+double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
+                             Vec6& gradient, CostBreakdown* terms, bool* unreachable) const noexcept {
+  gradient.setZero();
+  const Pose target = baseToGripper * gripperToFlange_;
+  // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
+  // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
+  const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);
+  JointVector q;
+  IkStatus status = solveIkNearest(model_, reach.flange, seed, q);
+  bool outside = reach.excess > 0.0;
+  if (status == IkStatus::kNoSolutionWithinLimits) {
+    // Reachable only beyond a joint limit: take the nearest configuration ignoring the
+    // limits; the joint-limit penalty keeps growing past the limit and pushes it back.
+    status = solveIkNearest(relaxed_, reach.flange, seed, q);
+    outside = true;
+  }
+  if (unreachable) *unreachable = outside;
+  if (status != IkStatus::kOk) {
+    // Only non-finite or degenerate input gets here: a defined cost, no push.
+    if (terms) *terms = CostBreakdown{};
+    return p_.reachWeight;
+  }
+  seed = q;
+
+  LinkFrames frames;
+  linkFrames(relaxed_, q, frames);
+  const CostBreakdown h = cost_.evaluate(frames, q, cameraFrames);
+  if (terms) *terms = h;
+
+  // g_f = (J J^T + μ² I)^-1 J ∇H, the damped J^-T ∇H: exact where the arm is far from
+  // singular (μ = 0 outside the band), bounded near it.
+  const Mat6 J = flangeJacobian(frames);
+  const double w = std::abs(jacobianDeterminant(frames));
+  const double fade = w < p_.dampingBand ? 1.0 - (w / p_.dampingBand) * (w / p_.dampingBand) : 0.0;
+  const double mu2 = p_.damping * p_.damping * fade;
+  const Mat6 JJt = J * J.transpose() + mu2 * Mat6::Identity();
+  const Vec6 gf = JJt.ldlt().solve(J * h.gradient);
+  // Moved from the flange to the gripper point: a rotation δθ about the gripper point
+  // moves the flange by δθ × (p_f − p_g).
+  const Vec3 lever = frames.flange().p - baseToGripper.p;
+  gradient.head<3>() = gf.head<3>();
+  gradient.tail<3>() = gf.tail<3>() + lever.cross(gf.head<3>());
+  double H = h.H;
+  if (reach.excess > 0.0) {
+    H += p_.reachWeight * reach.excess * reach.excess;
+    gradient.head<3>() -= 2.0 * p_.reachWeight * reach.excess * reach.inward;
+  }
+  if (!gradient.allFinite() || !std::isfinite(H)) {
+    gradient.setZero();
+    return p_.reachWeight;
+  }
+  return H;
+}
+
+void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
+                          const JointVector& q) noexcept {
+  snapshot_ = trajectory;
+  baseToObject_ = baseToObject;
+  uniformSamples(uNow, p_.samples, grid_);
+  building_ = CorrectionResult{};
+  building_.uStart = grid_.u[0];
+  building_.firstMovable = trajectory.span(uNow) + 1;
+  seed_ = q;
+  next_ = 0;
+  inPass_ = true;
+}
+
+void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
+  const Mat3 Rt = baseToObject_.R.transpose();
+  const int end = next_ + count < grid_.count ? next_ + count : grid_.count;
+  TrajectorySample sample;
+  for (int s = next_; s < end; ++s) {
+    snapshot_.sample(grid_.u[static_cast<std::size_t>(s)], sample);
+    Vec6 g;
+    CostBreakdown terms;
+    bool outside = false;
+    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside);
+    const double w = grid_.weight[static_cast<std::size_t>(s)];
+    building_.integratedCost += w * H;
+    building_.maxCost = H > building_.maxCost ? H : building_.maxCost;
+    building_.unreachableSamples += outside ? 1 : 0;
+    if (s == 0) building_.atStart = terms;
+    if (H == 0.0) continue;
+    // Into the object frame, where the control points live.
+    const Vec3 gp = Rt * g.head<3>();
+    const Vec3 gth = Rt * g.tail<3>();
+    for (int k = 0; k < kActivePoints; ++k) {
+      const int i = sample.firstIndex + k;
+      if (i < building_.firstMovable) continue;
+      ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
+      t.linear -= p_.gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * gp;
+      t.angular -= p_.gain * w * (sample.orientationJacobian[static_cast<std::size_t>(k)].transpose() * gth);
+    }
+  }
+  next_ = end;
+}
+
+void Corrector::finishPass() noexcept {
+  double sum = 0.0;
+  int movable = 0;
+  for (int i = building_.firstMovable; i < snapshot_.controlPointCount(); ++i) {
+    const ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
+    sum += t.linear.squaredNorm() + t.angular.squaredNorm();
+    ++movable;
+  }
+  building_.magnitude = movable > 0 ? std::sqrt(sum / movable) : 0.0;
+  building_.pass = result_.pass + 1;
+  result_ = building_;
+  inPass_ = false;
+}
+
+bool Corrector::step(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
+                     const JointVector& qMeasured, const LinkFrames& cameraFrames) noexcept {
+  if (!inPass_) beginPass(trajectory, uNow, baseToObject, qMeasured);
+  runSamples(p_.samplesPerTick, cameraFrames);
+  if (next_ < grid_.count) return false;
+  finishPass();
+  return true;
+}
+
+const CorrectionResult& Corrector::fullPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
+                                            const JointVector& qMeasured, const LinkFrames& cameraFrames) noexcept {
+  beginPass(trajectory, uNow, baseToObject, qMeasured);
+  runSamples(grid_.count, cameraFrames);
+  finishPass();
+  return result_;
+}
+
+}  // namespace isc

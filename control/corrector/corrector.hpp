@@ -1,0 +1,114 @@
+#pragma once
+// The autonomous corrector (Sect. III-C, eq. 8–12, as read in the notes): bends the part of
+// the trajectory not yet travelled down the gradient of ∫_{u_now}^1 H(q(u)) du.
+//
+// For each of S samples u_s of [u_now, 1] (quadrature weights w_s):
+//   q(u_s)  = IK(bT_o · oT_g(u_s) · gT_f), nearest solution continued from the previous
+//             sample (the first seeded by the measured configuration);
+//   g(u_s)  = gradient of H w.r.t. the gripper pose twist, J^-T ∇_q H through the flange
+//             Jacobian with damped least squares near singularities, moved to the gripper
+//             point and rotated into the object frame;
+//   ẋ_A,i  = −k_A Σ_s w_s B_i(u_s) g_p(u_s)            (position control points)
+//   ω_A,i  = −k_A Σ_s w_s (∂η/∂δθ_i)(u_s)^T g_θ(u_s)    (orientation control points)
+// for the movable control points i > j(u_now). A pose out of reach, or reachable only
+// outside the joint limits, gets a defined cost that pushes it back (see corrector.cpp);
+// nothing here produces a NaN.
+//
+// Work spread: when S samples with every cost do not fit one tick, a pass covers
+// samplesPerTick samples per tick over ceil(S / samplesPerTick) ticks, on a snapshot of
+// the trajectory taken when the pass starts. The published correction is the last
+// complete pass's: at most 2 ceil(S / samplesPerTick) − 1 ticks old (docs/corrector.md).
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "control/costs/cost_sum.hpp"
+#include "control/math/types.hpp"
+#include "control/robot/viper_kinematics.hpp"
+#include "control/robot/viper_model.hpp"
+#include "control/trajectory/sampling.hpp"
+#include "control/trajectory/trajectory.hpp"
+#include "control/trajectory/trajectory_editor.hpp"
+
+namespace isc {
+
+struct CorrectorParameters {
+  int samples = 64;          ///< S, in [2, kMaxSamples]
+  int samplesPerTick = 64;   ///< in [1, S]; S / samplesPerTick ticks per pass
+  double gain = 1.0;         ///< k_A (m²/s per unit cost·m, i.e. the descent rate)
+  double damping = 0.02;     ///< μ of the damped least squares, applied where w < dampingBand
+  double dampingBand = 0.01; ///< m³: manipulability below which damping fades in
+  double reachWeight = 100.0;  ///< k_R: cost per m² of wrist-centre excess beyond the reach
+  double reachMargin = 1e-4;   ///< m: a projected pose stays this far inside the reach
+  Pose flangeToGripper;      ///< fT_g: the gripper (TCP) frame in the flange frame
+
+  /// Empty when valid, else "<name>: why".
+  std::string validate() const;
+};
+
+/// What the operator's cue and the telemetry need from the last complete pass.
+struct CorrectionResult {
+  ControlPointTwists twist{};   ///< (ẋ_A,i, ω_A,i), object frame; zero for frozen points
+  int firstMovable = 0;         ///< j + 1 at the pass's u_now: points below it are frozen
+  double uStart = 0.0;          ///< u_now of the pass
+  double integratedCost = 0.0;  ///< ∫_{u_now}^1 H du (H_traj)
+  double maxCost = 0.0;         ///< max_s H(u_s)
+  CostBreakdown atStart;        ///< the terms of H at the first sample (the current pose)
+  int unreachableSamples = 0;   ///< samples out of reach or only reachable beyond limits
+  std::uint64_t pass = 0;       ///< count of completed passes
+  /// RMS over movable points of |ẋ_A,i| + |ω_A,i| r_ref (m/s): the "size of the correction"
+  /// compared with the hold threshold of motion along the trajectory.
+  double magnitude = 0.0;
+};
+
+class Corrector {
+ public:
+  /// Throws std::invalid_argument (validate()'s message). Copies the model and cost; the
+  /// model's limits are widened internally to ±3π for the IK of poses beyond the limits.
+  Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, const CorrectorParameters& parameters);
+
+  /// Advances the current pass by samplesPerTick samples (starting a new one on the
+  /// trajectory as it is now when the previous one completed). baseToObject: bT_o;
+  /// qMeasured: the gripper arm's measured joints; cameraFrames: the camera arm's link
+  /// frames in the gripper arm's base frame (collision). Returns true when a pass
+  /// completed in this call (result() changed).
+  bool step(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& qMeasured,
+            const LinkFrames& cameraFrames) noexcept;
+
+  /// One complete pass at once, regardless of samplesPerTick (tests, benchmarks).
+  const CorrectionResult& fullPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
+                                   const JointVector& qMeasured, const LinkFrames& cameraFrames) noexcept;
+
+  const CorrectionResult& result() const noexcept { return result_; }
+  const CorrectorParameters& parameters() const noexcept { return p_; }
+  /// Ticks one pass takes.
+  int ticksPerPass() const noexcept { return (p_.samples + p_.samplesPerTick - 1) / p_.samplesPerTick; }
+
+  /// The cost of one sample pose (what the integral adds up), for tests: H and the gradient
+  /// w.r.t. the gripper pose twist (base frame, rows p then θ). seed is updated to q(u).
+  double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames, Vec6& gradient,
+                    CostBreakdown* terms = nullptr, bool* unreachable = nullptr) const noexcept;
+
+ private:
+  void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
+  void runSamples(int count, const LinkFrames& cameraFrames) noexcept;
+  void finishPass() noexcept;
+
+  ViperModel model_;
+  ViperModel relaxed_;  ///< same geometry, limits ±3π: IK for poses beyond the limits
+  ConstraintCost cost_;
+  CorrectorParameters p_;
+  Pose gripperToFlange_;
+
+  // The pass in progress.
+  Trajectory snapshot_;
+  Pose baseToObject_;
+  SampleGrid grid_;
+  int next_ = 0;
+  bool inPass_ = false;
+  JointVector seed_ = JointVector::Zero();
+  CorrectionResult building_;
+  CorrectionResult result_;
+};
+
+}  // namespace isc

@@ -1,0 +1,30 @@
+#include "control/robot/reach.hpp"
+
+#include <cmath>
+
+namespace isc {
+
+ReachProjection projectIntoReach(const ViperModel& model, const Pose& flange, double margin) noexcept {
+  ReachProjection out;
+  out.flange = flange;
+  const Vec3 z = flange.R.col(2);
+  const Vec3 pw = flange.p - model.flangeOffset() * z;
+  const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
+  // Shoulder point (joint 2's axis) of the shoulder configuration facing the wrist centre.
+  const Vec3 radial = rho > 1e-12 ? Vec3(pw.x() / rho, pw.y() / rho, 0.0) : Vec3::UnitX();
+  const Vec3 shoulder = model.dh(0).a * radial + Vec3(0.0, 0.0, model.dh(0).d);
+  const Vec3 arm = pw - shoulder;
+  const double r = arm.norm();
+  const double outer = model.dh(1).a + model.forearmLength() - margin;
+  const double inner = std::fabs(model.dh(1).a - model.forearmLength()) + margin;
+  if (r <= outer && r >= inner) return out;
+  const Vec3 dir = r > 1e-12 ? Vec3(arm / r) : radial;
+  const double target = r > outer ? outer : inner;
+  out.excess = r > outer ? r - outer : inner - r;
+  out.inward = r > outer ? Vec3(-dir) : dir;
+  const Vec3 pwNew = shoulder + target * dir;
+  out.flange.p = pwNew + model.flangeOffset() * z;
+  return out;
+}
+
+}  // namespace isc

@@ -1,0 +1,196 @@
+// The corrector (eq. 8–12) against independent evidence: finite differences of its own
+// sample cost, descent of ∫H du, and the physical meaning of each case.
+#include "control/corrector/corrector.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "control/math/so3.hpp"
+#include "control/robot/manipulability.hpp"
+#include "tests/control/corrector/corrector_fixture.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace isc {
+namespace {
+
+using test::CorrectorCell;
+
+Pose perturbed(const Pose& T, const Vec6& twist, double h) {
+  Pose out = T;
+  out.p += h * twist.head<3>();
+  out.R = (so3Exp(h * twist.tail<3>()) * Quat(T.R)).toRotationMatrix();
+  return out;
+}
+
+TEST(Corrector, GivenNoActiveCostWhenAPassRunsThenNothingMovesAndTheIntegralIsZero) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(0.05);  // narrow bands, far away
+  cell.costParams.singularity.epsilon = 1e-3;
+  cell.costParams.singularity.w_min = 1e-5;
+  auto corrector = cell.corrector();
+  const Trajectory t = cell.initial();
+  const CorrectionResult& r = corrector->fullPass(t, 0.0, cell.baseToObject, cell.q0, cell.cameraFrames);
+  ASSERT_EQ(r.unreachableSamples, 0);
+  EXPECT_EQ(r.integratedCost, 0.0);
+  for (const ControlPointTwist& tw : r.twist) {
+    EXPECT_EQ(tw.linear, Vec3::Zero());
+    EXPECT_EQ(tw.angular, Vec3::Zero());
+  }
+  EXPECT_EQ(r.magnitude, 0.0);
+}
+
+TEST(Corrector, SampleCostGradientMatchesFiniteDifferencesOfThePoseCost) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(1.2);  // wide bands: H > 0 everywhere
+  auto corrector = cell.corrector();
+  std::mt19937_64 rng(51);
+  const Trajectory base = cell.initial();
+  int checked = 0;
+  for (int n = 0; n < 200 && checked < 60; ++n) {
+    const Trajectory t = test::randomlyReshaped(base, 1, 0.1, 0.3, rng);
+    const double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng);
+    const Pose T = cell.baseToObject * t.pose(u);
+    JointVector seed = cell.q0;
+    Vec6 g;
+    bool unreachable = false;
+    const double H = corrector->sampleCost(T, seed, cell.cameraFrames, g, nullptr, &unreachable);
+    if (unreachable || H == 0.0) continue;
+    // Far from singularities the damped inverse is the exact one: compare there.
+    const JointVector q = seed;
+    if (manipulability(cell.arm, q).w < 2 * cell.correctorParams.dampingBand) continue;
+    constexpr double h = 1e-6;
+    for (int k = 0; k < 6; ++k) {
+      Vec6 e = Vec6::Zero();
+      e[k] = 1.0;
+      JointVector sp = q, sm = q;
+      Vec6 unused;
+      const double Hp = corrector->sampleCost(perturbed(T, e, h), sp, cell.cameraFrames, unused);
+      const double Hm = corrector->sampleCost(perturbed(T, e, -h), sm, cell.cameraFrames, unused);
+      EXPECT_NEAR((Hp - Hm) / (2 * h), g[k], 1e-5 * (1.0 + std::fabs(g[k]))) << "axis " << k << " H " << H;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 30);
+}
+
+TEST(Corrector, AStepAlongTheCorrectionLowersTheIntegratedCost) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(0.6);
+  auto corrector = cell.corrector();
+  std::mt19937_64 rng(52);
+  const Trajectory base = cell.initial();
+  int checked = 0;
+  for (int n = 0; n < 100; ++n) {
+    const Trajectory t = test::randomlyReshaped(base, 1, 0.15, 0.6, rng);
+    const double uNow = std::uniform_real_distribution<double>(0.0, 0.4)(rng);
+    const CorrectionResult r = corrector->fullPass(t, uNow, cell.baseToObject, cell.q0, cell.cameraFrames);
+    if (r.integratedCost <= 1e-9 || r.magnitude == 0.0) continue;
+    // A step small compared with the correction's size.
+    const double eps = 1e-4 / r.magnitude;
+    Trajectory moved = t;
+    test::applyCorrection(moved, r.twist, eps);
+    const CorrectionResult after = corrector->fullPass(moved, uNow, cell.baseToObject, cell.q0, cell.cameraFrames);
+    EXPECT_LT(after.integratedCost, r.integratedCost) << "trial " << n;
+    ++checked;
+  }
+  EXPECT_GE(checked, 20);
+}
+
+TEST(Corrector, RepeatedStepsDriveTheIntegralTowardsZeroWhileTheOperatorHoldsStill) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(0.6);
+  auto corrector = cell.corrector();
+  std::mt19937_64 rng(53);
+  Trajectory t = test::randomlyReshaped(cell.initial(), 1, 0.15, 0.6, rng);
+  const double initial = corrector->fullPass(t, 0.0, cell.baseToObject, cell.q0, cell.cameraFrames).integratedCost;
+  ASSERT_GT(initial, 1e-6);
+  constexpr double dt = 1e-3;
+  for (int k = 0; k < 20000; ++k) {
+    const CorrectionResult& r = corrector->fullPass(t, 0.0, cell.baseToObject, cell.q0, cell.cameraFrames);
+    test::applyCorrection(t, r.twist, dt);
+  }
+  const double final = corrector->result().integratedCost;
+  EXPECT_LT(final, 0.1 * initial) << "initial " << initial;
+}
+
+TEST(Corrector, APoseOutOfReachGetsAFiniteCostThatPullsItBack) {
+  CorrectorCell cell;
+  auto corrector = cell.corrector();
+  Trajectory t = cell.initial();
+  // Drag the end of the trajectory 1.5 m away: far beyond the arm's reach.
+  for (int i = 6; i < t.controlPointCount(); ++i) t.setPosition(i, t.position().controlPoint(i) + Vec3(1.5, 0.0, 0.0));
+  const CorrectionResult r = corrector->fullPass(t, 0.0, cell.baseToObject, cell.q0, cell.cameraFrames);
+  EXPECT_GT(r.unreachableSamples, 0);
+  EXPECT_TRUE(std::isfinite(r.integratedCost));
+  EXPECT_GT(r.integratedCost, 0.0);
+  for (const ControlPointTwist& tw : r.twist) {
+    ASSERT_TRUE(tw.linear.allFinite() && tw.angular.allFinite());
+  }
+  // The last control point is pulled back towards the object (−x in the object frame here).
+  EXPECT_LT(r.twist[static_cast<std::size_t>(t.controlPointCount() - 1)].linear.x(), 0.0);
+  Trajectory moved = t;
+  test::applyCorrection(moved, r.twist, 1e-3 / r.magnitude);
+  EXPECT_LT(corrector->fullPass(moved, 0.0, cell.baseToObject, cell.q0, cell.cameraFrames).integratedCost,
+            r.integratedCost);
+}
+
+TEST(Corrector, FrozenControlPointsNeverGetACorrection) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(1.2);
+  auto corrector = cell.corrector();
+  const Trajectory t = cell.initial();
+  const double uNow = 0.45;
+  const CorrectionResult& r = corrector->fullPass(t, uNow, cell.baseToObject, cell.q0, cell.cameraFrames);
+  ASSERT_EQ(r.firstMovable, t.span(uNow) + 1);
+  for (int i = 0; i < r.firstMovable; ++i) {
+    EXPECT_EQ(r.twist[static_cast<std::size_t>(i)].linear, Vec3::Zero()) << i;
+    EXPECT_EQ(r.twist[static_cast<std::size_t>(i)].angular, Vec3::Zero()) << i;
+  }
+  EXPECT_GT(r.magnitude, 0.0);
+}
+
+TEST(Corrector, WorkSpreadOverTicksGivesTheSamePassAfterItsTicks) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(1.0);
+  auto whole = cell.corrector();
+  cell.correctorParams.samplesPerTick = 16;
+  auto spread = cell.corrector();
+  ASSERT_EQ(spread->ticksPerPass(), 4);
+  const Trajectory t = cell.initial();
+  const CorrectionResult& expected = whole->fullPass(t, 0.1, cell.baseToObject, cell.q0, cell.cameraFrames);
+  for (int tick = 0; tick < 3; ++tick) {
+    EXPECT_FALSE(spread->step(t, 0.1, cell.baseToObject, cell.q0, cell.cameraFrames));
+    EXPECT_EQ(spread->result().pass, 0u);  // nothing published mid-pass
+  }
+  EXPECT_TRUE(spread->step(t, 0.1, cell.baseToObject, cell.q0, cell.cameraFrames));
+  EXPECT_EQ(spread->result().integratedCost, expected.integratedCost);
+  for (int i = 0; i < t.controlPointCount(); ++i) {
+    EXPECT_EQ(spread->result().twist[static_cast<std::size_t>(i)].linear,
+              expected.twist[static_cast<std::size_t>(i)].linear);
+  }
+}
+
+TEST(Corrector, APassDoesNotAllocate) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(1.0);
+  auto corrector = cell.corrector();
+  const Trajectory t = cell.initial();
+  test::NoAllocGuard guard;
+  corrector->fullPass(t, 0.2, cell.baseToObject, cell.q0, cell.cameraFrames);
+  corrector->step(t, 0.2, cell.baseToObject, cell.q0, cell.cameraFrames);
+  EXPECT_EQ(guard.allocations(), 0u);
+}
+
+TEST(CorrectorParameters, ValidateNamesTheParameter) {
+  CorrectorParameters p;
+  EXPECT_EQ(p.validate(), "");
+  p.samplesPerTick = 0;
+  EXPECT_EQ(p.validate().rfind("samples_per_tick", 0), 0u);
+  p = CorrectorParameters{};
+  p.samples = 65;
+  EXPECT_EQ(p.validate().rfind("samples", 0), 0u);
+}
+
+}  // namespace
+}  // namespace isc
