@@ -1,0 +1,45 @@
+#pragma once
+// Everything the control step needs, built once at start-up from the system config.
+#include <optional>
+
+#include "control/camera/camera_servo.hpp"
+#include "control/corrector/corrector.hpp"
+#include "control/corrector/force_cue.hpp"
+#include "control/costs/cost_sum.hpp"
+#include "control/haptics/master_coupling.hpp"
+#include "control/haptics/pspm_modulator.hpp"
+#include "control/robot/viper_model.hpp"
+#include "control/trajectory/trajectory_parameters.hpp"
+
+namespace isc {
+
+/// Joint-space limits of the gripper arm's command (what the drives may be asked to do).
+struct CommandLimits {
+  JointVector maxVelocity = JointVector::Constant(0.5);       ///< rad/s
+  JointVector maxAcceleration = JointVector::Constant(2.0);   ///< rad/s²
+};
+
+/// How the object pose in the gripper arm's base frame is estimated from vision.
+struct EstimatorParameters {
+  double timeConstant = 0.1;  ///< s: first-order filter on bT_o (vision noise must not shake the target)
+  double maxJump = 0.05;      ///< m: a new estimate farther than this from the filtered one is rejected
+};
+
+struct ControllerConfig {
+  double period = 0.001;  ///< s, the tick
+  std::optional<ViperModel> gripperArm;
+  std::optional<ViperModel> cameraArm;
+  Pose cameraArmBase;  ///< camera arm base in the gripper arm's base frame
+  TrajectoryParameters trajectory;
+  CorrectorParameters corrector;  ///< includes flangeToGripper
+  CostParameters costs;
+  CollisionScene scene;
+  ForceCueParameters cue;
+  MasterCouplingParameters master;
+  PspmParameters pspm;
+  CameraServoParameters cameraServo;  ///< includes flangeToCamera
+  CommandLimits gripperCommand;
+  EstimatorParameters estimator;
+};
+
+}  // namespace isc

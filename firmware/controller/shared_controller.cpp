@@ -1,0 +1,196 @@
+#include "firmware/controller/shared_controller.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "control/robot/viper_ik.hpp"
+#include "control/robot/viper_kinematics.hpp"
+#include "control/trajectory/initial_trajectory.hpp"
+
+namespace isc {
+namespace {
+
+const ControllerConfig& checked(const ControllerConfig& c) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument(what); };
+  if (!c.gripperArm || !c.cameraArm) fail("controller: both arm models are required");
+  if (!(c.period > 0.0 && c.period <= 0.01)) fail("period_s: must be in (0, 0.01]");
+  if (const std::string why = c.trajectory.validate(); !why.empty()) fail("trajectory." + why);
+  if (const std::string why = c.corrector.validate(); !why.empty()) fail("corrector." + why);
+  if (const std::string why = c.cue.validate(); !why.empty()) fail("cue." + why);
+  if (const std::string why = c.cameraServo.validate(); !why.empty()) fail("camera_servo." + why);
+  if (!(c.pspm.K_M == c.master.K_M && c.pspm.B_M == c.master.B_M && c.pspm.T == c.period)) {
+    fail("pspm: K_M, B_M and T must be the master coupling's and the tick's");
+  }
+  if ((c.gripperCommand.maxVelocity.array() <= 0.0).any() || (c.gripperCommand.maxAcceleration.array() <= 0.0).any()) {
+    fail("gripper_arm.command: velocity and acceleration limits must be > 0");
+  }
+  if (!(c.estimator.timeConstant > 0.0) || !(c.estimator.maxJump > 0.0)) {
+    fail("estimator: time_constant_s and max_jump_m must be > 0");
+  }
+  return c;
+}
+
+}  // namespace
+
+SharedController::SharedController(const ControllerConfig& config)
+    : config_(checked(config)),
+      gripperArm_(*config_.gripperArm),
+      cameraArm_(*config_.cameraArm),
+      cost_(std::make_unique<ConstraintCost>(gripperArm_, config_.scene, config_.costs)),
+      corrector_(std::make_unique<Corrector>(gripperArm_, *cost_, config_.corrector)),
+      coupling_(config_.master),
+      pspm_(config_.pspm),
+      editor_(config_.trajectory),
+      along_(config_.trajectory),
+      trajectory_(config_.trajectory.controlPointCount) {}
+
+Pose SharedController::gripperPose(const JointVector& q) const noexcept {
+  return flangePose(gripperArm_, q) * config_.corrector.flangeToGripper;
+}
+
+void SharedController::reset(const JointVector& qGripper, const JointVector& qCamera, const MasterVector& y) noexcept {
+  qCommand_ = qGripper;
+  qdotCommand_.setZero();
+  qCameraCommand_ = qCamera;
+  lastGripperPosition_ = gripperPose(qGripper).p;
+  gripperVelocity_.setZero();
+  pspm_.reset(y, MasterVector::Zero(), config_.pspm.E_0);
+}
+
+void SharedController::estimate(const ControllerInputs& in) noexcept {
+  if (in.visionNew) {
+    // bT_o = bT_g(FK(q)) · (cT_g)⁻¹ · cT_o: the camera arm's calibration cancels out.
+    const Pose measured = gripperPose(in.qGripper) * in.cTg.inverse() * in.cTo;
+    if (!measured.R.allFinite() || !measured.p.allFinite()) {
+      ++telemetry_.rejectedVisionJumps;
+    } else if (!haveEstimate_) {
+      baseToObject_ = measured;
+      target_ = measured;
+      haveEstimate_ = true;
+    } else if ((measured.p - target_.p).norm() > config_.estimator.maxJump && ++consecutiveJumps_ < kResyncAfter) {
+      ++telemetry_.rejectedVisionJumps;  // an outlier: not followed blindly
+    } else {
+      // Consistent with the estimate, or consistently elsewhere (the object did move):
+      // follow, through the filter.
+      target_ = measured;
+      consecutiveJumps_ = 0;
+    }
+  }
+  if (!haveEstimate_) return;
+  // First-order filter every tick towards the latest accepted measurement: the IK target
+  // moves smoothly between 30 Hz vision samples.
+  const double alpha = 1.0 - std::exp(-config_.period / config_.estimator.timeConstant);
+  baseToObject_.p += alpha * (target_.p - baseToObject_.p);
+  const Quat q = Quat(baseToObject_.R).slerp(alpha, Quat(target_.R)).normalized();
+  baseToObject_.R = q.toRotationMatrix();
+}
+
+void SharedController::planInitialTrajectory(const JointVector& q) noexcept {
+  const Pose start = baseToObject_.inverse() * gripperPose(q);
+  trajectory_ = initialTrajectory(start, config_.trajectory);
+  along_.reset(0.0);
+}
+
+void SharedController::haptics(const ControllerInputs& in, ControllerOutputs& out) noexcept {
+  const CorrectionResult& r = corrector_->result();
+  const ForceCue cue = forceCue(trajectory_, config_.trajectory.operatorGains, r.twist, r.firstMovable, config_.cue);
+  const MasterVector psi = coupling_.setPosition(cue.f);
+  const MasterVector yPrev = yPrev_;
+  const MasterVector& psiBar = pspm_.update(in.y, psi);
+  // The backward difference PSPM's harvested dissipation assumes (no filtered velocity).
+  const MasterVector yDot = (in.y - yPrev) / config_.period;
+  yPrev_ = in.y;
+  out.tau = in.allow.force ? coupling_.force(in.y, yDot, psiBar) : MasterVector::Zero();
+  telemetry_.f = cue.f;
+  telemetry_.psi = psi;
+  telemetry_.psiBar = psiBar;
+  telemetry_.tank = pspm_.reservoir();
+}
+
+void SharedController::commandCamera(const ControllerInputs& in, ControllerOutputs& out) noexcept {
+  if (in.allow.moveArms && in.visionUsable) {
+    const Pose baseToCamera = config_.cameraArmBase * flangePose(cameraArm_, in.qCamera) * config_.cameraServo.flangeToCamera;
+    const Vec3 velocityInCamera = baseToCamera.R.transpose() * gripperVelocity_;
+    const CameraServoOutput servo = cameraServoStep(cameraArm_, config_.cameraServo, in.qCamera, in.cTo.p, in.cTg.p,
+                                                    velocityInCamera, config_.period);
+    if (servo.status == CameraServoStatus::kServoing) qCameraCommand_ = servo.qTarget;
+  }
+  out.qCameraCommand = qCameraCommand_;
+}
+
+void SharedController::commandGripper(const ControllerInputs& in, ControllerOutputs& out) noexcept {
+  const double dt = config_.period;
+  out.gripperIkFailed = false;
+  JointVector velocity = JointVector::Zero();
+  if (in.allow.moveArms) {
+    const Pose target = baseToObject_ * telemetry_.gripInObject * config_.corrector.flangeToGripper.inverse();
+    JointVector qDesired;
+    if (solveIkNearest(gripperArm_, target, qCommand_, qDesired) == IkStatus::kOk) {
+      velocity = (qDesired - qCommand_) / dt;
+    } else {
+      out.gripperIkFailed = true;  // hold: never chase a pose the arm cannot take
+    }
+    // Acceleration, then velocity limits per joint: the command never jumps.
+    const JointVector dvMax = config_.gripperCommand.maxAcceleration * dt;
+    velocity = velocity.cwiseMax(qdotCommand_ - dvMax).cwiseMin(qdotCommand_ + dvMax);
+    velocity = velocity.cwiseMax(-config_.gripperCommand.maxVelocity).cwiseMin(config_.gripperCommand.maxVelocity);
+    const JointVector next = gripperArm_.limits().clampSoft(qCommand_ + velocity * dt);
+    velocity = (next - qCommand_) / dt;
+    qCommand_ = next;
+  }
+  qdotCommand_ = velocity;
+  out.qGripperCommand = qCommand_;
+  const Vec3 p = gripperPose(qCommand_).p;
+  gripperVelocity_ = (p - lastGripperPosition_) / dt;
+  lastGripperPosition_ = p;
+}
+
+void SharedController::step(const ControllerInputs& in, ControllerOutputs& out) noexcept {
+  const double dt = config_.period;
+  estimate(in);
+  if (phase_ == ControllerPhase::kWaitingForVision) {
+    if (haveEstimate_) {
+      planInitialTrajectory(in.qGripper);
+      phase_ = ControllerPhase::kRunning;
+    } else {
+      yPrev_ = in.y;
+      out.tau.setZero();
+      out.qGripperCommand = qCommand_;
+      out.qCameraCommand = qCameraCommand_;
+      out.phase = phase_;
+      return;
+    }
+  }
+  out.phase = phase_;
+
+  const MasterCommand command = coupling_.command(in.y);
+  telemetry_.lambda = command.lambda;
+  telemetry_.lambda_u = command.lambda_u;
+
+  const CorrectionResult& result = corrector_->result();
+  if (in.allow.edit) {
+    editor_.apply(trajectory_, along_.u(), command.lambda, result.twist, dt);
+  }
+  telemetry_.correctionActive = result.magnitude > config_.trajectory.correctionHoldThreshold;
+  const double u = along_.step(trajectory_, command.lambda_u, telemetry_.correctionActive || !in.allow.edit, dt);
+
+  LinkFrames cameraFrames;
+  linkFrames(cameraArm_, in.qCamera, cameraFrames);
+  corrector_->step(trajectory_, u, baseToObject_, in.qGripper, cameraFrames);
+
+  haptics(in, out);
+  telemetry_.u = u;
+  telemetry_.gripInObject = trajectory_.pose(u);
+  telemetry_.baseToObject = baseToObject_;
+  commandCamera(in, out);
+  commandGripper(in, out);
+
+  const CorrectionResult& latest = corrector_->result();
+  telemetry_.cost = latest.atStart;
+  telemetry_.H_traj = latest.integratedCost;
+  telemetry_.correctorPasses = latest.pass;
+  telemetry_.correctionMagnitude = latest.magnitude;
+}
+
+}  // namespace isc

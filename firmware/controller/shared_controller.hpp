@@ -1,0 +1,132 @@
+#pragma once
+// The control law of one tick as a pure step on plain values (libfranka's read → step →
+// write, with the step here): the firmware reads every HAL input into ControllerInputs,
+// calls step(), and writes ControllerOutputs. Everything here is allocated at
+// construction; step() is noexcept, allocation-free and bounded.
+//
+// Per tick, in order (docs/architecture.md):
+//   estimate  bT_o from vision and the gripper arm's FK (filtered; plans γ0, η0 once);
+//   operator  λ = K_λ y_M, λ_u (eq. 14);
+//   edit      control points += operator and corrector velocities (eq. 3–6);
+//   along     u moved by λ_u when the correction has settled;
+//   corrector one share of the pass over [u, 1] (eq. 8–12);
+//   cues      f = K_τ Q† Π (eq. 16), ψ = K_M⁻¹ f, PSPM → ψ̄, τ (eq. 17);
+//   camera    IBVS step of the camera arm;
+//   gripper   IK at u, rate- and acceleration-limited joint command.
+#include <cstdint>
+#include <memory>
+
+#include "control/camera/camera_servo.hpp"
+#include "control/corrector/corrector.hpp"
+#include "control/corrector/force_cue.hpp"
+#include "control/haptics/master_coupling.hpp"
+#include "control/haptics/pspm_modulator.hpp"
+#include "control/trajectory/along_trajectory_motion.hpp"
+#include "control/trajectory/trajectory.hpp"
+#include "control/trajectory/trajectory_editor.hpp"
+#include "firmware/controller/controller_config.hpp"
+
+namespace isc {
+
+/// What the safety layer allows this tick.
+struct ControllerPermissions {
+  bool edit = true;      ///< trajectory edits and motion along it (false: vision stale)
+  bool force = true;     ///< haptic force (false: link lost, deadman released)
+  bool moveArms = true;  ///< new arm targets (false: hold the last command / stopping)
+};
+
+struct ControllerInputs {
+  double t = 0.0;                                   ///< s
+  MasterVector y = MasterVector::Zero();            ///< device positions (m, m, m, rad)
+  JointVector qGripper = JointVector::Zero();       ///< measured (rad)
+  JointVector qCamera = JointVector::Zero();        ///< measured (rad)
+  bool visionNew = false;                           ///< a new, valid sample this tick
+  Pose cTo, cTg;                                    ///< latest valid vision poses (camera frame)
+  bool visionUsable = false;                        ///< cTo, cTg hold a valid (possibly old) sample
+  ControllerPermissions allow;
+};
+
+enum class ControllerPhase : std::uint8_t {
+  kWaitingForVision = 0,  ///< no object estimate yet: arms held, no force
+  kRunning = 1,
+};
+
+struct ControllerOutputs {
+  MasterVector tau = MasterVector::Zero();          ///< N, N, N, Nm
+  JointVector qGripperCommand = JointVector::Zero();
+  JointVector qCameraCommand = JointVector::Zero();
+  bool gripperIkFailed = false;                     ///< the pose at u had no IK solution: command held
+  ControllerPhase phase = ControllerPhase::kWaitingForVision;
+};
+
+/// The quantities telemetry and the summary report, updated by every step().
+struct ControllerTelemetry {
+  double u = 0.0;
+  Vec3 lambda = Vec3::Zero();
+  double lambda_u = 0.0;
+  Vec3 f = Vec3::Zero();
+  CostBreakdown cost;             ///< H and its terms at the current pose
+  double H_traj = 0.0;            ///< ∫_{u}^1 H du of the last complete corrector pass
+  MasterVector psi = MasterVector::Zero();
+  MasterVector psiBar = MasterVector::Zero();
+  double tank = 0.0;              ///< PSPM reservoir (J)
+  Pose gripInObject;              ///< commanded gripper pose oT_g(u)
+  Pose baseToObject;              ///< filtered bT_o
+  std::uint64_t correctorPasses = 0;
+  double correctionMagnitude = 0.0;
+  bool correctionActive = false;
+  int rejectedVisionJumps = 0;
+};
+
+class SharedController {
+ public:
+  /// Builds every part from config (throws std::invalid_argument naming the part).
+  explicit SharedController(const ControllerConfig& config);
+
+  /// Sets the held commands to the measured configurations (start-up, recovery).
+  void reset(const JointVector& qGripper, const JointVector& qCamera, const MasterVector& y) noexcept;
+
+  void step(const ControllerInputs& in, ControllerOutputs& out) noexcept;
+
+  const ControllerTelemetry& telemetry() const noexcept { return telemetry_; }
+  const Trajectory& trajectory() const noexcept { return trajectory_; }
+  ControllerPhase phase() const noexcept { return phase_; }
+  const ControllerConfig& config() const noexcept { return config_; }
+  /// The gripper pose (base frame) the kinematics give for q.
+  Pose gripperPose(const JointVector& q) const noexcept;
+
+ private:
+  void estimate(const ControllerInputs& in) noexcept;
+  void planInitialTrajectory(const JointVector& q) noexcept;
+  void commandGripper(const ControllerInputs& in, ControllerOutputs& out) noexcept;
+  void commandCamera(const ControllerInputs& in, ControllerOutputs& out) noexcept;
+  void haptics(const ControllerInputs& in, ControllerOutputs& out) noexcept;
+
+  ControllerConfig config_;
+  const ViperModel& gripperArm_;
+  const ViperModel& cameraArm_;
+  std::unique_ptr<ConstraintCost> cost_;   // allocated once, here
+  std::unique_ptr<Corrector> corrector_;
+  MasterCoupling coupling_;
+  PspmModulator pspm_;
+  TrajectoryEditor editor_;
+  AlongTrajectoryMotion along_;
+  Trajectory trajectory_;
+
+  ControllerPhase phase_ = ControllerPhase::kWaitingForVision;
+  bool haveEstimate_ = false;
+  Pose baseToObject_;
+  Pose target_;  ///< latest accepted vision measurement of bT_o
+  /// Vision samples in a row that jumped beyond maxJump; after kResyncAfter the estimate follows.
+  int consecutiveJumps_ = 0;
+  static constexpr int kResyncAfter = 10;
+  MasterVector yPrev_ = MasterVector::Zero();
+  JointVector qCommand_ = JointVector::Zero();
+  JointVector qdotCommand_ = JointVector::Zero();
+  JointVector qCameraCommand_ = JointVector::Zero();
+  Vec3 lastGripperPosition_ = Vec3::Zero();  ///< base frame, for the camera's feed-forward
+  Vec3 gripperVelocity_ = Vec3::Zero();
+  ControllerTelemetry telemetry_;
+};
+
+}  // namespace isc
