@@ -7,6 +7,7 @@ foreach(list IN LISTS isc_firmware_lists)
   include("${list}")
 endforeach()
 isc_embed_text(isc_firmware default_robot_config "${PROJECT_SOURCE_DIR}/config/robot/viper850.toml")
+isc_embed_text(isc_firmware default_system_config "${PROJECT_SOURCE_DIR}/config/sim.toml")
 target_include_directories(isc_firmware PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)

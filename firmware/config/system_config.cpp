@@ -1,0 +1,325 @@
+#include "firmware/config/system_config.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "firmware/config/robot_config.hpp"
+
+namespace isc {
+namespace embedded {
+extern const char* const default_system_config;
+}
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kBig = 1e9;
+
+/// Roll, pitch, yaw about the fixed x, y, z axes: R = Rz(yaw) Ry(pitch) Rx(roll).
+Mat3 rpyToRotation(const std::array<double, 3>& rpy) {
+  return (Eigen::AngleAxisd(rpy[2], Vec3::UnitZ()) * Eigen::AngleAxisd(rpy[1], Vec3::UnitY()) *
+          Eigen::AngleAxisd(rpy[0], Vec3::UnitX()))
+      .toRotationMatrix();
+}
+
+Vec3 vec3(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
+JointVector joints(const std::array<double, 6>& a) {
+  JointVector q;
+  for (int i = 0; i < 6; ++i) q[i] = a[static_cast<std::size_t>(i)];
+  return q;
+}
+MasterVector master(const std::array<double, 4>& a) {
+  return MasterVector(a[0], a[1], a[2], a[3]);
+}
+
+/// A pose from `<prefix>position_m` and `<prefix>rpy_rad` (both optional, default identity).
+Pose readPose(TomlReader& r, const std::string& prefix) {
+  Pose p;
+  if (r.has(prefix + "position_m")) p.p = vec3(r.numbers<3>(prefix + "position_m", {-100.0, 100.0}));
+  if (r.has(prefix + "rpy_rad")) p.R = rpyToRotation(r.numbers<3>(prefix + "rpy_rad", {-10.0, 10.0}));
+  return p;
+}
+
+ViperModel readRobot(TomlReader& r, const std::string& directory) {
+  const std::string robot = r.stringOr("robot", "embedded");
+  if (robot == "embedded") return defaultViperModel();
+  const std::string path = !robot.empty() && robot[0] == '/' ? robot : directory + "/" + robot;
+  try {
+    return loadViperModel(path);
+  } catch (const ConfigError& e) {
+    r.fail("robot", std::string("cannot use the robot model: ") + e.what());
+  }
+}
+
+template <typename F>
+void check(TomlReader& r, const std::string& key, F&& validate) {
+  const std::string why = validate();
+  if (!why.empty()) {
+    // validate() names the parameter first ("name: why"); point the error at it.
+    const auto colon = why.find(':');
+    if (colon == std::string::npos) r.fail(key, why);
+    const std::string name = why.substr(0, colon);
+    r.fail(key.empty() ? name : key + "." + name, why.substr(colon + 2));
+  }
+}
+
+void readGripperArm(TomlReader& t, const std::string& dir, ControllerConfig& c) {
+  c.gripperArm.emplace(readRobot(t, dir));
+  c.corrector.flangeToGripper = readPose(t, "flange_to_gripper_");
+  if (t.has("max_joint_velocity_rad_s")) {
+    c.gripperCommand.maxVelocity = joints(t.numbers<6>("max_joint_velocity_rad_s", {1e-3, 10.0}));
+  }
+  if (t.has("max_joint_acceleration_rad_s2")) {
+    c.gripperCommand.maxAcceleration = joints(t.numbers<6>("max_joint_acceleration_rad_s2", {1e-3, 100.0}));
+  }
+}
+
+void readCameraArm(TomlReader& t, const std::string& dir, ControllerConfig& c) {
+  c.cameraArm.emplace(readRobot(t, dir));
+  c.cameraArmBase = readPose(t, "base_");
+  c.cameraServo.flangeToCamera = readPose(t, "flange_to_camera_");
+}
+
+void readCameraServo(TomlReader& t, CameraServoParameters& s) {
+  s.gain = t.numberOr("gain_per_s", s.gain, {1e-3, 100.0});
+  s.spread = t.numberOr("spread", s.spread, {1e-3, 2.0});
+  s.damping = t.numberOr("damping", s.damping, {1e-6, 10.0});
+  s.maxJointSpeed = t.numberOr("max_joint_speed_rad_s", s.maxJointSpeed, {1e-3, 10.0});
+  s.jointLimitGain = t.numberOr("joint_limit_gain_per_s", s.jointLimitGain, {0.0, 100.0});
+  s.jointLimitBand = t.numberOr("joint_limit_band_rad", s.jointLimitBand, {1e-3, 3.0});
+  s.minDepth = t.numberOr("min_depth_m", s.minDepth, {1e-3, 10.0});
+}
+
+void readTrajectory(TomlReader& t, TrajectoryParameters& p) {
+  p.controlPointCount = static_cast<int>(t.integerOr("control_points", p.controlPointCount, kMinControlPoints, kMaxControlPoints));
+  p.operatorGains = TrajectoryParameters::linearGains(p.controlPointCount);
+  if (t.has("operator_gains")) {
+    const auto g = t.numbers("operator_gains", static_cast<std::size_t>(p.controlPointCount), {0.0, 1.0});
+    for (std::size_t i = 0; i < g.size(); ++i) p.operatorGains[i] = g[i];
+  }
+  p.approachDistance = t.numberOr("approach_distance_m", p.approachDistance, {0.01, 2.0});
+  if (t.has("approach_axis")) {
+    const Vec3 axis = vec3(t.numbers<3>("approach_axis", {-1.0, 1.0}));
+    if (std::fabs(axis.norm() - 1.0) > 1e-6) t.fail("approach_axis", "must be a unit vector");
+    p.approachAxis = axis;
+  }
+  p.maxSpeed = t.numberOr("max_speed_m_s", p.maxSpeed, {1e-4, 1.0});
+  p.maxAcceleration = t.numberOr("max_acceleration_m_s2", p.maxAcceleration, {1e-4, 10.0});
+  p.maxAngularSpeed = t.numberOr("max_angular_speed_rad_s", p.maxAngularSpeed, {1e-4, 5.0});
+  p.correctionHoldThreshold = t.numberOr("correction_hold_threshold_m_s", p.correctionHoldThreshold, {0.0, 10.0});
+  check(t, "", [&] { return p.validate(); });
+}
+
+void readCorrector(TomlReader& t, CorrectorParameters& p) {
+  p.samples = static_cast<int>(t.integerOr("samples", p.samples, 2, kMaxSamples));
+  p.samplesPerTick = static_cast<int>(t.integerOr("samples_per_tick", p.samples, 1, p.samples));
+  p.gain = t.numberOr("gain", p.gain, {0.0, 1e6});
+  p.damping = t.numberOr("damping", p.damping, {0.0, 0.999});
+  p.dampingBand = t.numberOr("damping_band_m3", p.dampingBand, {1e-9, 0.999});
+  p.reachWeight = t.numberOr("reach_weight", p.reachWeight, {1e-9, 1e9});
+  p.reachMargin = t.numberOr("reach_margin_m", p.reachMargin, {1e-9, 0.099});
+}
+
+CollisionShape readShape(TomlReader& s) {
+  const std::string kind = s.choice("kind", {"sphere", "capsule", "box", "hull"});
+  const std::string ownerName = s.choice("owner", {"gripper_arm", "camera_arm", "world"});
+  const ShapeOwner owner = ownerName == "gripper_arm" ? ShapeOwner::kGripperArm
+                           : ownerName == "camera_arm" ? ShapeOwner::kCameraArm
+                                                       : ShapeOwner::kWorld;
+  const int link = static_cast<int>(s.integerOr("link", 0, 0, 7));
+  const Pose placement = readPose(s, "");
+  const double radius = s.numberOr("radius_m", 0.0, {0.0, 5.0});
+  CollisionShape shape;
+  if (kind == "sphere") {
+    shape = CollisionShape::sphere(owner, link, placement.p, radius);
+  } else if (kind == "capsule") {
+    shape = CollisionShape::capsule(owner, link, placement * vec3(s.numbers<3>("a_m", {-10.0, 10.0})),
+                                    placement * vec3(s.numbers<3>("b_m", {-10.0, 10.0})), radius);
+  } else if (kind == "box") {
+    shape = CollisionShape::box(owner, link, placement, vec3(s.numbers<3>("half_extents_m", {0.0, 10.0})));
+    shape.radius = radius;
+  } else {
+    std::vector<TomlReader> vertices = s.tables("vertex");
+    if (vertices.size() < 4 || vertices.size() > static_cast<std::size_t>(kMaxHullVertices)) {
+      s.fail("vertex", "a hull needs 4 to " + std::to_string(kMaxHullVertices) + " [[...vertex]] tables");
+    }
+    std::array<Vec3, kMaxHullVertices> points{};
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      points[i] = vec3(vertices[i].numbers<3>("position_m", {-10.0, 10.0}));
+      vertices[i].finish();
+    }
+    shape = CollisionShape::hull(owner, link, placement, points.data(), static_cast<int>(vertices.size()));
+    shape.radius = radius;
+  }
+  if (const std::string why = shape.validate(); !why.empty()) {
+    const auto colon = why.find(':');
+    s.fail(colon == std::string::npos ? "kind" : why.substr(0, colon), why);
+  }
+  s.finish();
+  return shape;
+}
+
+void readCosts(TomlReader& t, CostParameters& p, CollisionScene& scene) {
+  if (t.has("joint_limits")) {
+    TomlReader jl = t.table("joint_limits");
+    p.joint_limits.k_JL = jl.numberOr("weight", p.joint_limits.k_JL, {0.0, kBig});
+    if (jl.has("band_deg")) p.joint_limits.q_th = joints(jl.numbers<6>("band_deg", {0.01, 90.0})) * kDeg;
+    jl.finish();
+  }
+  if (t.has("singularity")) {
+    TomlReader s = t.table("singularity");
+    if (s.has("form")) {
+      p.singularity.barrier = s.choice("form", {"barrier", "paper"}) == "paper"
+                                  ? SingularityBarrier::kPaperInverseDeterminant
+                                  : SingularityBarrier::kInverseManipulability;
+    }
+    p.singularity.k_S = s.numberOr("weight", p.singularity.k_S, {0.0, kBig});
+    p.singularity.epsilon = s.numberOr("epsilon_m3", p.singularity.epsilon, {1e-9, 1.0});
+    p.singularity.w_min = s.numberOr("floor_m3", p.singularity.w_min, {1e-12, 1.0});
+    check(s, "", [&] { return p.singularity.validate(); });
+    s.finish();
+  }
+  if (t.has("collision")) {
+    TomlReader c = t.table("collision");
+    p.collision.k_C = c.numberOr("weight", p.collision.k_C, {0.0, kBig});
+    p.collision.d_safe = c.numberOr("safe_distance_m", p.collision.d_safe, {1e-4, 1.0});
+    for (TomlReader& s : c.tables("shape")) {
+      const CollisionShape shape = readShape(s);
+      if (scene.shape_count >= kMaxCollisionShapes) {
+        c.fail("shape", "more than " + std::to_string(kMaxCollisionShapes) + " shapes");
+      }
+      scene.add(shape);
+    }
+    c.finish();
+  }
+}
+
+void readHaptics(TomlReader& t, ControllerConfig& c) {
+  MasterCouplingParameters& m = c.master;
+  if (t.has("k_lambda")) m.K_lambda = vec3(t.numbers<3>("k_lambda", {0.0, 1e4}));
+  m.k_u = t.numberOr("k_u", m.k_u, {0.0, 1e4});
+  if (t.has("damping")) m.B_M = master(t.numbers<4>("damping", {1e-6, 1e3}));
+  if (t.has("stiffness")) m.K_M = master(t.numbers<4>("stiffness", {1e-6, 1e5}));
+  if (t.has("max_force")) m.tau_max = master(t.numbers<4>("max_force", {1e-3, 100.0}));
+  check(t, "", [&] { return m.validate(); });
+}
+
+void readCue(TomlReader& t, ForceCueParameters& p) {
+  if (t.has("k_tau")) p.K_tau = vec3(t.numbers<3>("k_tau", {0.0, 1e6}));
+  p.regularisation = t.numberOr("regularisation", p.regularisation, {1e-12, 0.999});
+  p.maxForce = t.numberOr("max_force_n", p.maxForce, {1e-3, 100.0});
+}
+
+void readPspm(TomlReader& t, PspmParameters& p) {
+  p.E_max = t.numberOr("max_energy_j", p.E_max, {0.0, 100.0});
+  p.E_0 = t.numberOr("initial_energy_j", p.E_0, {0.0, p.E_max});
+}
+
+void readSafety(TomlReader& t, SafetyParameters& p) {
+  p.visionFreezeAfter = t.numberOr("vision_freeze_ms", p.visionFreezeAfter * 1e3, {1.0, 10000.0}) * 1e-3;
+  p.visionStopAfter = t.numberOr("vision_stop_ms", p.visionStopAfter * 1e3, {1.0, 10000.0}) * 1e-3;
+  p.deadlineMissLimit = static_cast<int>(t.integerOr("deadline_miss_limit", p.deadlineMissLimit, 1, 1000));
+  p.followingError = t.numberOr("following_error_rad", p.followingError, {1e-4, 0.999});
+  p.jointLimitTolerance = t.numberOr("joint_limit_tolerance_rad", p.jointLimitTolerance, {0.0, 0.199});
+  if (t.has("device_range")) p.deviceRange = master(t.numbers<4>("device_range", {1e-3, 10.0}));
+  check(t, "", [&] { return std::string(p.validate()); });
+}
+
+void readSim(TomlReader& t, SimConfig& s) {
+  if (t.has("gripper_q0_rad")) s.gripperQ0 = joints(t.numbers<6>("gripper_q0_rad", {-10.0, 10.0}));
+  if (t.has("camera_q0_rad")) s.cameraQ0 = joints(t.numbers<6>("camera_q0_rad", {-10.0, 10.0}));
+  s.baseToObject = readPose(t, "object_");
+  s.visionRate = t.numberOr("vision_rate_hz", s.visionRate, {1.0, 1000.0});
+  s.visionLatency = t.numberOr("vision_latency_s", s.visionLatency, {0.0, 1.0});
+  s.visionNoise = t.numberOr("vision_noise", s.visionNoise, {0.0, 0.1});
+  s.seed = static_cast<std::uint64_t>(t.integerOr("seed", static_cast<long>(s.seed), 0, 1L << 62));
+  s.jointTimeConstant = t.numberOr("joint_time_constant_s", s.jointTimeConstant, {1e-4, 1.0});
+  if (t.has("device_mass")) s.deviceMass = master(t.numbers<4>("device_mass", {1e-3, 100.0}));
+  if (t.has("device_friction")) s.deviceFriction = master(t.numbers<4>("device_friction", {0.0, 1e3}));
+  if (t.has("hand_stiffness")) s.handStiffness = master(t.numbers<4>("hand_stiffness", {0.0, 1e5}));
+  if (t.has("hand_damping")) s.handDamping = master(t.numbers<4>("hand_damping", {0.0, 1e4}));
+  if (t.has("device_travel")) s.deviceTravel = master(t.numbers<4>("device_travel", {1e-3, 10.0}));
+}
+
+template <typename F>
+void section(TomlReader& r, const char* key, F&& read) {
+  if (!r.has(key)) return;
+  TomlReader t = r.table(key);
+  read(t);
+  t.finish();
+}
+
+}  // namespace
+
+void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
+  ControllerConfig& cc = c.controller;
+  if (r.has("hal")) c.hal = r.choice("hal", {"sim", "hardware"});
+  cc.period = r.numberOr("period_s", cc.period, {1e-4, 0.01});
+  section(r, "realtime", [&](TomlReader& t) {
+    c.realtime.enabled = t.booleanOr("enabled", c.realtime.enabled);
+    c.realtime.priority = static_cast<int>(t.integerOr("priority", c.realtime.priority, 1, 99));
+    c.realtime.cpu = static_cast<int>(t.integerOr("cpu", c.realtime.cpu, -1, 1023));
+    c.realtime.requirePreemptRt = t.booleanOr("require_preempt_rt", c.realtime.requirePreemptRt);
+  });
+  section(r, "gripper_arm", [&](TomlReader& t) { readGripperArm(t, dir, cc); });
+  section(r, "camera_arm", [&](TomlReader& t) { readCameraArm(t, dir, cc); });
+  section(r, "camera_servo", [&](TomlReader& t) { readCameraServo(t, cc.cameraServo); });
+  section(r, "estimator", [&](TomlReader& t) {
+    cc.estimator.timeConstant = t.numberOr("time_constant_s", cc.estimator.timeConstant, {1e-4, 10.0});
+    cc.estimator.maxJump = t.numberOr("max_jump_m", cc.estimator.maxJump, {1e-4, 10.0});
+  });
+  section(r, "trajectory", [&](TomlReader& t) { readTrajectory(t, cc.trajectory); });
+  section(r, "corrector", [&](TomlReader& t) { readCorrector(t, cc.corrector); });
+  section(r, "costs", [&](TomlReader& t) { readCosts(t, cc.costs, cc.scene); });
+  section(r, "haptics", [&](TomlReader& t) { readHaptics(t, cc); });
+  section(r, "cue", [&](TomlReader& t) { readCue(t, cc.cue); });
+  section(r, "pspm", [&](TomlReader& t) { readPspm(t, cc.pspm); });
+  section(r, "safety", [&](TomlReader& t) { readSafety(t, c.safety); });
+  section(r, "telemetry", [&](TomlReader& t) {
+    c.telemetry.enabled = t.booleanOr("enabled", c.telemetry.enabled);
+    c.telemetry.shmName = t.stringOr("shm_name", c.telemetry.shmName);
+    c.telemetry.shmMode = static_cast<unsigned>(t.integerOr("shm_mode", c.telemetry.shmMode, 0, 0777));
+    if (c.telemetry.shmMode & 0002) t.fail("shm_mode", "must not be world-writable");
+    c.telemetry.blackBoxSeconds = t.numberOr("black_box_s", c.telemetry.blackBoxSeconds, {0.1, 600.0});
+  });
+  section(r, "sim", [&](TomlReader& t) { readSim(t, c.sim); });
+
+  // The passivity layer works on the master's own spring and damper, at the tick.
+  cc.pspm.K_M = cc.master.K_M;
+  cc.pspm.B_M = cc.master.B_M;
+  cc.pspm.T = cc.period;
+  if (!cc.gripperArm) cc.gripperArm.emplace(defaultViperModel());
+  if (!cc.cameraArm) cc.cameraArm.emplace(defaultViperModel());
+  cc.costs.collision.base_T_camera_base = cc.cameraArmBase;
+  check(r, "corrector", [&] { return cc.corrector.validate(); });
+  check(r, "cue", [&] { return std::string(cc.cue.validate()); });
+  check(r, "camera_servo", [&] { return std::string(cc.cameraServo.validate()); });
+  check(r, "pspm", [&] { return cc.pspm.validate(); });
+  check(r, "costs", [&] { return cc.costs.validate(); });
+}
+
+SystemConfig parseSystemConfig(std::string_view text, const std::string& file, const std::string& directory) {
+  TomlReader reader = TomlReader::parse(text, file);
+  SystemConfig config;
+  config.file = file;
+  readSystemConfig(reader, directory, config);
+  reader.finish();
+  return config;
+}
+
+SystemConfig loadSystemConfig(const std::string& path) {
+  TomlReader reader = TomlReader::parseFile(path);
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
+  SystemConfig config;
+  config.file = path;
+  readSystemConfig(reader, dir, config);
+  reader.finish();
+  return config;
+}
+
+SystemConfig defaultSystemConfig() {
+  return parseSystemConfig(embedded::default_system_config, "<embedded config/sim.toml>", ".");
+}
+
+}  // namespace isc

@@ -1,0 +1,64 @@
+#pragma once
+// The whole system configuration (TOML): loaded and validated before any device is
+// enabled. Every unknown key, missing key, wrong type or out-of-range value is a
+// ConfigError naming the file and the key. docs/configuration.md lists every key.
+#include <string>
+
+#include "firmware/config/toml_reader.hpp"
+#include "firmware/controller/controller_config.hpp"
+#include "firmware/safety/safety_supervisor.hpp"
+
+namespace isc {
+
+struct RealtimeConfig {
+  bool enabled = false;           ///< mlockall, prefaulted stack, SCHED_FIFO, affinity
+  int priority = 80;              ///< SCHED_FIFO priority
+  int cpu = -1;                   ///< CPU to pin the loop to (-1: none)
+  bool requirePreemptRt = false;  ///< production: refuse to start without PREEMPT_RT and limits
+};
+
+struct TelemetryConfig {
+  std::string shmName = "/isc-telemetry";
+  unsigned shmMode = 0640;
+  double blackBoxSeconds = 10.0;  ///< ring capacity: the black box holds this much
+  bool enabled = true;
+};
+
+/// Initial state of the simulated cell (hal = "sim").
+struct SimConfig {
+  JointVector gripperQ0 = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
+  JointVector cameraQ0 = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
+  Pose baseToObject;  ///< object pose in the gripper arm's base frame
+  double visionRate = 30.0;      ///< Hz
+  double visionLatency = 0.03;   ///< s
+  double visionNoise = 0.0;      ///< m (and rad) standard deviation, seeded
+  std::uint64_t seed = 1;
+  double jointTimeConstant = 0.02;  ///< s: first-order position loop of the simulated drives
+  MasterVector deviceMass = MasterVector::Constant(0.5);      ///< kg (kg m² for the rotation)
+  MasterVector deviceFriction = MasterVector::Constant(2.0);  ///< N s/m (N m s/rad)
+  MasterVector handStiffness = MasterVector::Constant(200.0); ///< N/m: the operator's grip
+  MasterVector handDamping = MasterVector::Constant(10.0);    ///< N s/m
+  MasterVector deviceTravel = (MasterVector() << 0.1, 0.1, 0.1, 1.0).finished();  ///< m, rad: λ = ±1 at full travel
+};
+
+struct SystemConfig {
+  std::string file;     ///< where it came from (for messages)
+  std::string hal = "sim";
+  RealtimeConfig realtime;
+  ControllerConfig controller;
+  SafetyParameters safety;
+  TelemetryConfig telemetry;
+  SimConfig sim;
+};
+
+/// Parses a system configuration; relative robot model paths are resolved against the
+/// file's directory ("embedded" selects the compiled-in Viper S850). Throws ConfigError.
+SystemConfig loadSystemConfig(const std::string& path);
+SystemConfig parseSystemConfig(std::string_view text, const std::string& file, const std::string& directory);
+/// config/sim.toml, compiled into the binaries: the embedded default.
+SystemConfig defaultSystemConfig();
+/// Reads the keys of one table into `config` (used by scenario files that override
+/// sections of a system config). Unknown keys are errors.
+void readSystemConfig(TomlReader& reader, const std::string& directory, SystemConfig& config);
+
+}  // namespace isc

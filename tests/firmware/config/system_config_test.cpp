@@ -1,0 +1,88 @@
+#include "firmware/config/system_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "firmware/controller/shared_controller.hpp"
+
+namespace isc {
+namespace {
+
+std::string shippedSim() {
+  std::ifstream in(std::string(ISC_SOURCE_DIR) + "/config/sim.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(SystemConfig, TheEmbeddedDefaultLoadsAndBuildsAController) {
+  const SystemConfig c = defaultSystemConfig();
+  EXPECT_EQ(c.hal, "sim");
+  EXPECT_EQ(c.controller.trajectory.controlPointCount, 10);
+  EXPECT_EQ(c.controller.scene.shape_count, 5);
+  EXPECT_EQ(c.controller.corrector.samplesPerTick, 16);
+  EXPECT_EQ(c.controller.pspm.K_M, c.controller.master.K_M);
+  EXPECT_NO_THROW(SharedController{c.controller});
+}
+
+TEST(SystemConfig, TheShippedFileIsTheEmbeddedDefault) {
+  const SystemConfig file = loadSystemConfig(std::string(ISC_SOURCE_DIR) + "/config/sim.toml");
+  const SystemConfig embedded = defaultSystemConfig();
+  EXPECT_EQ(file.controller.trajectory.approachDistance, embedded.controller.trajectory.approachDistance);
+  EXPECT_EQ(file.sim.baseToObject.p, embedded.sim.baseToObject.p);
+}
+
+struct Edit {
+  const char* name;
+  std::string from;  // replaced in config/sim.toml
+  std::string to;
+  const char* key;   // the key the error must name
+};
+
+void PrintTo(const Edit& e, std::ostream* os) { *os << e.name; }
+
+class SystemConfigRejects : public ::testing::TestWithParam<Edit> {};
+
+TEST_P(SystemConfigRejects, NamingTheKeyAndTheFile) {
+  const Edit& e = GetParam();
+  std::string text = shippedSim();
+  const auto at = text.find(e.from);
+  ASSERT_NE(at, std::string::npos) << e.from;
+  text.replace(at, e.from.size(), e.to);
+  try {
+    parseSystemConfig(text, "cell.toml", ".");
+    FAIL() << "accepted: " << e.name;
+  } catch (const ConfigError& err) {
+    EXPECT_EQ(err.file(), "cell.toml");
+    EXPECT_EQ(err.key(), e.key) << err.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadFiles, SystemConfigRejects,
+    ::testing::Values(
+        Edit{"unknown top-level key", "period_s = 0.001", "period_s = 0.001\nfrequency = 1000", "frequency"},
+        Edit{"unknown hal", "\nhal = \"sim\"", "\nhal = \"simulated\"", "hal"},
+        Edit{"period out of range", "period_s = 0.001", "period_s = 0.5", "period_s"},
+        Edit{"wrong type", "priority = 80", "priority = \"high\"", "realtime.priority"},
+        Edit{"unknown key in a table", "gain_per_s = 1.0", "gain_per_s = 1.0\ngian = 2", "camera_servo.gian"},
+        Edit{"too many control points", "control_points = 10", "control_points = 17", "trajectory.control_points"},
+        Edit{"non-unit approach axis", "approach_axis = [0.0, 0.0, 1.0]", "approach_axis = [0.0, 0.0, 0.5]",
+             "trajectory.approach_axis"},
+        Edit{"short joint array", "max_joint_velocity_rad_s = [1.0, 1.0, 1.0, 1.5, 1.5, 1.5]",
+             "max_joint_velocity_rad_s = [1.0, 1.0]", "gripper_arm.max_joint_velocity_rad_s"},
+        Edit{"samples per tick above samples", "samples_per_tick = 16", "samples_per_tick = 65",
+             "corrector.samples_per_tick"},
+        Edit{"bad singularity form", "form = \"barrier\"", "form = \"inverse\"", "costs.singularity.form"},
+        Edit{"bad shape kind", "kind = \"box\"", "kind = \"cone\"", "costs.collision.shape[0].kind"},
+        Edit{"world-writable telemetry", "shm_mode = 0o640", "shm_mode = 0o666", "telemetry.shm_mode"},
+        Edit{"freeze after stop", "vision_freeze_ms = 100", "vision_freeze_ms = 600", "safety.vision_freeze_ms"},
+        Edit{"missing robot file", "robot = \"embedded\"                         #", "robot = \"nowhere.toml\" #",
+             "gripper_arm.robot"},
+        Edit{"negative damping", "damping = [5.0, 5.0, 5.0, 0.05]", "damping = [-5.0, 5.0, 5.0, 0.05]",
+             "haptics.damping[0]"}));
+
+}  // namespace
+}  // namespace isc
