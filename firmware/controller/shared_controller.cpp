@@ -146,9 +146,13 @@ void SharedController::commandGripper(const ControllerInputs& in, ControllerOutp
   lastGripperPosition_ = p;
 }
 
-void SharedController::step(const ControllerInputs& in, ControllerOutputs& out) noexcept {
+void SharedController::step(const ControllerInputs& in, ControllerOutputs& out, PhaseTimer* timer) noexcept {
   const double dt = config_.period;
+  auto mark = [timer](TickPhase p) {
+    if (timer) timer->mark(p);
+  };
   estimate(in);
+  mark(TickPhase::kEstimation);
   if (phase_ == ControllerPhase::kWaitingForVision) {
     if (haveEstimate_) {
       planInitialTrajectory(in.qGripper);
@@ -167,6 +171,7 @@ void SharedController::step(const ControllerInputs& in, ControllerOutputs& out) 
   const MasterCommand command = coupling_.command(in.y);
   telemetry_.lambda = command.lambda;
   telemetry_.lambda_u = command.lambda_u;
+  mark(TickPhase::kOperatorCommand);
 
   const CorrectionResult& result = corrector_->result();
   if (in.allow.edit) {
@@ -174,17 +179,22 @@ void SharedController::step(const ControllerInputs& in, ControllerOutputs& out) 
   }
   telemetry_.correctionActive = result.magnitude > config_.trajectory.correctionHoldThreshold;
   const double u = along_.step(trajectory_, command.lambda_u, telemetry_.correctionActive || !in.allow.edit, dt);
+  mark(TickPhase::kTrajectoryEdit);
 
   LinkFrames cameraFrames;
   linkFrames(cameraArm_, in.qCamera, cameraFrames);
   corrector_->step(trajectory_, u, baseToObject_, in.qGripper, cameraFrames);
+  mark(TickPhase::kCorrector);
 
   haptics(in, out);
+  mark(TickPhase::kCuesPspm);
   telemetry_.u = u;
   telemetry_.gripInObject = trajectory_.pose(u);
   telemetry_.baseToObject = baseToObject_;
   commandCamera(in, out);
+  mark(TickPhase::kCameraArm);
   commandGripper(in, out);
+  mark(TickPhase::kGripperArm);
 
   const CorrectionResult& latest = corrector_->result();
   telemetry_.cost = latest.atStart;

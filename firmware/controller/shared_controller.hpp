@@ -25,6 +25,7 @@
 #include "control/trajectory/trajectory.hpp"
 #include "control/trajectory/trajectory_editor.hpp"
 #include "firmware/controller/controller_config.hpp"
+#include "firmware/loop/phase_timer.hpp"
 
 namespace isc {
 
@@ -86,7 +87,8 @@ class SharedController {
   /// Sets the held commands to the measured configurations (start-up, recovery).
   void reset(const JointVector& qGripper, const JointVector& qCamera, const MasterVector& y) noexcept;
 
-  void step(const ControllerInputs& in, ControllerOutputs& out) noexcept;
+  /// One tick. timer (optional) gets a mark at the end of each of the step's phases.
+  void step(const ControllerInputs& in, ControllerOutputs& out, PhaseTimer* timer = nullptr) noexcept;
 
   const ControllerTelemetry& telemetry() const noexcept { return telemetry_; }
   const Trajectory& trajectory() const noexcept { return trajectory_; }

@@ -55,6 +55,7 @@ const FaultEvent& SafetySupervisor::fault(int i) const noexcept {
 
 ControllerPermissions SafetySupervisor::evaluate(const SafetyInputs& in) noexcept {
   stopFired_ = false;
+  recoveryRequested_ = false;
   lastT_ = in.t;
   inputsValid_ = in.y.allFinite() && (in.y.cwiseAbs().array() <= p_.deviceRange.array()).all() &&
                  within(gripperLimits_, in.qGripper, p_.jointLimitTolerance) &&
@@ -93,11 +94,16 @@ ControllerPermissions SafetySupervisor::evaluate(const SafetyInputs& in) noexcep
     stopFired_ = true;
     deadmanWasReleased_ = false;
   } else if (state_ == SafetyState::kSafeStop) {
-    // Recovery: every latching condition gone, then the deadman released and pressed again.
+    // Recovery: the causes gone, then the deadman released and pressed again; drive
+    // faults are then reset by the loop (recoveryRequested), and operation resumes once
+    // every drive is enabled again.
     if (!in.deadman) deadmanWasReleased_ = true;
-    if (!(mask & kLatching) && deadmanWasReleased_ && in.deadman && in.drivesEnabled) {
+    constexpr std::uint32_t kDriveBits = bit(FaultCode::kDriveFault) | bit(FaultCode::kDriveLinkLost);
+    recoveryRequested_ = !(mask & kLatching & ~kDriveBits) && deadmanWasReleased_ && in.deadman;
+    if (recoveryRequested_ && !(mask & kLatching) && in.drivesEnabled) {
       state_ = SafetyState::kNormal;
       latchedCause_ = FaultCode::kNone;
+      recoveryRequested_ = false;
     }
   }
 

@@ -75,6 +75,9 @@ class SafetySupervisor {
   FaultCode activeFault() const noexcept { return active_; }
   /// Whether the loop must command a quick stop this tick (entering or in safe stop).
   bool quickStopRequested() const noexcept { return state_ == SafetyState::kSafeStop; }
+  /// In safe stop, the non-drive causes gone and the operator's reset gesture done: the
+  /// loop should now reset and enable the drives; normal operation resumes once they are.
+  bool recoveryRequested() const noexcept { return recoveryRequested_; }
   /// True on the tick a safety stop fires (the black box is dumped for it).
   bool stopFiredThisTick() const noexcept { return stopFired_; }
 
@@ -95,6 +98,7 @@ class SafetySupervisor {
   FaultCode active_ = FaultCode::kNone;
   bool inputsValid_ = true;
   bool stopFired_ = false;
+  bool recoveryRequested_ = false;
   bool deadmanWasReleased_ = false;  ///< since the latch: the first half of the reset gesture
   std::uint32_t activeMask_ = 0;     ///< conditions active last tick (bit = FaultCode), for edge logging
   double lastT_ = 0.0;

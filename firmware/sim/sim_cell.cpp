@@ -1,0 +1,133 @@
+#include "firmware/sim/sim_cell.hpp"
+
+#include <cmath>
+
+#include "control/camera/image_features.hpp"
+#include "control/math/so3.hpp"
+#include "control/robot/viper_kinematics.hpp"
+
+namespace isc {
+namespace {
+
+hal::SimJointDrivesParams driveParams(const SimConfig& sim, double maxVelocity) {
+  hal::SimJointDrivesParams p;
+  p.timeConstant = sim.jointTimeConstant;
+  p.maxVelocity = maxVelocity;
+  return p;
+}
+
+/// Half-angle of the simulated camera's field of view, as tan (normalised image units).
+constexpr double kHalfFieldOfView = 0.6;  // about 62° across
+
+}  // namespace
+
+SimCell::SimCell(const SystemConfig& config, const HandScript& hand)
+    : config_(config),
+      hand_(hand),
+      gripper_(driveParams(config.sim, 2.0), config.sim.gripperQ0),
+      camera_(driveParams(config.sim, 2.0), config.sim.cameraQ0),
+      rng_(config.sim.seed),
+      gripperQ_(config.sim.gripperQ0) {
+  hal::HapticState s;
+  s.status = hal::HapticLinkStatus::ok;
+  s.buttons.deadman = hand_.deadman(0.0);
+  haptic_.setState(s);
+  delayed_.fill(s);
+  nextCapture_ = 0.0;
+  stepVision(SimFaults{});
+}
+
+Pose SimCell::gripperPose() const noexcept {
+  return flangePose(*config_.controller.gripperArm, gripperQ_) * config_.controller.corrector.flangeToGripper;
+}
+
+void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
+  const double t = clock_.now();
+  const MasterVector tau = faults.hapticLinkLoss ? MasterVector::Zero() : haptic_.lastCommand().force;
+  const MasterVector target = hand_.target(t);
+  const SimConfig& s = config_.sim;
+  // Eq. (13) with a diagonal inertia and viscous friction; the hand is a spring-damper
+  // toward the operator's intended position. Semi-implicit Euler.
+  const MasterVector handForce = (s.handStiffness.array() * (target - y_).array() - s.handDamping.array() * ydot_.array()).matrix();
+  const MasterVector friction = -(s.deviceFriction.array() * ydot_.array()).matrix();
+  const MasterVector accel = ((tau + handForce + friction).array() / s.deviceMass.array()).matrix();
+  ydot_ += accel * dt;
+  const MasterVector dy = ydot_ * dt;
+  actuatorWork_ += tau.dot(dy);
+  dissipated_ += (s.deviceFriction.array() * ydot_.array().square()).sum() * dt +
+                 (s.handDamping.array() * ydot_.array().square()).sum() * dt;
+  y_ += dy;
+
+  hal::HapticState state;
+  state.position = y_;
+  state.velocity = ydot_;
+  state.timestamp = t + dt;
+  state.sequence = ++hapticSequence_;
+  state.status = hal::HapticLinkStatus::ok;
+  state.buttons.deadman = hand_.deadman(t + dt);
+  delayed_[static_cast<std::size_t>(delayHead_)] = state;
+  const int lag = static_cast<int>(std::lround(faults.hapticDelay / dt));
+  const int clampedLag = lag < 0 ? 0 : (lag >= kDelayRing ? kDelayRing - 1 : lag);
+  hal::HapticState seen = delayed_[static_cast<std::size_t>((delayHead_ - clampedLag + kDelayRing) % kDelayRing)];
+  delayHead_ = (delayHead_ + 1) % kDelayRing;
+  if (faults.hapticLinkLoss) {
+    seen = haptic_.state();  // nothing new arrives
+    seen.status = hal::HapticLinkStatus::linkLost;
+  }
+  haptic_.setState(seen);
+}
+
+void SimCell::stepVision(const SimFaults& faults) noexcept {
+  const double t = clock_.now();
+  const SimConfig& s = config_.sim;
+  if (pending_ && t >= pendingRelease_) {
+    if (!faults.visionDropout) vision_.publish(pendingSample_);
+    pending_ = false;
+  }
+  if (t + 1e-12 < nextCapture_) return;
+  nextCapture_ += 1.0 / s.visionRate;
+  const ControllerConfig& c = config_.controller;
+  const Pose baseToCamera = c.cameraArmBase * flangePose(*c.cameraArm, camera_.read().position) * c.cameraServo.flangeToCamera;
+  const Pose cameraToBase = baseToCamera.inverse();
+  hal::VisionSample sample;
+  sample.cTo = cameraToBase * s.baseToObject;
+  sample.cTg = cameraToBase * gripperPose();
+  if (s.visionNoise > 0.0) {
+    std::normal_distribution<double> n(0.0, s.visionNoise);
+    for (Pose* p : {&sample.cTo, &sample.cTg}) {
+      p->p += Vec3(n(rng_), n(rng_), n(rng_));
+      p->R = (so3Exp(Vec3(n(rng_), n(rng_), n(rng_))) * Quat(p->R)).normalized().toRotationMatrix();
+    }
+  }
+  auto visible = [](const Vec3& point) {
+    ImagePoint ip;
+    return projectPoint(point, 0.05, ip) && std::fabs(ip.x) < kHalfFieldOfView && std::fabs(ip.y) < kHalfFieldOfView;
+  };
+  const bool objectSeen = visible(sample.cTo.p);
+  const bool gripperSeen = visible(sample.cTg.p);
+  lost_ = !objectSeen || !gripperSeen;
+  sample.cToQuality = objectSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
+  sample.cTgQuality = gripperSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
+  sample.captureTime = t;
+  sample.sequence = ++visionSequence_;
+  pendingSample_ = sample;
+  pendingRelease_ = t + s.visionLatency;
+  pending_ = true;
+}
+
+void SimCell::advance(const SimFaults& faults) noexcept {
+  const double dt = config_.controller.period;
+  stepDevice(faults, dt);
+  if (faults.driveFault && !driveFaultInjected_) {
+    gripper_.injectFault(0);
+    driveFaultInjected_ = true;
+  }
+  if (!faults.driveFault) driveFaultInjected_ = false;
+  gripper_.step(dt);
+  camera_.step(dt);
+  gripperQ_ = gripper_.read().position;
+  clock_.advance(dt);
+  stepVision(faults);
+}
+
+}  // namespace isc

@@ -1,0 +1,179 @@
+// The firmware's tick against the simulated cell, GIVEN / WHEN / THEN.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "control/robot/viper_kinematics.hpp"
+#include "firmware/loop/firmware_loop.hpp"
+#include "firmware/sim/sim_cell.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace isc {
+namespace {
+
+/// A hand that holds still except λ_u = lambdaU from `from` seconds on.
+struct ForwardHand : HandScript {
+  double from = 1e9;
+  double lambdaU = 0.0;
+  Vec3 lambda = Vec3::Zero();
+  double lambdaFrom = 1e9, lambdaTo = 1e9;
+  double travel = 0.1;  // m per unit λ (K_λ = 10 /m)
+  double travelU = 1.0;
+  MasterVector target(double t) const noexcept override {
+    MasterVector y = MasterVector::Zero();
+    if (t >= lambdaFrom && t < lambdaTo) y.head<3>() = lambda * travel;
+    if (t >= from) y[3] = lambdaU * travelU;
+    return y;
+  }
+};
+
+struct CellRun {
+  SystemConfig config = defaultSystemConfig();
+  ForwardHand hand;
+  std::unique_ptr<SimCell> cell;
+  std::unique_ptr<FirmwareLoop> loop;
+  SimFaults faults;
+  std::vector<TelemetryRecord> records;
+
+  void build() {
+    config.telemetry.enabled = false;
+    cell = std::make_unique<SimCell>(config, hand);
+    loop = std::make_unique<FirmwareLoop>(config, cell->devices(), nullptr);
+    loop->start();
+  }
+  void runFor(double seconds) {
+    const auto ticks = static_cast<long>(std::lround(seconds / config.controller.period));
+    for (long k = 0; k < ticks; ++k) {
+      loop->tick();
+      records.push_back(loop->lastRecord());
+      cell->advance(faults);
+    }
+  }
+};
+
+TEST(ClosedLoop, GivenAnIdleOperatorWhenTheCellRunsThenNothingMovesAndNoFaultIsRaised) {
+  CellRun run;
+  run.build();
+  run.runFor(3.0);
+  EXPECT_EQ(run.loop->controller().phase(), ControllerPhase::kRunning);
+  const TelemetryRecord& last = run.records.back();
+  EXPECT_EQ(last.fault, 0) << "fault " << last.fault;
+  EXPECT_NEAR(last.u, 0.0, 1e-12);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(last.qcmd[static_cast<std::size_t>(i)], run.config.sim.gripperQ0[i], 2e-3);
+  EXPECT_LT(last.vision_age_ms, 100.0);
+  EXPECT_GE(last.vision_age_ms, 0.0);
+}
+
+TEST(ClosedLoop, GivenTheOperatorPushesForwardWhenItRunsThenTheGripperReachesThePreGraspPose) {
+  CellRun run;
+  run.hand.from = 1.0;
+  run.hand.lambdaU = 1.0;
+  run.build();
+  run.runFor(25.0);
+  const TelemetryRecord& last = run.records.back();
+  ASSERT_NEAR(last.u, 1.0, 1e-9) << "fault " << last.fault;
+  const Pose g = run.cell->gripperPose();
+  const Pose& o = run.cell->objectPose();
+  const Vec3 toObject = o.p - g.p;
+  EXPECT_NEAR(toObject.norm(), run.config.controller.trajectory.approachDistance, 5e-3);
+  EXPECT_LT(std::acos(std::clamp(g.R.col(2).dot(toObject.normalized()), -1.0, 1.0)), 2.0 * M_PI / 180.0);
+  // The command never jumped: per-tick joint change within the velocity limit.
+  const JointVector vmax = run.config.controller.gripperCommand.maxVelocity * run.config.controller.period;
+  for (std::size_t k = 1; k < run.records.size(); ++k) {
+    for (std::size_t j = 0; j < 6; ++j) {
+      ASSERT_LE(std::fabs(run.records[k].qcmd[j] - run.records[k - 1].qcmd[j]), vmax[static_cast<int>(j)] * (1 + 1e-6))
+          << "tick " << k << " joint " << j;
+    }
+  }
+}
+
+TEST(ClosedLoop, GivenVisionDropsOutThenEditsFreezeThenTheArmsStop) {
+  CellRun run;
+  run.build();
+  run.runFor(2.0);
+  run.faults.visionDropout = true;
+  run.runFor(0.2);
+  EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kVisionStale));
+  run.runFor(0.5);
+  EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kVisionLost));
+  EXPECT_EQ(run.loop->safety().state(), SafetyState::kSafeStop);
+}
+
+TEST(ClosedLoop, GivenTheHapticLinkIsLostThenTheForceIsZeroAndTheSlaveHolds) {
+  CellRun run;
+  run.hand.lambdaFrom = 0.5;
+  run.hand.lambdaTo = 100.0;
+  run.hand.lambda = Vec3(0.0, 0.5, 0.0);
+  run.build();
+  run.runFor(2.0);
+  run.faults.hapticLinkLoss = true;
+  run.runFor(0.05);
+  const TelemetryRecord held = run.records.back();
+  run.runFor(0.5);
+  const TelemetryRecord& last = run.records.back();
+  EXPECT_EQ(last.fault, static_cast<int>(FaultCode::kHapticLinkLost));
+  for (const double t : last.tau) EXPECT_EQ(t, 0.0);
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(last.qcmd[j], held.qcmd[j]);
+}
+
+TEST(ClosedLoop, GivenADriveFaultThenEveryDriveQuickStops) {
+  CellRun run;
+  run.build();
+  run.runFor(2.0);
+  run.faults.driveFault = true;
+  run.runFor(0.01);
+  EXPECT_EQ(run.loop->safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kDriveFault));
+  const hal::JointDriveState camera = run.cell->devices().cameraArm.read();
+  for (const hal::DriveStatus s : camera.status) EXPECT_EQ(s, hal::DriveStatus::quickStop);
+}
+
+/// A haptic device that reports NaN positions: they must never reach an output.
+struct PoisonedHaptic : hal::HapticDevice {
+  hal::HapticDevice& inner;
+  bool poison = false;
+  explicit PoisonedHaptic(hal::HapticDevice& d) : inner(d) {}
+  hal::HapticState read() noexcept override {
+    hal::HapticState s = inner.read();
+    if (poison) s.position[1] = std::numeric_limits<double>::quiet_NaN();
+    return s;
+  }
+  hal::HapticWriteResult write(const hal::HapticCommand& c) noexcept override { return inner.write(c); }
+};
+
+TEST(ClosedLoop, GivenNonFiniteInputsThenNoNanReachesAWriteAndTheFaultIsFlagged) {
+  CellRun run;
+  run.config.telemetry.enabled = false;
+  run.cell = std::make_unique<SimCell>(run.config, run.hand);
+  Devices d = run.cell->devices();
+  PoisonedHaptic poisoned(d.haptic);
+  run.loop = std::make_unique<FirmwareLoop>(run.config, Devices{poisoned, d.gripperArm, d.cameraArm, d.vision, d.clock},
+                                            nullptr);
+  run.loop->start();
+  run.runFor(1.0);
+  poisoned.poison = true;
+  run.runFor(0.5);
+  const TelemetryRecord& last = run.records.back();
+  EXPECT_EQ(last.fault, static_cast<int>(FaultCode::kNonFiniteInput));
+  for (const TelemetryRecord& r : run.records) {
+    for (const double v : r.qcmd) ASSERT_TRUE(std::isfinite(v));
+    for (const double v : r.tau) ASSERT_TRUE(std::isfinite(v));
+  }
+}
+
+TEST(ClosedLoop, TheTickDoesNotAllocate) {
+  CellRun run;
+  run.build();
+  run.runFor(1.0);
+  test::NoAllocGuard guard;
+  for (int k = 0; k < 200; ++k) {
+    run.loop->tick();
+    run.cell->advance(run.faults);
+  }
+  EXPECT_EQ(guard.allocations(), 0u);
+}
+
+}  // namespace
+}  // namespace isc
