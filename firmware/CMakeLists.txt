@@ -13,3 +13,7 @@ target_include_directories(isc_firmware PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
 target_link_libraries(isc_firmware PUBLIC isc::control isc::hal tomlplusplus::tomlplusplus PRIVATE isc_warnings)
 install(TARGETS isc_firmware EXPORT iscTargets)
+
+add_executable(isc-firmware main.cpp)
+target_link_libraries(isc-firmware PRIVATE isc::firmware isc_warnings)
+install(TARGETS isc-firmware)
