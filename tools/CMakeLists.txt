@@ -11,6 +11,26 @@ add_executable(isc-record record/main.cpp)
 target_link_libraries(isc-record PRIVATE isc::firmware isc_warnings)
 install(TARGETS isc-record)
 
+add_library(isc_scenario STATIC sim/scenario.cpp)
+target_link_libraries(isc_scenario PUBLIC isc::firmware PRIVATE isc_warnings)
+target_include_directories(isc_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+
+add_executable(isc-sim sim/main.cpp)
+target_link_libraries(isc-sim PRIVATE isc_scenario isc_warnings)
+# GCC 12 reports a false -Wrestrict on std::string concatenation (GCC bug 105329).
+target_compile_options(isc-sim PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# Debian's interpreter, where python3-matplotlib lives (a pyenv or venv python3 earlier in
+# PATH would not have it).
+if(EXISTS /usr/bin/python3)
+  set(ISC_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with matplotlib for isc-sim's plots")
+else()
+  set(ISC_PYTHON python3 CACHE FILEPATH "Python with matplotlib for isc-sim's plots")
+endif()
+target_compile_definitions(isc-sim PRIVATE ISC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_run.py"
+                                           ISC_PYTHON="${ISC_PYTHON}")
+install(TARGETS isc-sim)
+install(FILES sim/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/isc)
+
 # Tools owned by other areas add their own folder with a CMakeLists.txt.
 foreach(tool vision_sim)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")

@@ -56,6 +56,8 @@ void SharedController::reset(const JointVector& qGripper, const JointVector& qCa
   lastGripperPosition_ = gripperPose(qGripper).p;
   gripperVelocity_.setZero();
   pspm_.reset(y, MasterVector::Zero(), config_.pspm.E_0);
+  yPrev_ = y;
+  telemetry_.tank = pspm_.reservoir();
 }
 
 void SharedController::estimate(const ControllerInputs& in) noexcept {

@@ -1,0 +1,57 @@
+#pragma once
+// A scenario for isc-sim: the system config it starts from, the cell's initial state,
+// the operator's scripted hand and injected faults (issue "simulated cell": the TOML
+// format is a contract integrators' scripts rely on; docs/simulation.md).
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "firmware/config/system_config.hpp"
+#include "firmware/sim/sim_cell.hpp"
+
+namespace isc {
+
+struct HandWindow {
+  double from = 0.0;  ///< s
+  double to = 0.0;    ///< s
+  Vec3 lambda = Vec3::Zero();  ///< fractions of travel in [-1, 1] on the three command DOFs
+  double lambdaU = 0.0;        ///< fraction of travel on the fourth DOF
+};
+
+enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kDriveFault };
+
+struct FaultWindow {
+  double at = 0.0;        ///< s
+  double duration = 0.0;  ///< s
+  FaultKind kind = FaultKind::kVisionDropout;
+  double delay = 0.0;     ///< s (haptic_delay)
+};
+
+struct Scenario {
+  std::string file;
+  double duration = 0.0;  ///< s
+  SystemConfig system;
+  std::vector<HandWindow> hand;
+  std::vector<FaultWindow> faults;
+};
+
+/// Parses a scenario; `directory` resolves its `system` path. Throws ConfigError naming
+/// the key (and the file).
+Scenario parseScenario(std::string_view text, const std::string& file, const std::string& directory);
+Scenario loadScenario(const std::string& path);
+
+/// The scripted hand: overlapping windows add; outside them the hand rests at 0.
+class ScriptedHand final : public HandScript {
+ public:
+  ScriptedHand(std::vector<HandWindow> windows, const MasterVector& travel) : windows_(std::move(windows)), travel_(travel) {}
+  MasterVector target(double t) const noexcept override;
+
+ private:
+  std::vector<HandWindow> windows_;
+  MasterVector travel_;
+};
+
+/// The faults active at time t.
+SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept;
+
+}  // namespace isc
