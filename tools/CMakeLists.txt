@@ -31,6 +31,11 @@ target_compile_definitions(isc-sim PRIVATE ISC_PLOT_SCRIPT="${CMAKE_CURRENT_SOUR
 install(TARGETS isc-sim)
 install(FILES sim/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/isc)
 
+add_executable(isc-audit audit/main.cpp audit/alloc_interposer.cpp)
+target_link_libraries(isc-audit PRIVATE isc::firmware isc_warnings)
+target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
+install(TARGETS isc-audit)
+
 # Tools owned by other areas add their own folder with a CMakeLists.txt.
 foreach(tool vision_sim)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")

@@ -1,0 +1,267 @@
+// isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json]
+// Runs the firmware's own tick (same code, same config) against the simulated devices and
+// reports per-phase and whole-tick compute time (min, median, p99, p99.9, max), wake-up
+// latency (real-time mode), deadline misses, heap allocations and page faults inside the
+// loop, the stack high-water mark, and the worst tick's phase breakdown. docs/timing.md.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "firmware/config/system_config.hpp"
+#include "firmware/loop/firmware_loop.hpp"
+#include "firmware/runtime/periodic_runner.hpp"
+#include "firmware/runtime/realtime.hpp"
+#include "firmware/sim/sim_cell.hpp"
+#include "tools/audit/alloc_interposer.hpp"
+
+namespace {
+
+const char* const kUsage =
+    "usage: isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json]\n"
+    "  --ticks       ticks to run (default 100000)\n"
+    "  --realtime    one tick per period on clock_nanosleep, SCHED_FIFO when permitted\n"
+    "  --fast        back to back, as fast as possible (default)\n"
+    "  --worst-case  every cost active at once: joint-limit and singularity bands and obstacles\n"
+    "                reached along the whole trajectory\n"
+    "  --json        machine-readable report\n";
+
+/// The operator keeps reshaping the trajectory and moving along it: every part works.
+struct BusyHand : isc::HandScript {
+  isc::MasterVector travel;
+  explicit BusyHand(const isc::MasterVector& t) : travel(t) {}
+  isc::MasterVector target(double t) const noexcept override {
+    isc::MasterVector f;
+    f << 0.4 * std::sin(0.3 * t), 0.4 * std::sin(0.21 * t + 1.0), 0.3 * std::sin(0.17 * t + 2.0), 0.5 * std::sin(0.05 * t);
+    return (f.array() * travel.array()).matrix();
+  }
+};
+
+/// Every cost active: wide joint-limit bands, a singularity threshold above the
+/// configurations reached, a safety distance larger than the cell.
+void makeWorstCase(isc::SystemConfig& c) {
+  isc::ControllerConfig& cc = c.controller;
+  cc.costs.joint_limits.q_th = isc::JointVector::Constant(1.5);
+  cc.costs.singularity.epsilon = 0.2;
+  cc.costs.singularity.w_min = 1e-4;
+  cc.costs.collision.d_safe = 2.0;
+  // S = 64 samples; the share per tick stays the configured one (the documented spread).
+  cc.corrector.samples = isc::kMaxSamples;
+  cc.trajectory.controlPointCount = 10;
+  cc.trajectory.operatorGains = isc::TrajectoryParameters::linearGains(10);
+  // Hold-threshold above any correction: motion along the path goes on too.
+  cc.trajectory.correctionHoldThreshold = 1e9;
+  // Widen the camera arm's limits check band so IBVS's null-space term is active.
+  cc.cameraServo.jointLimitBand = 2.5;
+}
+
+struct Stats {
+  double min = 0, median = 0, p99 = 0, p999 = 0, max = 0;
+};
+
+Stats statsOf(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())))]; };
+  s.min = v.front();
+  s.median = at(0.5);
+  s.p99 = at(0.99);
+  s.p999 = at(0.999);
+  s.max = v.back();
+  return s;
+}
+
+std::string json(const Stats& s) {
+  char b[256];
+  std::snprintf(b, sizeof b, "{\"min\": %.3f, \"median\": %.3f, \"p99\": %.3f, \"p999\": %.3f, \"max\": %.3f}", s.min,
+                s.median, s.p99, s.p999, s.max);
+  return b;
+}
+
+long pageFaults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt + u.ru_majflt;
+}
+
+constexpr std::size_t kStackProbe = 256 * 1024;
+constexpr unsigned char kPaint = 0xA5;
+
+/// Paints the stack below the caller, so measureStack() can find how deep the loop went.
+[[gnu::noinline]] void paintStack() {
+  unsigned char region[kStackProbe];
+  std::memset(region, kPaint, sizeof region);
+  asm volatile("" : : "r"(region) : "memory");
+}
+
+/// Bytes of the painted region the loop overwrote (a lower bound of its stack use
+/// beyond the caller's frame). Reads the dead region on purpose.
+[[gnu::noinline]] std::size_t measureStack() {
+  unsigned char region[kStackProbe];
+  asm volatile("" : : "r"(region) : "memory");
+  std::size_t untouched = 0;
+  while (untouched < kStackProbe && region[untouched] == kPaint) ++untouched;
+  return kStackProbe - untouched;
+}
+
+std::atomic<bool> g_stop{false};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string configPath;
+  long long ticks = 100000;
+  bool realtime = false, worst = false, asJson = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--config" && i + 1 < argc) configPath = argv[++i];
+    else if (a == "--ticks" && i + 1 < argc) {
+      char* end = nullptr;
+      ticks = std::strtoll(argv[++i], &end, 10);
+      if (*end != '\0' || ticks < 1) {
+        std::fprintf(stderr, "isc-audit: --ticks must be a positive integer\n");
+        return 2;
+      }
+    } else if (a == "--realtime") realtime = true;
+    else if (a == "--fast") realtime = false;
+    else if (a == "--worst-case") worst = true;
+    else if (a == "--json") asJson = true;
+    else {
+      std::fprintf(stderr, "isc-audit: bad argument '%s'\n%s", a.c_str(), kUsage);
+      return 2;
+    }
+  }
+  try {
+    isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);
+    config.telemetry.enabled = false;
+    if (worst) makeWorstCase(config);
+    const BusyHand hand(config.sim.deviceTravel);
+    isc::SimCell cell(config, hand);
+    isc::TelemetryWriter* telemetryWriter = nullptr;
+    const std::uint32_t capacity = 4096;
+    std::vector<unsigned char> ring(isc::telemetryRingBytes(capacity));
+    isc::TelemetryWriter writer(ring.data(), capacity);
+    telemetryWriter = &writer;  // the telemetry phase writes a real ring
+    isc::FirmwareLoop loop(config, cell.devices(), telemetryWriter, isc::monotonicNanoseconds);
+    std::vector<std::string> warnings;
+    if (realtime) {
+      isc::RealtimeConfig rt = config.realtime;
+      rt.enabled = true;
+      rt.requirePreemptRt = false;
+      warnings = isc::enterRealtime(rt);
+    } else {
+      isc::flushDenormals();
+    }
+    const auto n = static_cast<std::size_t>(ticks);
+    std::vector<double> total(n), wake;
+    std::vector<std::array<std::int64_t, isc::kTickPhases>> phases(n);
+    if (realtime) wake.resize(n);
+    // Start-up: a few ticks before measuring (first vision sample, initial trajectory).
+    loop.start();
+    isc::SimFaults none;
+    for (int k = 0; k < 200; ++k) {
+      loop.tick();
+      cell.advance(none);
+    }
+    paintStack();
+    const unsigned long long alloc0 = isc::audit::heapAllocations();
+    const long faults0 = pageFaults();
+    std::size_t k = 0;
+    std::uint64_t misses = 0;
+    if (realtime) {
+      const auto period = static_cast<std::int64_t>(config.controller.period * 1e9 + 0.5);
+      isc::PeriodicRunner runner(period, g_stop);
+      const isc::RunnerStatistics s = runner.run(
+          [&](int consecutive) {
+            loop.tick(consecutive);
+            cell.advance(none);
+            return true;
+          },
+          static_cast<std::uint64_t>(n), [&](std::int64_t latency, std::int64_t) {
+            total[k] = static_cast<double>(loop.phases().total()) / 1e3;
+            phases[k] = loop.phases().durations();
+            wake[k] = static_cast<double>(latency) / 1e3;
+            ++k;
+          });
+      misses = s.deadlineMisses;
+    } else {
+      for (; k < n; ++k) {
+        loop.tick();
+        total[k] = static_cast<double>(loop.phases().total()) / 1e3;
+        phases[k] = loop.phases().durations();
+        cell.advance(none);
+      }
+      const double period = config.controller.period * 1e6;
+      misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > period; }));
+    }
+    const unsigned long long allocations = isc::audit::heapAllocations() - alloc0;
+    const long faults = pageFaults() - faults0;
+    const std::size_t stack = measureStack();
+    total.resize(k);
+
+    const Stats tickStats = statsOf(total);
+    const Stats wakeStats = statsOf(wake);
+    const std::size_t worstTick =
+        static_cast<std::size_t>(std::max_element(total.begin(), total.end()) - total.begin());
+    std::vector<Stats> phaseStats;
+    for (int p = 0; p < isc::kTickPhases; ++p) {
+      std::vector<double> v(k);
+      for (std::size_t i = 0; i < k; ++i) v[i] = static_cast<double>(phases[i][static_cast<std::size_t>(p)]) / 1e3;
+      phaseStats.push_back(statsOf(v));
+    }
+    if (asJson) {
+      std::printf("{\n  \"mode\": \"%s\",\n  \"worst_case\": %s,\n  \"ticks\": %zu,\n  \"tick_us\": %s,\n", realtime ? "realtime" : "fast",
+                  worst ? "true" : "false", k, json(tickStats).c_str());
+      std::printf("  \"wakeup_latency_us\": {\"median\": %.3f, \"p99\": %.3f, \"max\": %.3f},\n", wakeStats.median,
+                  wakeStats.p99, wakeStats.max);
+      std::printf("  \"deadline_misses\": %llu,\n  \"heap_allocations\": %llu,\n  \"page_faults\": %ld,\n",
+                  static_cast<unsigned long long>(misses), allocations, faults);
+      std::printf("  \"stack_high_water_bytes\": %zu,\n  \"phases\": {\n", stack);
+      for (int p = 0; p < isc::kTickPhases; ++p) {
+        std::printf("    \"%s\": %s%s\n", isc::phaseName(static_cast<isc::TickPhase>(p)), json(phaseStats[static_cast<std::size_t>(p)]).c_str(),
+                    p + 1 < isc::kTickPhases ? "," : "");
+      }
+      std::printf("  },\n  \"worst_tick\": {\"index\": %zu, \"total_us\": %.3f, \"phases_us\": {", worstTick, total[worstTick]);
+      for (int p = 0; p < isc::kTickPhases; ++p) {
+        std::printf("%s\"%s\": %.3f", p ? ", " : "", isc::phaseName(static_cast<isc::TickPhase>(p)),
+                    static_cast<double>(phases[worstTick][static_cast<std::size_t>(p)]) / 1e3);
+      }
+      std::printf("}}\n}\n");
+    } else {
+      std::printf("isc-audit: %zu ticks, %s mode%s\n", k, realtime ? "real-time" : "as-fast-as-possible",
+                  worst ? ", worst case (every cost active)" : "");
+      for (const std::string& w : warnings) std::printf("  warning: %s\n", w.c_str());
+      std::printf("%-22s %9s %9s %9s %9s %9s   (us)\n", "phase", "min", "median", "p99", "p99.9", "max");
+      for (int p = 0; p < isc::kTickPhases; ++p) {
+        const Stats& s = phaseStats[static_cast<std::size_t>(p)];
+        std::printf("%-22s %9.2f %9.2f %9.2f %9.2f %9.2f\n", isc::phaseName(static_cast<isc::TickPhase>(p)), s.min,
+                    s.median, s.p99, s.p999, s.max);
+      }
+      std::printf("%-22s %9.2f %9.2f %9.2f %9.2f %9.2f\n", "TICK", tickStats.min, tickStats.median, tickStats.p99,
+                  tickStats.p999, tickStats.max);
+      if (realtime) {
+        std::printf("wake-up latency        median %.2f  p99 %.2f  max %.2f us\n", wakeStats.median, wakeStats.p99, wakeStats.max);
+      }
+      std::printf("deadline misses %llu, heap allocations %llu, page faults %ld, stack high-water %zu bytes\n",
+                  static_cast<unsigned long long>(misses), allocations, faults, stack);
+      std::printf("worst tick #%zu: %.2f us =", worstTick, total[worstTick]);
+      for (int p = 0; p < isc::kTickPhases; ++p) {
+        std::printf(" %s %.1f", isc::phaseName(static_cast<isc::TickPhase>(p)),
+                    static_cast<double>(phases[worstTick][static_cast<std::size_t>(p)]) / 1e3);
+      }
+      std::printf("\n");
+    }
+    loop.stop();
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "isc-audit: %s\n", e.what());
+    return 1;
+  }
+}
