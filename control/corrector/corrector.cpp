@@ -1,6 +1,7 @@
 #include "control/corrector/corrector.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -59,7 +60,8 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
   const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);
   JointVector q;
-  IkStatus status = solveIkNearest(model_, reach.flange, seed, q);
+  // The solution continued from the previous sample: its branch, unless near a singular set.
+  IkStatus status = solveIkContinued(model_, reach.flange, seed, q);
   bool outside = reach.excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
     // Reachable only beyond a joint limit: take the nearest configuration ignoring the
@@ -85,9 +87,10 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   const Mat6 J = flangeJacobian(frames);
   const double w = std::abs(jacobianDeterminant(frames));
   const double fade = w < p_.dampingBand ? 1.0 - (w / p_.dampingBand) * (w / p_.dampingBand) : 0.0;
-  const double mu2 = p_.damping * p_.damping * fade;
+  // A floor keeps J Jᵀ + μ² I positive definite at an exact singularity (Cholesky below).
+  const double mu2 = std::max(p_.damping * p_.damping * fade, 1e-12);
   const Mat6 JJt = J * J.transpose() + mu2 * Mat6::Identity();
-  const Vec6 gf = JJt.ldlt().solve(J * h.gradient);
+  const Vec6 gf = JJt.llt().solve(J * h.gradient);  // SPD (or PD with damping): Cholesky, no pivoting
   // Moved from the flange to the gripper point: a rotation δθ about the gripper point
   // moves the flange by δθ × (p_f − p_g).
   const Vec3 lever = frames.flange().p - baseToGripper.p;

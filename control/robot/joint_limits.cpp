@@ -1,7 +1,5 @@
 #include "control/robot/joint_limits.hpp"
 
-#include <cmath>
-#include <numbers>
 
 namespace isc {
 
@@ -19,25 +17,6 @@ double JointLimits::minMargin(const JointVector& q) const noexcept {
 
 JointVector JointLimits::clampSoft(const JointVector& q) const noexcept {
   return q.cwiseMax(lower + margin).cwiseMin(upper - margin);
-}
-
-bool JointLimits::wrapNearest(int joint, double reference, double& angle) const noexcept {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  bool found = false;
-  double best = angle;
-  double bestDistance = 0.0;
-  for (const double shift : {0.0, -kTwoPi, kTwoPi}) {
-    const double candidate = angle + shift;
-    if (candidate < lower[joint] || candidate > upper[joint]) continue;
-    const double distance = std::fabs(candidate - reference);
-    if (!found || distance < bestDistance) {
-      found = true;
-      best = candidate;
-      bestDistance = distance;
-    }
-  }
-  if (found) angle = best;
-  return found;
 }
 
 }  // namespace isc

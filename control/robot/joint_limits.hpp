@@ -19,7 +19,23 @@ struct JointLimits {
   JointVector clampSoft(const JointVector& q) const noexcept;
   /// Of angle, angle - 2pi and angle + 2pi, the one within [lower_i, upper_i] nearest
   /// to reference; false (and angle untouched) when none is within.
-  bool wrapNearest(int joint, double reference, double& angle) const noexcept;
+  bool wrapNearest(int joint, double reference, double& angle) const noexcept {
+    // Inline: IK calls it for every joint of every candidate solution.
+    constexpr double kTwoPi = 6.283185307179586476925;
+    const double lo = lower[joint], hi = upper[joint];
+    bool found = false;
+    double best = angle;
+    double bestDistance = 0.0;
+    for (const double candidate : {angle, angle - kTwoPi, angle + kTwoPi}) {
+      const double distance = candidate > reference ? candidate - reference : reference - candidate;
+      const bool better = candidate >= lo && candidate <= hi && (!found || distance < bestDistance);
+      best = better ? candidate : best;
+      bestDistance = better ? distance : bestDistance;
+      found = found || better;
+    }
+    if (found) angle = best;
+    return found;
+  }
 };
 
 }  // namespace isc

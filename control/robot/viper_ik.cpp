@@ -94,12 +94,20 @@ inline double partialDistance(const ViperModel& model, const JointVector& refere
   return d;
 }
 
-/// The closed form, shared by both entry points; `sink` decides which branches to
+/// Which branches to solve: bit 0/1 = shoulder facing / flipped, elbow +/- sin(delta),
+/// wrist sin(theta5) >= 0 / < 0.
+struct Branches {
+  unsigned shoulder = 3;
+  unsigned elbow = 3;
+  unsigned wrist = 3;
+};
+
+/// The closed form, shared by the entry points; `sink` decides which branches to
 /// explore and what to keep. Returns false when the wrist centre is out of reach of
 /// both shoulder configurations.
 template <typename Sink>
 bool solve(const ViperModel& model, const Pose& flange, const JointVector& reference, const IkTolerances& tol,
-           Sink& sink) noexcept {
+           Sink& sink, const Branches& branches = {}) noexcept {
   const double a1 = model.dh(0).a;
   const double d1 = model.dh(0).d;
   const double a2 = model.dh(1).a;
@@ -141,7 +149,7 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
     double D = (r2 - a2 * a2 - L * L) / (2.0 * a2 * L);  // cos(delta), delta = theta3 + beta
     if (std::fabs(D) > 1.0 + tol.elbow) continue;
     reachable = true;
-    if (!sink.worthExploring(bound1[shoulder])) continue;
+    if (!(branches.shoulder & (1u << shoulder)) || !sink.worthExploring(bound1[shoulder])) continue;
     D = std::fmin(1.0, std::fmax(-1.0, D));
     const double sinDeltaAbs = std::sqrt(1.0 - D * D);
     const double r = std::sqrt(r2);
@@ -149,6 +157,7 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
     const int elbowCount = sinDeltaAbs == 0.0 ? 1 : 2;  // both elbows coincide at full stretch/fold
 
     for (int elbow = 0; elbow < elbowCount; ++elbow) {
+      if (!(branches.elbow & (1u << elbow))) continue;
       const double sd = elbow == 0 ? sinDeltaAbs : -sinDeltaAbs;
       const double delta = elbow == 0 ? delta0 : -delta0;
       // theta2 = atan2(Y, X) - atan2(L sd, a2 + L D); the second triangle has hypotenuse r.
@@ -187,8 +196,8 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
       const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
       const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
       const double theta6 = std::atan2(r10, r00);
-      sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
-      sink.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
+      if (branches.wrist & 1u) sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
+      if (branches.wrist & 2u) sink.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
     }
   }
   return reachable;
@@ -222,6 +231,32 @@ IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const Joint
   if (!sink.found) return IkStatus::kNoSolutionWithinLimits;
   out = sink.best;
   return IkStatus::kOk;
+}
+
+IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                          const IkTolerances& tol) noexcept {
+  if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
+  constexpr double kNearSingular = 0.1;
+  const double sinDelta = std::sin(seed[2] + model.dh(2).theta_offset + model.forearmAngle());
+  const double sinTheta5 = std::sin(seed[4] + model.dh(4).theta_offset);
+  const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
+  const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
+  if (std::fabs(sinDelta) < kNearSingular || std::fabs(sinTheta5) < kNearSingular || rho < kNearSingular) {
+    return solveIkNearest(model, flange, seed, out, tol);
+  }
+  // The seed's shoulder: theta1 facing the wrist centre, or turned by pi.
+  const double facing = std::atan2(pw.y(), pw.x());
+  const double offFacing = std::fabs(wrapPi(seed[0] + model.dh(0).theta_offset - facing));
+  Branches branches;
+  branches.shoulder = offFacing < kPi / 2 ? 1u : 2u;
+  branches.elbow = sinDelta >= 0.0 ? 1u : 2u;
+  branches.wrist = sinTheta5 >= 0.0 ? 1u : 2u;
+  KeepNearest sink{model, seed};
+  if (solve(model, flange, seed, tol, sink, branches) && sink.found) {
+    out = sink.best;
+    return IkStatus::kOk;
+  }
+  return solveIkNearest(model, flange, seed, out, tol);
 }
 
 }  // namespace isc

@@ -41,4 +41,12 @@ IkStatus solveIkAll(const ViperModel& model, const Pose& flange, const JointVect
 IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const JointVector& reference,
                         JointVector& out, const IkTolerances& tol = {}) noexcept;
 
+/// The solution on the same branch (shoulder, elbow, wrist flip) as `seed`, the natural
+/// continuation along a path sampled finely enough; a third of solveIkNearest's work.
+/// Falls back to solveIkNearest when the seed is within ~0.1 (sine of the branch
+/// angle) of a singular set, where branches meet, or when that branch has no solution
+/// within limits.
+IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                          const IkTolerances& tol = {}) noexcept;
+
 }  // namespace isc

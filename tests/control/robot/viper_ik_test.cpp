@@ -108,6 +108,27 @@ TEST_F(ViperIk, NearestIsTheClosestOfAllSolutionsForAnyReference) {
   }
 }
 
+TEST_F(ViperIk, ContinuedStaysOnTheSeedsBranchAndAgreesWithNearestAwayFromSingularities) {
+  std::mt19937_64 rng(24);
+  int checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const JointVector q = randomWithinLimits(model.limits(), rng);
+    const Pose T = flangePose(model, q);
+    JointVector seed = q + JointVector::Constant(0.03);
+    JointVector continued, nearest;
+    ASSERT_EQ(solveIkContinued(model, T, seed, continued), IkStatus::kOk);
+    EXPECT_LE(poseError(flangePose(model, continued), T), 1e-9);
+    EXPECT_TRUE(model.limits().contains(continued));
+    const SingularDistance s = singularDistance(model, q);
+    if (s.wrist < 0.2 || s.elbow < 0.2 || s.shoulder < 0.1) continue;
+    ASSERT_EQ(solveIkNearest(model, T, seed, nearest), IkStatus::kOk);
+    EXPECT_LT((continued - nearest).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((continued - q).cwiseAbs().maxCoeff(), 1e-8);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
 TEST_F(ViperIk, AtTheWristSingularityKeepsTheReferenceQ4) {
   const JointVector q = (JointVector() << 0.3, -0.9, 2.0, 0.7, 0.0, -0.4).finished();
   const Pose T = flangePose(model, q);
