@@ -241,6 +241,60 @@ void readSim(TomlReader& t, SimConfig& s) {
   if (t.has("device_travel")) s.deviceTravel = master(t.numbers<4>("device_travel", {1e-3, 10.0}));
 }
 
+void readEndpoint(TomlReader& t, UdpEndpointConfig& e) {
+  e.localAddress = t.stringOr("local_address", e.localAddress);
+  e.localPort = static_cast<int>(t.integerOr("local_port", e.localPort, 0, 65535));
+  e.peerAddress = t.string("peer_address");
+  e.peerPort = static_cast<int>(t.integer("peer_port", 1, 65535));
+  e.linkTimeout = t.numberOr("link_timeout_ms", e.linkTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
+}
+
+void readArmBus(TomlReader& t, ArmBusConfig& b) {
+  b.transport = t.choice("transport", {"can", "udp"});
+  if (b.transport == "can") {
+    b.interface = t.string("interface");
+    const auto ids = t.numbers<6>("node_ids", {1.0, 127.0});
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (ids[i] != std::floor(ids[i])) t.fail("node_ids[" + std::to_string(i) + "]", "must be an integer");
+      b.nodeIds[i] = static_cast<int>(ids[i]);
+    }
+    b.countsPerRad = t.numbers<6>("counts_per_rad", {1.0, 1e9});
+    if (t.has("offset_counts")) {
+      const auto o = t.numbers<6>("offset_counts", {-2147483648.0, 2147483647.0});
+      for (std::size_t i = 0; i < 6; ++i) b.offsetCounts[i] = static_cast<long>(o[i]);
+    }
+    if (t.has("directions")) {
+      const auto d = t.numbers<6>("directions", {-1.0, 1.0});
+      for (std::size_t i = 0; i < 6; ++i) {
+        if (d[i] != 1.0 && d[i] != -1.0) t.fail("directions[" + std::to_string(i) + "]", "must be 1 or -1");
+        b.directions[i] = static_cast<int>(d[i]);
+      }
+    }
+    b.heartbeatTimeout = t.numberOr("heartbeat_timeout_ms", b.heartbeatTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
+  } else {
+    TomlReader u = t.table("udp");
+    readEndpoint(u, b.udp);
+    u.finish();
+  }
+}
+
+void readHardware(TomlReader& t, HardwareConfig& h) {
+  TomlReader haptic = t.table("haptic");
+  readEndpoint(haptic, h.haptic);
+  h.maxForce = haptic.numberOr("max_force_n", h.maxForce, {0.1, 100.0});
+  h.maxTorque = haptic.numberOr("max_torque_nm", h.maxTorque, {0.01, 10.0});
+  haptic.finish();
+  for (const char* arm : {"gripper_arm", "camera_arm"}) {
+    TomlReader b = t.table(arm);
+    readArmBus(b, std::string(arm) == "gripper_arm" ? h.gripperArm : h.cameraArm);
+    b.finish();
+  }
+  TomlReader v = t.table("vision");
+  h.visionShm = v.string("shm_name");
+  h.visionAttempts = static_cast<int>(v.integerOr("max_attempts", h.visionAttempts, 1, 1000));
+  v.finish();
+}
+
 template <typename F>
 void section(TomlReader& r, const char* key, F&& read) {
   if (!r.has(key)) return;
@@ -283,6 +337,8 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
     c.telemetry.blackBoxSeconds = t.numberOr("black_box_s", c.telemetry.blackBoxSeconds, {0.1, 600.0});
   });
   section(r, "sim", [&](TomlReader& t) { readSim(t, c.sim); });
+  section(r, "hardware", [&](TomlReader& t) { readHardware(t, c.hardware); });
+  if (c.hal == "hardware" && !r.has("hardware")) r.fail("hardware", "missing: hal = \"hardware\" needs the device set");
 
   // The passivity layer works on the master's own spring and damper, at the tick.
   cc.pspm.K_M = cc.master.K_M;

@@ -2,6 +2,7 @@
 // The whole system configuration (TOML): loaded and validated before any device is
 // enabled. Every unknown key, missing key, wrong type or out-of-range value is a
 // ConfigError naming the file and the key. docs/configuration.md lists every key.
+#include <array>
 #include <string>
 
 #include "firmware/config/toml_reader.hpp"
@@ -41,6 +42,38 @@ struct SimConfig {
   MasterVector deviceTravel = (MasterVector() << 0.1, 0.1, 0.1, 1.0).finished();  ///< m, rad: λ = ±1 at full travel
 };
 
+/// One UDP peer (the Virtuose link, or a joint bridge for cells without CAN).
+struct UdpEndpointConfig {
+  std::string localAddress = "0.0.0.0";
+  int localPort = 0;
+  std::string peerAddress = "127.0.0.1";
+  int peerPort = 0;
+  double linkTimeout = 0.05;  ///< s
+};
+
+/// One arm's joint bus (hal = "hardware"): CiA 402 over SocketCAN, or the UDP joint link.
+struct ArmBusConfig {
+  std::string transport = "can";  ///< "can" | "udp"
+  std::string interface = "can0";
+  std::array<int, 6> nodeIds{1, 2, 3, 4, 5, 6};
+  std::array<double, 6> countsPerRad{1e5, 1e5, 1e5, 1e5, 1e5, 1e5};
+  std::array<long, 6> offsetCounts{};
+  std::array<int, 6> directions{1, 1, 1, 1, 1, 1};
+  double heartbeatTimeout = 0.05;  ///< s
+  UdpEndpointConfig udp;
+};
+
+/// The real device set (docs/deploy.md), read from [hardware].
+struct HardwareConfig {
+  UdpEndpointConfig haptic;
+  double maxForce = 30.0;   ///< N, clamped in the driver too
+  double maxTorque = 3.0;   ///< N m
+  ArmBusConfig gripperArm;
+  ArmBusConfig cameraArm;
+  std::string visionShm = "/isc_vision";
+  int visionAttempts = 16;
+};
+
 struct SystemConfig {
   std::string file;     ///< where it came from (for messages)
   std::string hal = "sim";
@@ -49,6 +82,7 @@ struct SystemConfig {
   SafetyParameters safety;
   TelemetryConfig telemetry;
   SimConfig sim;
+  HardwareConfig hardware;
 };
 
 /// Parses a system configuration; relative robot model paths are resolved against the
