@@ -1,0 +1,37 @@
+#pragma once
+// Operator motion directions of a control point, Q_i = [m_1,i m_2,i m_3,i] of eq. (6)-(7), read
+// as in the notes (from Abi-Farraj et al., IROS 2016). Object frame, object origin O_O = 0.
+//
+// Each column is a twist of the control point's pose (x_i, p_i): rows 0-2 the linear velocity of
+// x_i (m/s), rows 3-5 the angular velocity of p_i (rad/s), both in the object frame, per unit λ.
+// With P_s,i = O_O - x_i and s_i = P_s,i / ‖P_s,i‖:
+//   m_1 = [ (e_y × x_i) / ‖P_s,i‖ ; e_y / ‖P_s,i‖ ]   rigid rotation about the object's y axis
+//   m_2 = [ (e_x × x_i) / ‖P_s,i‖ ; e_x / ‖P_s,i‖ ]   rigid rotation about the object's x axis
+//   m_3 = [ 0 ; s_i ]                                 rotation about the line of sight
+// m_1, m_2 are one rigid rotation of the whole pose about an axis through O_O, with angular rate
+// 1/‖P_s,i‖ rad/s, so that the linear speed is at most 1 m/s (exactly 1 when x_i ⊥ axis): the
+// point slides on the sphere of radius ‖P_s,i‖ and a gripper pointing at O_O keeps pointing at it.
+// (e_y × x_i = s_i × e_y ‖P_s,i‖, the notes' form.) Sign: +λ_1 turns the pose positively about +y_O,
+// +λ_2 about +x_O, +λ_3 about +s_i (right-hand rule).
+#include <Eigen/Core>
+
+#include "control/math/types.hpp"
+
+namespace isc {
+
+using MotionDirectionMatrix = Eigen::Matrix<double, 6, 3>;
+
+/// Q_i for a control point at x_i (m, object frame). Within 1e-6 m of the object origin the
+/// directions are undefined; Q_i = 0 there, so the operator simply cannot move that point.
+MotionDirectionMatrix motionDirections(const Vec3& x) noexcept;
+
+/// Velocity commanded by the operator on control point i, eq. (6).
+struct ControlPointTwist {
+  Vec3 linear = Vec3::Zero();   ///< ẋ_i (m/s), object frame
+  Vec3 angular = Vec3::Zero();  ///< ω_i (rad/s), object frame (p_i ← exp(ω_i dt) p_i)
+};
+
+/// ẋ_H,i, ω_H,i = k_H,i Q_i λ (eq. 6); λ is dimensionless (scaled device displacement K_λ y_M).
+ControlPointTwist operatorTwist(const Vec3& x, double gain, const Vec3& lambda) noexcept;
+
+}  // namespace isc

@@ -1,0 +1,148 @@
+#include "control/trajectory/quaternion_spline.hpp"
+
+#include <cmath>
+
+#include "control/math/fast_trig.hpp"
+#include "control/math/so3.hpp"
+
+namespace isc {
+
+namespace {
+
+bool normalisable(const Quat& q) noexcept {
+  const double n2 = q.coeffs().squaredNorm();
+  return std::isfinite(n2) && n2 > 1e-12;
+}
+
+}  // namespace
+
+QuaternionSpline::QuaternionSpline(int controlPointCount) noexcept : knots_(controlPointCount) {
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    p_[i] = Quat::Identity();
+    R_[i] = Mat3::Identity();
+    omega_[i].setZero();
+    omegaWorld_[i].setZero();
+    inverseJacobianCoefficient_[i] = so3LeftJacobianInverseCoefficient(0.0);
+  }
+}
+
+bool QuaternionSpline::setControlPoints(std::span<const Quat> points) noexcept {
+  const auto count = static_cast<int>(points.size());
+  if (count < kMinControlPoints || count > kMaxControlPoints) return false;
+  for (const Quat& q : points) {
+    if (!normalisable(q)) return false;
+  }
+  knots_ = ClampedUniformKnots(count);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Quat q = points[i].normalized();
+    if (i > 0 && p_[i - 1].dot(q) < 0.0) q.coeffs() = -q.coeffs();
+    p_[i] = q;
+    R_[i] = q.toRotationMatrix();
+  }
+  for (int m = 1; m < count; ++m) refreshRelative(m);
+  return true;
+}
+
+bool QuaternionSpline::setControlPoint(int i, const Quat& q) noexcept {
+  if (!normalisable(q) || i < 0 || i > knots_.lastIndex()) return false;
+  const auto k = static_cast<std::size_t>(i);
+  p_[k] = q.normalized();
+  if (i > 0 && p_[k - 1].dot(p_[k]) < 0.0) p_[k].coeffs() = -p_[k].coeffs();
+  R_[k] = p_[k].toRotationMatrix();
+  // A flip of p_i can break the hemisphere of the followers; flipping them changes no rotation.
+  for (std::size_t m = k + 1; m < static_cast<std::size_t>(knots_.controlPointCount()); ++m) {
+    if (p_[m - 1].dot(p_[m]) < 0.0) p_[m].coeffs() = -p_[m].coeffs();
+  }
+  if (i > 0) refreshRelative(i);
+  if (i < knots_.lastIndex()) refreshRelative(i + 1);
+  return true;
+}
+
+void QuaternionSpline::refreshRelative(int m) noexcept {
+  const auto k = static_cast<std::size_t>(m);
+  omega_[k] = so3Log(p_[k - 1].conjugate() * p_[k]);
+  omegaWorld_[k] = R_[k - 1] * omega_[k];
+  omegaSquaredNorm_[k] = omega_[k].squaredNorm();
+  inverseJacobianCoefficient_[k] = so3LeftJacobianInverseCoefficient(omega_[k].norm());
+}
+
+Quat QuaternionSpline::orientation(const SplineBasis& c) const noexcept {
+  const auto first = static_cast<std::size_t>(c.firstIndex());
+  Quat q = p_[first];
+  for (std::size_t k = 1; k < kActivePoints; ++k) q = q * so3Exp(c.value[k] * omega_[first + k]);
+  return q.normalized();
+}
+
+Vec3 QuaternionSpline::angularVelocity(const SplineBasis& c) const noexcept {
+  // d/du exp(B̃ ω) = exp(B̃ ω)[dB̃/du ω]x, and exp(B̃ ω) leaves ω fixed, so each factor adds
+  // dB̃_k/du ω_k seen from the frame P_{k-1} it acts in.
+  const auto first = static_cast<std::size_t>(c.firstIndex());
+  Quat P = p_[first];
+  Vec3 w = c.first[1] * (R_[first] * omega_[first + 1]);
+  for (std::size_t k = 2; k < kActivePoints; ++k) {
+    P = P * so3Exp(c.value[k - 1] * omega_[first + k - 1]);
+    w += c.first[k] * (P * omega_[first + k]);
+  }
+  return w;
+}
+
+void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
+                                std::array<Mat3, kActivePoints>& jacobian) const noexcept {
+  const auto first = static_cast<std::size_t>(c.firstIndex());
+  // The three exp factors are independent; computing them first lets their square roots and
+  // divisions overlap instead of queueing behind the chain of products below, and their sin/cos
+  // pairs go through the batched (SIMD) kernel in one call.
+  constexpr int kFactors = kActivePoints - 1;
+  std::array<Vec3, kActivePoints> v;
+  std::array<double, kActivePoints> theta{};
+  std::array<double, kFactors> half{};
+  for (std::size_t k = 1; k < kActivePoints; ++k) {
+    v[k] = c.value[k] * omega_[first + k];
+    theta[k] = v[k].norm();
+    half[k - 1] = 0.5 * theta[k];
+  }
+  std::array<double, kFactors> sinHalf{};
+  std::array<double, kFactors> cosHalf{};
+  fastSinCos<kFactors>(half.data(), sinHalf.data(), cosHalf.data());
+
+  std::array<Quat, kActivePoints> A;
+  std::array<double, kActivePoints> alpha{};
+  std::array<double, kActivePoints> beta{};
+  for (std::size_t k = 1; k < kActivePoints; ++k) {
+    const std::size_t m = first + k;
+    const double b = c.value[k];
+    double ja = 0.0;
+    double jb = 0.0;
+    so3ExpAndLeftJacobianCoefficients(v[k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]}, A[k], ja, jb);
+    // Jl(bω) = I + (ja b) S + (jb b²) S², Jl(ω)⁻¹ = I - ½ S + d S², S = [ω]x, S³ = -|ω|² S.
+    const double a1 = ja * b;
+    const double b1 = jb * b * b;
+    const double a2 = -0.5;
+    const double b2 = inverseJacobianCoefficient_[m];
+    const double t2 = omegaSquaredNorm_[m];
+    alpha[k] = b * (a1 + a2 - t2 * (a1 * b2 + a2 * b1));
+    beta[k] = b * (b1 + b2 + a1 * a2 - t2 * b1 * b2);
+  }
+  Quat P = p_[first];
+  jacobian[0].setIdentity();
+  for (std::size_t k = 1; k < kActivePoints; ++k) {
+    const std::size_t m = first + k;
+    const double b = c.value[k];
+    const Mat3 X = so3SkewPolynomial(omegaWorld_[m], alpha[k], beta[k]);  // b (I + α S + β S²) + (1 - b) I
+    Mat3 G;
+    if (k == 1) {
+      G = X - (1.0 - b) * Mat3::Identity();  // P_0 = q_0: no frame change
+    } else {
+      const Mat3 C = (P * p_[m - 1].conjugate()).toRotationMatrix();
+      G.noalias() = C * X - (1.0 - b) * C;
+    }
+    // ∂η/∂δθ_{j-3+k-1} gets +G_{k-1} - G_k, ∂η/∂δθ_{j-3+k} starts at +G_k.
+    jacobian[k - 1] -= G;
+    jacobian[k] = G;
+    P = P * A[k];
+  }
+  q = P.normalized();
+  R = q.toRotationMatrix();
+}
+
+}  // namespace isc

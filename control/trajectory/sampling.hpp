@@ -1,0 +1,23 @@
+#pragma once
+// Samples u_s of the trajectory still to be travelled, [u_now, 1], with quadrature weights for
+// the corrector's integrals ∫_{u_now}^1 (…) du of eq. (9)-(12).
+#include <array>
+
+#include "control/trajectory/trajectory_capacities.hpp"
+
+namespace isc {
+
+/// S samples u_s (dimensionless) and weights w_s with Σ w_s = 1 - u_now.
+struct SampleGrid {
+  int count = 0;  ///< S, in [2, kMaxSamples]
+  std::array<double, kMaxSamples> u{};
+  std::array<double, kMaxSamples> weight{};
+};
+
+/// S evenly spaced samples over [u_now, 1] (both ends included) with trapezoid weights: the
+/// integrands are only piecewise smooth in u (the basis is C² across knots, the IK-based cost
+/// need not be), where Simpson's rule would gain nothing. u_now is clamped to [0, 1]; false and
+/// grid.count = 0 when S is outside [2, kMaxSamples].
+bool uniformSamples(double uNow, int sampleCount, SampleGrid& grid) noexcept;
+
+}  // namespace isc

@@ -1,0 +1,99 @@
+#include "control/trajectory/trajectory.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "control/trajectory/sampling.hpp"
+#include "tests/control/trajectory/random_trajectory.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace isc {
+namespace {
+
+TEST(Trajectory, SampleAgreesWithTheCurvesItIsMadeOf) {
+  std::mt19937_64 rng(51);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const Trajectory t = test::randomTrajectory(rng, 10);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double u = trial == 0 ? 0.0 : (trial == 1 ? 1.0 : unit(rng));
+    TrajectorySample s;
+    t.sample(u, s);
+    EXPECT_EQ(s.u, u);
+    EXPECT_EQ(s.span, t.span(u));
+    EXPECT_EQ(s.firstIndex, s.span - 3);
+    EXPECT_LT((s.pose.p - t.position().position(u)).norm(), 1e-15);
+    EXPECT_LT(test::rotationBetween(s.orientation, t.orientation().orientation(u)).norm(), 1e-15);
+    EXPECT_TRUE(s.pose.R.isApprox(s.orientation.toRotationMatrix(), 1e-15));
+    EXPECT_TRUE(s.pose.R.isApprox(t.pose(u).R, 1e-15));
+    EXPECT_LT((s.pose.R.transpose() * s.pose.R - Mat3::Identity()).norm(), 1e-14);
+    for (int k = 0; k < kActivePoints; ++k) {
+      EXPECT_EQ(s.positionWeight[static_cast<std::size_t>(k)], t.position().controlPointWeight(s.firstIndex + k, u));
+    }
+  }
+}
+
+TEST(Trajectory, RejectsMismatchedOrInvalidControlPolygons) {
+  std::mt19937_64 rng(52);
+  const test::ControlPolygon c = test::randomPolygon(rng, 8);
+  Trajectory t(8);
+  ASSERT_TRUE(t.setControlPoints(c.positions(), c.orientations()));
+  EXPECT_FALSE(t.setControlPoints(c.positions().first(7), c.orientations()));
+  std::array<Quat, 8> bad;
+  std::copy(c.p.begin(), c.p.begin() + 8, bad.begin());
+  bad[5].coeffs().setZero();
+  EXPECT_FALSE(t.setControlPoints(c.positions(), bad));
+  EXPECT_EQ(t.controlPointCount(), 8);
+  EXPECT_LT(test::rotationBetween(t.orientation().controlPoint(5), c.p[5]).norm(), 1e-15);
+}
+
+TEST(Trajectory, SampleNeverAllocates) {
+  std::mt19937_64 rng(53);
+  const Trajectory t = test::randomTrajectory(rng, 16);
+  SampleGrid grid;
+  std::array<TrajectorySample, kMaxSamples> samples;
+  test::NoAllocGuard guard;
+  ASSERT_TRUE(uniformSamples(0.3, kMaxSamples, grid));
+  for (int s = 0; s < grid.count; ++s) {
+    t.sample(grid.u[static_cast<std::size_t>(s)], samples[static_cast<std::size_t>(s)]);
+  }
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_TRUE(samples[kMaxSamples - 1].pose.p.allFinite());
+}
+
+TEST(TrajectorySampling, WeightsIntegrateTheRemainingInterval) {
+  std::mt19937_64 rng(54);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double uNow = trial == 0 ? 0.0 : (trial == 1 ? 1.0 : unit(rng));
+    const int S = std::uniform_int_distribution<int>(2, kMaxSamples)(rng);
+    SampleGrid g;
+    ASSERT_TRUE(uniformSamples(uNow, S, g));
+    ASSERT_EQ(g.count, S);
+    double sum = 0.0;
+    double linear = 0.0;  // trapezoid is exact for u
+    for (std::size_t s = 0; s < static_cast<std::size_t>(S); ++s) {
+      sum += g.weight[s];
+      linear += g.weight[s] * g.u[s];
+      if (s > 0) {
+        EXPECT_GE(g.u[s], g.u[s - 1]);
+      }
+    }
+    EXPECT_EQ(g.u[0], uNow);
+    EXPECT_EQ(g.u[static_cast<std::size_t>(S - 1)], 1.0);
+    EXPECT_NEAR(sum, 1.0 - uNow, 1e-14);
+    EXPECT_NEAR(linear, 0.5 * (1.0 - uNow * uNow), 1e-14);
+  }
+}
+
+TEST(TrajectorySampling, RejectsSampleCountsOutsideTheCapacity) {
+  SampleGrid g;
+  EXPECT_FALSE(uniformSamples(0.0, 1, g));
+  EXPECT_EQ(g.count, 0);
+  EXPECT_FALSE(uniformSamples(0.0, kMaxSamples + 1, g));
+  EXPECT_TRUE(uniformSamples(-0.2, 3, g));
+  EXPECT_EQ(g.u[0], 0.0);
+}
+
+}  // namespace
+}  // namespace isc
