@@ -1,0 +1,108 @@
+#include "drivers/can/cia402.hpp"
+
+#include "drivers/common/little_endian.hpp"
+
+namespace isc::drivers::cia402 {
+
+State decodeStatusword(std::uint16_t sw) noexcept {
+  // CiA 402 table 30: x = don't care.
+  if ((sw & 0x004F) == 0x0000) return State::notReadyToSwitchOn;
+  if ((sw & 0x004F) == 0x0040) return State::switchOnDisabled;
+  if ((sw & 0x006F) == 0x0021) return State::readyToSwitchOn;
+  if ((sw & 0x006F) == 0x0023) return State::switchedOn;
+  if ((sw & 0x006F) == 0x0027) return State::operationEnabled;
+  if ((sw & 0x006F) == 0x0007) return State::quickStopActive;
+  if ((sw & 0x004F) == 0x000F) return State::faultReactionActive;
+  if ((sw & 0x004F) == 0x0008) return State::fault;
+  return State::notReadyToSwitchOn;  // reserved combinations: treat as not ready
+}
+
+std::uint16_t statuswordOf(State state) noexcept {
+  switch (state) {
+    case State::notReadyToSwitchOn: return 0x0000;
+    case State::switchOnDisabled: return 0x0040;
+    case State::readyToSwitchOn: return 0x0031;
+    case State::switchedOn: return 0x0033;
+    case State::operationEnabled: return 0x0037;
+    case State::quickStopActive: return 0x0017;
+    case State::faultReactionActive: return 0x001F;
+    case State::fault: return 0x0018;
+  }
+  return 0x0000;
+}
+
+namespace {
+CanFrame frame(std::uint32_t id, std::uint8_t dlc) noexcept {
+  CanFrame f;
+  f.id = id;
+  f.dlc = dlc;
+  return f;
+}
+}  // namespace
+
+CanFrame makeNmt(NmtCommand command, std::uint8_t nodeId) noexcept {
+  CanFrame f = frame(kNmtId, 2);
+  f.data[0] = command;
+  f.data[1] = nodeId;
+  return f;
+}
+
+CanFrame makeSync() noexcept {
+  return frame(kSyncId, 0);
+}
+
+CanFrame makeRpdo1(std::uint8_t nodeId, const Rpdo1& pdo) noexcept {
+  CanFrame f = frame(kRpdo1Base + nodeId, 6);
+  le::Writer w(f.data.data());
+  w.u16(pdo.controlword);
+  w.i32(pdo.targetPosition);
+  return f;
+}
+
+CanFrame makeTpdo1(std::uint8_t nodeId, const Tpdo1& pdo) noexcept {
+  CanFrame f = frame(kTpdo1Base + nodeId, 6);
+  le::Writer w(f.data.data());
+  w.u16(pdo.statusword);
+  w.i32(pdo.actualPosition);
+  return f;
+}
+
+CanFrame makeEmcy(std::uint8_t nodeId, const Emcy& emcy) noexcept {
+  CanFrame f = frame(kEmcyBase + nodeId, 8);
+  le::Writer w(f.data.data());
+  w.u16(emcy.errorCode);
+  w.u8(emcy.errorRegister);
+  return f;
+}
+
+CanFrame makeHeartbeat(std::uint8_t nodeId, NmtState state) noexcept {
+  CanFrame f = frame(kHeartbeatBase + nodeId, 1);
+  f.data[0] = state;
+  return f;
+}
+
+bool decodeRpdo1(const CanFrame& f, Rpdo1& pdo) noexcept {
+  if (f.dlc != 6) return false;
+  le::Reader r(f.data.data());
+  pdo.controlword = r.u16();
+  pdo.targetPosition = r.i32();
+  return true;
+}
+
+bool decodeTpdo1(const CanFrame& f, Tpdo1& pdo) noexcept {
+  if (f.dlc != 6) return false;
+  le::Reader r(f.data.data());
+  pdo.statusword = r.u16();
+  pdo.actualPosition = r.i32();
+  return true;
+}
+
+bool decodeEmcy(const CanFrame& f, Emcy& emcy) noexcept {
+  if (f.dlc != 8) return false;
+  le::Reader r(f.data.data());
+  emcy.errorCode = r.u16();
+  emcy.errorRegister = r.u8();
+  return true;
+}
+
+}  // namespace isc::drivers::cia402

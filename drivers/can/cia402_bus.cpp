@@ -1,0 +1,231 @@
+#include "drivers/can/cia402_bus.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace isc::drivers {
+
+using cia402::State;
+namespace cw = cia402::controlword;
+
+Cia402Bus::Cia402Bus(const Cia402BusConfig& config, CanTransport& transport, const hal::Clock& clock)
+    : config_(config), transport_(transport), clock_(clock) {
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    const std::uint8_t id = config.nodeIds[j];
+    if (id < 1 || id > 127) throw std::invalid_argument("Cia402Bus: node id " + std::to_string(id) + " not in 1..127");
+    for (std::size_t k = 0; k < j; ++k) {
+      if (config.nodeIds[k] == id)
+        throw std::invalid_argument("Cia402Bus: node id " + std::to_string(id) + " used twice");
+    }
+    const JointScaling& s = config.scaling[j];
+    if (!(s.countsPerRad > 0.0) || !std::isfinite(s.countsPerRad) || (s.direction != 1 && s.direction != -1)) {
+      throw std::invalid_argument("Cia402Bus: joint " + std::to_string(j + 1) +
+                                  ": countsPerRad must be > 0 and direction +1 or -1");
+    }
+  }
+  if (!(config.heartbeatTimeout > 0.0) || !(config.cyclePeriod > 0.0) || config.maxFramesPerTick < 1) {
+    throw std::invalid_argument("Cia402Bus: heartbeatTimeout and cyclePeriod must be > 0, maxFramesPerTick >= 1");
+  }
+}
+
+double Cia402Bus::toRad(std::size_t j, std::int32_t counts) const noexcept {
+  const JointScaling& s = config_.scaling[j];
+  return s.direction * (static_cast<double>(counts) - static_cast<double>(s.offset)) / s.countsPerRad;
+}
+
+bool Cia402Bus::toCounts(std::size_t j, double q, std::int32_t& counts) const noexcept {
+  const JointScaling& s = config_.scaling[j];
+  const double c = std::round(static_cast<double>(s.offset) + s.direction * q * s.countsPerRad);
+  if (!std::isfinite(c) || c < std::numeric_limits<std::int32_t>::min() ||
+      c > std::numeric_limits<std::int32_t>::max()) {
+    return false;
+  }
+  counts = static_cast<std::int32_t>(c);
+  return true;
+}
+
+bool Cia402Bus::sendFrame(const CanFrame& frame) noexcept {
+  if (transport_.send(frame) != CanIo::ok) {
+    ++counters_.sendErrors;
+    return false;
+  }
+  ++counters_.framesSent;
+  return true;
+}
+
+hal::DriveResult Cia402Bus::start() noexcept {
+  bool ok = true;
+  for (const std::uint8_t id : config_.nodeIds) {
+    ok = sendFrame(cia402::makeNmt(cia402::kNmtStart, id)) && ok;
+    ++counters_.nmtStartsSent;
+  }
+  return ok ? hal::DriveResult::ok : hal::DriveResult::ioError;
+}
+
+int Cia402Bus::indexOf(std::uint32_t cobId, std::uint32_t base) const noexcept {
+  if (cobId <= base || cobId > base + 127) return -1;
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    if (cobId - base == config_.nodeIds[j]) return static_cast<int>(j);
+  }
+  return -1;
+}
+
+void Cia402Bus::handle(const CanFrame& f, double now) noexcept {
+  if (f.extended) {
+    ++counters_.unknownFrames;
+    return;
+  }
+  if (const int j = indexOf(f.id, cia402::kTpdo1Base); j >= 0) {
+    cia402::Tpdo1 pdo{};
+    if (!cia402::decodeTpdo1(f, pdo)) {
+      ++counters_.badLength;
+      return;
+    }
+    Node& n = nodes_[static_cast<std::size_t>(j)];
+    n.previousCounts = n.haveTpdo ? n.actualCounts : pdo.actualPosition;
+    n.actualCounts = pdo.actualPosition;
+    n.velocity =
+        (toRad(static_cast<std::size_t>(j), n.actualCounts) - toRad(static_cast<std::size_t>(j), n.previousCounts)) /
+        config_.cyclePeriod;
+    n.state = cia402::decodeStatusword(pdo.statusword);
+    n.haveTpdo = true;
+    n.lastTpdo = now;
+    ++counters_.tpdoReceived;
+  } else if (const int h = indexOf(f.id, cia402::kHeartbeatBase); h >= 0) {
+    if (f.dlc != 1) {
+      ++counters_.badLength;
+      return;
+    }
+    Node& n = nodes_[static_cast<std::size_t>(h)];
+    n.heartbeatSeen = true;
+    n.lastHeartbeat = now;
+    n.operational = f.data[0] == cia402::kNmtOperational;
+    ++counters_.heartbeatsReceived;
+    if (!n.operational && f.data[0] != cia402::kNmtStopped) {
+      // Booted or fell back to pre-operational: bring it back (bounded: once per heartbeat).
+      sendFrame(cia402::makeNmt(cia402::kNmtStart, config_.nodeIds[static_cast<std::size_t>(h)]));
+      ++counters_.nmtStartsSent;
+      n.haveTpdo = false;
+    }
+  } else if (const int e = indexOf(f.id, cia402::kEmcyBase); e >= 0) {
+    cia402::Emcy emcy{};
+    if (!cia402::decodeEmcy(f, emcy)) {
+      ++counters_.badLength;
+      return;
+    }
+    ++counters_.emcyReceived;
+    if (emcy.errorCode != 0) {  // 0x0000 is "error reset or no error"
+      Node& n = nodes_[static_cast<std::size_t>(e)];
+      n.emcyFault = true;
+      n.emcyCode = emcy.errorCode;
+    }
+  } else {
+    ++counters_.unknownFrames;
+  }
+}
+
+hal::JointDriveState Cia402Bus::read() noexcept {
+  const double now = clock_.now();
+  for (int i = 0; i < config_.maxFramesPerTick; ++i) {
+    CanFrame f;
+    if (transport_.receive(f) != CanIo::ok) break;
+    ++counters_.framesReceived;
+    handle(f, now);
+  }
+  hal::JointDriveState s;
+  s.timestamp = now;
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    Node& n = nodes_[j];
+    const bool up = n.heartbeatSeen && n.operational && n.haveTpdo &&
+                    (now - n.lastHeartbeat) <= config_.heartbeatTimeout &&
+                    (now - n.lastTpdo) <= config_.heartbeatTimeout;
+    if (n.linkUp && !up) ++counters_.heartbeatTimeouts;
+    n.linkUp = up;
+    if (n.haveTpdo) s.timestamp = std::min(s.timestamp, n.lastTpdo);
+    const auto i = static_cast<Eigen::Index>(j);
+    s.position[i] = toRad(j, n.actualCounts);
+    s.velocity[i] = n.velocity;
+    if (!up) {
+      s.status[j] = hal::DriveStatus::linkLost;
+    } else if (n.emcyFault || n.state == State::fault || n.state == State::faultReactionActive) {
+      s.status[j] = hal::DriveStatus::fault;
+    } else if (n.state == State::operationEnabled) {
+      s.status[j] = hal::DriveStatus::enabled;
+    } else if (n.state == State::quickStopActive) {
+      s.status[j] = hal::DriveStatus::quickStop;
+    } else {
+      s.status[j] = hal::DriveStatus::disabled;
+    }
+  }
+  return s;
+}
+
+std::uint16_t Cia402Bus::controlwordFor(Node& n) noexcept {
+  const bool inFault = n.state == State::fault || n.state == State::faultReactionActive;
+  if (n.faultResetPending) {
+    if (inFault) return (n.lastControlword & cw::kFaultReset) != 0 ? cw::kDisableVoltage : cw::kFaultReset;
+    n.faultResetPending = false;
+    n.emcyFault = false;
+    n.emcyCode = 0;
+  }
+  if (inFault || n.emcyFault) return cw::kDisableVoltage;
+  switch (mode_) {
+    case Mode::enable:
+      switch (n.state) {
+        case State::switchOnDisabled: return cw::kShutdown;
+        case State::readyToSwitchOn: return cw::kSwitchOn;
+        case State::switchedOn:
+        case State::operationEnabled: return cw::kEnableOperation;
+        default: return cw::kDisableVoltage;  // quick stop active, not ready: pass through switch-on disabled
+      }
+    case Mode::quickStop: return cw::kQuickStop;
+    case Mode::disable: return n.state == State::quickStopActive ? cw::kDisableVoltage : cw::kShutdown;
+  }
+  return cw::kDisableVoltage;
+}
+
+hal::DriveResult Cia402Bus::writePositionTargets(const JointVector& target) noexcept {
+  std::array<std::int32_t, hal::kJointsPerArm> counts{};
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    if (!toCounts(j, target[static_cast<Eigen::Index>(j)], counts[j])) return hal::DriveResult::rejected;
+  }
+  bool ok = true;
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    Node& n = nodes_[j];
+    const std::uint16_t c = controlwordFor(n);
+    // Until the drive follows, command where it is, so enabling never jumps.
+    const std::int32_t t = n.state == State::operationEnabled ? counts[j] : n.actualCounts;
+    ok = sendFrame(cia402::makeRpdo1(config_.nodeIds[j], {c, t})) && ok;
+    n.lastControlword = c;
+  }
+  ok = sendFrame(cia402::makeSync()) && ok;
+  return ok ? hal::DriveResult::ok : hal::DriveResult::ioError;
+}
+
+hal::DriveResult Cia402Bus::enable() noexcept {
+  mode_ = Mode::enable;
+  return hal::DriveResult::ok;
+}
+
+hal::DriveResult Cia402Bus::disable() noexcept {
+  mode_ = Mode::disable;
+  return hal::DriveResult::ok;
+}
+
+hal::DriveResult Cia402Bus::quickStop() noexcept {
+  mode_ = Mode::quickStop;
+  return hal::DriveResult::ok;
+}
+
+hal::DriveResult Cia402Bus::faultReset() noexcept {
+  mode_ = Mode::disable;
+  for (Node& n : nodes_) {
+    if (n.emcyFault || n.state == State::fault || n.state == State::faultReactionActive) n.faultResetPending = true;
+  }
+  return hal::DriveResult::ok;
+}
+
+}  // namespace isc::drivers

@@ -1,0 +1,104 @@
+#include "drivers/joint_udp/joint_udp_drives.hpp"
+
+#include <array>
+
+namespace isc::drivers {
+
+namespace w = joint_udp::wire;
+
+// The status byte numbering is hal::DriveStatus's (linkLost is decided on the host).
+static_assert(static_cast<std::uint8_t>(hal::DriveStatus::disabled) == w::kDisabled);
+static_assert(static_cast<std::uint8_t>(hal::DriveStatus::enabled) == w::kEnabled);
+static_assert(static_cast<std::uint8_t>(hal::DriveStatus::fault) == w::kFault);
+static_assert(static_cast<std::uint8_t>(hal::DriveStatus::quickStop) == w::kQuickStop);
+
+JointUdpDrives::JointUdpDrives(const UdpLinkConfig& config, const hal::Clock& clock)
+    : clock_(clock), link_(config, clock, w::kStateFrame, w::kCommandFrame, &w::decodeState) {}
+
+hal::JointDriveState JointUdpDrives::read() noexcept {
+  link_.poll();
+  hal::JointDriveState s;
+  s.timestamp = link_.everAccepted() ? link_.lastAcceptTime() : clock_.now();
+  if (link_.everAccepted()) {
+    const w::StatePayload& p = link_.latest();
+    for (int i = 0; i < 6; ++i) {
+      s.position[i] = p.position[i];
+      s.velocity[i] = p.velocity[i];
+    }
+    for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+      s.status[j] = static_cast<hal::DriveStatus>(p.status[j]);  // same numbering, validated by decodeState
+    }
+  }
+  if (!link_.linkUp()) s.status.fill(hal::DriveStatus::linkLost);
+  return s;
+}
+
+hal::DriveResult JointUdpDrives::writePositionTargets(const JointVector& target) noexcept {
+  if (!target.allFinite()) return hal::DriveResult::rejected;
+  w::CommandPayload c{};
+  for (int i = 0; i < 6; ++i) c.target[i] = target[i];
+  c.mode = mode_;
+  c.faultResetCount = faultResetCount_;
+  std::array<std::uint8_t, sizeof(w::CommandPayload)> bytes{};
+  w::encodeCommand(c, bytes.data());
+  return link_.send(bytes.data()) ? hal::DriveResult::ok : hal::DriveResult::ioError;
+}
+
+hal::DriveResult JointUdpDrives::enable() noexcept {
+  mode_ = w::kModeEnable;
+  return hal::DriveResult::ok;
+}
+hal::DriveResult JointUdpDrives::disable() noexcept {
+  mode_ = w::kModeDisable;
+  return hal::DriveResult::ok;
+}
+hal::DriveResult JointUdpDrives::quickStop() noexcept {
+  mode_ = w::kModeQuickStop;
+  return hal::DriveResult::ok;
+}
+hal::DriveResult JointUdpDrives::faultReset() noexcept {
+  ++faultResetCount_;
+  mode_ = w::kModeDisable;  // a reset drive comes back disabled; enable() is explicit
+  return hal::DriveResult::ok;
+}
+
+JointUdpDriveSimulator::JointUdpDriveSimulator(const UdpLinkConfig& config, const hal::Clock& clock,
+                                               const hal::SimJointDrivesParams& params, const JointVector& q0)
+    : link_(config, clock, w::kCommandFrame, w::kStateFrame, &w::decodeCommand), drives_(params, q0) {}
+
+void JointUdpDriveSimulator::step(double dt) noexcept {
+  if (link_.poll()) {
+    const w::CommandPayload& c = link_.latest();
+    JointVector target;
+    for (int i = 0; i < 6; ++i) target[i] = c.target[i];
+    drives_.writePositionTargets(target);
+    if (c.faultResetCount != lastFaultResetCount_) {
+      lastFaultResetCount_ = c.faultResetCount;
+      drives_.faultReset();
+    } else if (c.mode == w::kModeEnable) {
+      drives_.enable();
+    } else if (c.mode == w::kModeQuickStop) {
+      drives_.quickStop();
+    } else {
+      drives_.disable();
+    }
+  } else if (link_.everAccepted() && !link_.linkUp()) {
+    drives_.quickStop();
+  }
+  drives_.step(dt);
+  const hal::JointDriveState d = drives_.read();
+  w::StatePayload s{};
+  for (int i = 0; i < 6; ++i) {
+    s.position[i] = d.position[i];
+    s.velocity[i] = d.velocity[i];
+  }
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    const hal::DriveStatus st = d.status[j] == hal::DriveStatus::linkLost ? hal::DriveStatus::fault : d.status[j];
+    s.status[j] = static_cast<std::uint8_t>(st);
+  }
+  std::array<std::uint8_t, sizeof(w::StatePayload)> bytes{};
+  w::encodeState(s, bytes.data());
+  link_.send(bytes.data());
+}
+
+}  // namespace isc::drivers

@@ -1,0 +1,54 @@
+#include "drivers/virtuose/virtuose_udp_device.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+namespace isc::drivers {
+
+namespace w = virtuose::wire;
+
+VirtuoseUdpDevice::VirtuoseUdpDevice(const VirtuoseUdpConfig& config, const hal::Clock& clock)
+    : config_(config), clock_(clock), link_(config.link, clock, w::kStateFrame, w::kCommandFrame, &w::decodeState) {
+  if (!(config.maxForce > 0.0) || !(config.maxTorque > 0.0) || !std::isfinite(config.maxForce) ||
+      !std::isfinite(config.maxTorque)) {
+    throw std::invalid_argument("VirtuoseUdpDevice: maxForce and maxTorque must be finite and > 0");
+  }
+}
+
+hal::HapticState VirtuoseUdpDevice::read() noexcept {
+  link_.poll();
+  hal::HapticState s;
+  s.timestamp = link_.everAccepted() ? link_.lastAcceptTime() : clock_.now();
+  if (link_.everAccepted()) {
+    const w::StatePayload& p = link_.latest();
+    for (int i = 0; i < hal::kHapticDofs; ++i) {
+      s.position[i] = p.position[i];
+      s.velocity[i] = p.velocity[i];
+    }
+    s.buttons.deadman = (p.buttons & w::kButtonDeadman) != 0;
+    s.buttons.estop = (p.buttons & w::kButtonEstop) != 0;
+    s.sequence = link_.lastSequence();
+    s.status = p.deviceStatus == w::kDeviceFault ? hal::HapticLinkStatus::fault : hal::HapticLinkStatus::ok;
+  }
+  if (!link_.linkUp()) s.status = hal::HapticLinkStatus::linkLost;
+  return s;
+}
+
+hal::HapticWriteResult VirtuoseUdpDevice::write(const hal::HapticCommand& command) noexcept {
+  if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
+  w::CommandPayload c{};
+  for (int i = 0; i < hal::kHapticDofs; ++i) {
+    const double bound = i < 3 ? config_.maxForce : config_.maxTorque;
+    c.force[i] = std::clamp(command.force[i], -bound, bound);
+  }
+  const bool armed = link_.linkUp() && (link_.latest().buttons & w::kButtonDeadman) != 0 &&
+                     (link_.latest().buttons & w::kButtonEstop) == 0;
+  c.flags = armed ? w::kFlagForcesEnabled : 0u;
+  std::array<std::uint8_t, sizeof(w::CommandPayload)> bytes{};
+  w::encodeCommand(c, bytes.data());
+  return link_.send(bytes.data()) ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
+}
+
+}  // namespace isc::drivers

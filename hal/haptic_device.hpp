@@ -1,0 +1,61 @@
+#pragma once
+// hal::HapticDevice — the operator's Virtuose 6D, reduced to the 4 DOFs the
+// shared-control law uses.
+//
+// DOF layout of y (the master position, paper eq. 14):
+//   y[0], y[1], y[2]: handle translation along the device base x, y, z axes (m) —
+//                     the three commands that reshape the trajectory;
+//   y[3]:             handle rotation about the device base z axis (rad) — the
+//                     command along the trajectory (u).
+// The two remaining rotations (about x and y) are not read nor commanded by the
+// firmware: the device side (Haption controller or the bundled simulator) holds them
+// at zero with a stiff software spring, so the handle cannot drift in them.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace isc::hal {
+
+inline constexpr int kHapticDofs = 4;
+using HapticVector = Eigen::Matrix<double, kHapticDofs, 1>;
+
+enum class HapticLinkStatus : std::uint8_t {
+  ok,        ///< fresh state received within the link timeout
+  linkLost,  ///< no valid state for longer than the link timeout (or never)
+  fault,     ///< the device reports a fault (amplifiers off, calibration lost, …)
+};
+
+struct HapticButtons {
+  bool deadman = false;  ///< operator presence / enable switch: forces are applied only while held
+  bool estop = false;    ///< the device's emergency-stop button is pressed (true = stop)
+};
+
+struct HapticState {
+  HapticVector position = HapticVector::Zero();  ///< y: m, m, m, rad (layout above)
+  HapticVector velocity = HapticVector::Zero();  ///< dy/dt: m/s, m/s, m/s, rad/s
+  double timestamp = 0.0;                        ///< host Clock time the state was received (s)
+  std::uint64_t sequence = 0;                    ///< sequence number of the accepted device datagram
+  HapticLinkStatus status = HapticLinkStatus::linkLost;
+  HapticButtons buttons{};
+};
+
+struct HapticCommand {
+  HapticVector force = HapticVector::Zero();  ///< tau: N, N, N, Nm on the 4 DOFs (layout above)
+};
+
+enum class HapticWriteResult : std::uint8_t {
+  ok,
+  rejected,  ///< a non-finite force: nothing was sent
+  ioError,   ///< the transport refused the command (e.g. socket buffer full)
+};
+
+/// One device. read() and write() are non-blocking, allocation-free and called once
+/// per tick: read() → step → write().
+class HapticDevice {
+ public:
+  virtual ~HapticDevice() = default;
+  virtual HapticState read() noexcept = 0;
+  virtual HapticWriteResult write(const HapticCommand& command) noexcept = 0;
+};
+
+}  // namespace isc::hal

@@ -1,0 +1,92 @@
+// The candump recorder and the SocketCAN transport's start-up error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "drivers/can/candump_recorder.hpp"
+#include "drivers/can/cia402.hpp"
+#include "drivers/can/inprocess_can_transport.hpp"
+#include "drivers/can/socketcan_transport.hpp"
+#include "hal/sim/simulated_clock.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace isc::drivers {
+namespace {
+
+TEST(CandumpRecorder, WritesCandumpLogLines) {
+  CandumpRecorder rec(1024, "can0");
+  CanFrame f;
+  f.id = 0x123;
+  f.dlc = 4;
+  f.data = {0xDE, 0xAD, 0xBE, 0xEF};
+  test::NoAllocGuard guard;
+  rec.record(1700000000.0, f);
+  rec.record(12.0000015, cia402::makeSync());
+  CanFrame e;
+  e.id = 0x1ABCDEF0;
+  e.extended = true;
+  e.dlc = 1;
+  e.data[0] = 0x7;
+  rec.record(3.25, e);
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_EQ(rec.text(),
+            "(1700000000.000000) can0 123#DEADBEEF\n"
+            "(12.000002) can0 080#\n"
+            "(3.250000) can0 1ABCDEF0#07\n");
+}
+
+TEST(CandumpRecorder, FullBufferDropsAndFlushEmpties) {
+  CandumpRecorder rec(40, "can1");
+  CanFrame f;
+  f.id = 0x7FF;
+  f.dlc = 8;
+  rec.record(1.0, f);  // 39 bytes
+  rec.record(2.0, f);
+  EXPECT_EQ(rec.droppedFrames(), 1u);
+  std::FILE* tmp = std::tmpfile();
+  ASSERT_NE(tmp, nullptr);
+  EXPECT_TRUE(rec.flush(tmp));
+  EXPECT_EQ(rec.text().size(), 0u);
+  std::rewind(tmp);
+  char line[64] = {};
+  ASSERT_NE(std::fgets(line, sizeof(line), tmp), nullptr);
+  EXPECT_EQ(std::string(line), "(1.000000) can1 7FF#0000000000000000\n");
+  std::fclose(tmp);
+}
+
+TEST(RecordingCanTransport, RecordsBothDirections) {
+  std::array<Cia402SimNodeParams, 1> nodes{};
+  nodes[0].nodeId = 7;
+  InProcessCanTransport bus{nodes};
+  CandumpRecorder rec(4096, "can0");
+  hal::SimulatedClock clock(1.5);
+  RecordingCanTransport recording(bus, rec, clock);
+  ASSERT_EQ(recording.send(cia402::makeNmt(cia402::kNmtStart, 7)), CanIo::ok);
+  bus.advance(0.001);  // boot-up message
+  CanFrame f;
+  ASSERT_EQ(recording.receive(f), CanIo::ok);
+  EXPECT_EQ(rec.text(), "(1.500000) can0 000#0107\n(1.500000) can0 707#00\n");
+}
+
+TEST(SocketCanTransport, OpeningFailsWithAMessageNamingTheInterface) {
+  // This host has no PF_CAN (or, if it has, no such interface): either way start-up
+  // must fail clearly, naming the interface.
+  try {
+    SocketCanTransport t("isc_nocan0");
+    FAIL() << "opened a CAN interface that does not exist";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("isc_nocan0"), std::string::npos) << what;
+    const bool noKernel =
+        what.find("the kernel has no CAN support") != std::string::npos && what.find("can_raw") != std::string::npos;
+    const bool noInterface = what.find("no such CAN interface") != std::string::npos;
+    EXPECT_TRUE(noKernel || noInterface) << what;
+    std::printf("[ info     ] %s\n", what.c_str());
+  }
+  EXPECT_THROW(SocketCanTransport(""), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace isc::drivers

@@ -1,0 +1,278 @@
+// Cia402Bus (host) against simulated CiA 402 nodes on the in-process bus.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "drivers/can/cia402_bus.hpp"
+#include "drivers/can/inprocess_can_transport.hpp"
+#include "hal/sim/simulated_clock.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace isc::drivers {
+namespace {
+
+constexpr double kDt = 0.001;
+constexpr double kCountsPerRad = 100000.0;
+
+Cia402BusConfig busConfig() {
+  Cia402BusConfig c;
+  c.nodeIds = {11, 12, 13, 14, 15, 16};
+  for (JointScaling& s : c.scaling) s = {kCountsPerRad, 1000, 1};
+  c.scaling[1].direction = -1;
+  c.heartbeatTimeout = 0.03;
+  c.cyclePeriod = kDt;
+  return c;
+}
+
+std::array<Cia402SimNodeParams, 6> nodeParams() {
+  std::array<Cia402SimNodeParams, 6> p{};
+  for (std::size_t j = 0; j < 6; ++j) {
+    p[j].nodeId = static_cast<std::uint8_t>(11 + j);
+    p[j].timeConstant = 0.01;
+    p[j].heartbeatPeriod = 0.01;
+    p[j].initialPosition = 1000 + 5000 * static_cast<std::int32_t>(j);  // q_j = 0.05 j rad (joint 2 mirrored)
+  }
+  return p;
+}
+
+class Cia402BusTest : public ::testing::Test {
+ protected:
+  Cia402BusTest() : bus(busConfig(), transport, clock) {}
+
+  /// One cycle: read → write (RPDOs + SYNC) → the bus time advances by kDt.
+  hal::JointDriveState tick(const JointVector& target) {
+    const hal::JointDriveState s = bus.read();
+    bus.writePositionTargets(target);
+    transport.advance(kDt);
+    clock.advance(kDt);
+    return s;
+  }
+  hal::JointDriveState bringUp() {
+    EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+    hal::JointDriveState s;
+    for (int k = 0; k < 15; ++k) s = tick(hold);
+    bus.enable();
+    for (int k = 0; k < 6; ++k) s = tick(hold);
+    return s;
+  }
+
+  std::array<Cia402SimNodeParams, 6> params = nodeParams();
+  InProcessCanTransport transport{params};
+  hal::SimulatedClock clock{1.0};
+  Cia402Bus bus;
+  JointVector hold = JointVector::Zero();
+};
+
+TEST_F(Cia402BusTest, BeforeHeartbeatsEveryDriveIsLinkLost) {
+  const hal::JointDriveState s = bus.read();
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::linkLost);
+}
+
+TEST_F(Cia402BusTest, BringUpReachesOperationEnabledWithoutMoving) {
+  hold = bus.read().position;  // not known yet: zeros; targets are replaced by actual until enabled
+  EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+  hal::JointDriveState s;
+  for (int k = 0; k < 15; ++k) s = tick(hold);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::disabled);
+  EXPECT_NEAR(s.position[3], 0.15, 1e-12);
+  EXPECT_NEAR(s.position[1], -0.05, 1e-12);  // direction -1
+  hold = s.position;
+  bus.enable();
+  for (int k = 0; k < 6; ++k) s = tick(hold);
+  ASSERT_TRUE(s.allEnabled());
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_EQ(bus.driveState(j), cia402::State::operationEnabled);
+    EXPECT_EQ(transport.node(j).position(), params[j].initialPosition);
+  }
+}
+
+TEST_F(Cia402BusTest, CyclicTargetIsFollowed) {
+  hold = JointVector::Zero();
+  bus.start();
+  for (int k = 0; k < 15; ++k) hold = tick(hold).position;
+  bus.enable();
+  hal::JointDriveState s;
+  for (int k = 0; k < 6; ++k) s = tick(hold);
+  ASSERT_TRUE(s.allEnabled());
+  JointVector target;
+  target << 0.2, -0.1, 0.3, 0.0, -0.25, 0.1;
+  for (int k = 0; k < 200; ++k) s = tick(target);
+  EXPECT_LT((s.position - target).cwiseAbs().maxCoeff(), 1e-4);
+  std::int32_t counts = 0;
+  ASSERT_TRUE(bus.toCounts(1, target[1], counts));
+  EXPECT_EQ(transport.node(1).latchedTarget(), counts);
+  EXPECT_EQ(counts, 1000 + 10000);  // -1 * -0.1 rad * 1e5 + offset
+  EXPECT_NEAR(s.velocity.cwiseAbs().maxCoeff(), 0.0, 1e-3);
+}
+
+TEST_F(Cia402BusTest, EmcyReportsFaultUntilResetThenReenables) {
+  hal::JointDriveState s = bringUp();
+  ASSERT_TRUE(s.allEnabled());
+  hold = s.position;
+  transport.injectFault(2, 0x2310);  // over-current
+  s = tick(hold);
+  s = tick(hold);
+  EXPECT_EQ(s.status[2], hal::DriveStatus::fault);
+  EXPECT_EQ(bus.lastEmcyCode(2), 0x2310);
+  EXPECT_EQ(s.status[0], hal::DriveStatus::enabled);
+  EXPECT_EQ(bus.counters().emcyReceived, 1u);
+  bus.enable();  // enabling does not clear a fault
+  for (int k = 0; k < 5; ++k) s = tick(hold);
+  EXPECT_EQ(s.status[2], hal::DriveStatus::fault);
+  bus.faultReset();
+  for (int k = 0; k < 6; ++k) s = tick(hold);
+  EXPECT_EQ(s.status[2], hal::DriveStatus::disabled);
+  EXPECT_EQ(bus.lastEmcyCode(2), 0);
+  bus.enable();
+  for (int k = 0; k < 6; ++k) s = tick(hold);
+  EXPECT_TRUE(s.allEnabled());
+}
+
+TEST_F(Cia402BusTest, HeartbeatLossIsLinkLostThenRecovers) {
+  hal::JointDriveState s = bringUp();
+  ASSERT_TRUE(s.allEnabled());
+  transport.node(4).setSilent(true);
+  for (int k = 0; k < 25; ++k) s = tick(s.position);
+  EXPECT_EQ(s.status[4], hal::DriveStatus::enabled);  // within the 30 ms timeout
+  for (int k = 0; k < 20; ++k) s = tick(s.position);
+  EXPECT_EQ(s.status[4], hal::DriveStatus::linkLost);
+  EXPECT_EQ(s.status[3], hal::DriveStatus::enabled);
+  EXPECT_EQ(bus.counters().heartbeatTimeouts, 1u);
+  transport.node(4).setSilent(false);
+  for (int k = 0; k < 15; ++k) s = tick(s.position);
+  EXPECT_EQ(s.status[4], hal::DriveStatus::enabled);
+}
+
+TEST_F(Cia402BusTest, WithoutSyncTheStatesAgeAndTheDrivesAreLinkLost) {
+  hal::JointDriveState s = bringUp();
+  ASSERT_TRUE(s.allEnabled());
+  const double lastState = s.timestamp;
+  for (int k = 0; k < 40; ++k) {  // heartbeats keep coming, no SYNC → no TPDO
+    s = bus.read();
+    transport.advance(kDt);
+    clock.advance(kDt);
+  }
+  EXPECT_DOUBLE_EQ(s.timestamp, lastState + kDt);  // the last TPDO arrived one tick after that read
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::linkLost);
+  EXPECT_GT(bus.counters().heartbeatsReceived, 20u);
+}
+
+TEST_F(Cia402BusTest, RebootedNodeIsRestartedAndReenabled) {
+  hal::JointDriveState s = bringUp();
+  ASSERT_TRUE(s.allEnabled());
+  const std::uint64_t starts = bus.counters().nmtStartsSent;
+  transport.node(0).reboot();
+  for (int k = 0; k < 30; ++k) s = tick(s.position);
+  EXPECT_GT(bus.counters().nmtStartsSent, starts);
+  EXPECT_TRUE(s.allEnabled());
+}
+
+TEST_F(Cia402BusTest, QuickStopHolds) {
+  hal::JointDriveState s = bringUp();
+  bus.quickStop();
+  for (int k = 0; k < 3; ++k) s = tick(s.position);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::quickStop);
+  const JointVector q = s.position;
+  for (int k = 0; k < 50; ++k) s = tick(q + JointVector::Constant(0.1));
+  EXPECT_LT((s.position - q).cwiseAbs().maxCoeff(), 1e-9);
+  bus.disable();
+  for (int k = 0; k < 3; ++k) s = tick(q);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::disabled);
+}
+
+TEST_F(Cia402BusTest, BadTargetsAndBusOffAreResults) {
+  bringUp();
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Constant(std::nan(""))), hal::DriveResult::rejected);
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Constant(1e6)), hal::DriveResult::rejected);  // > int32 counts
+  transport.setBusOff(true);
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Zero()), hal::DriveResult::ioError);
+  EXPECT_GT(bus.counters().sendErrors, 0u);
+}
+
+TEST_F(Cia402BusTest, ForeignAndMalformedFramesAreCountedNotApplied) {
+  hal::JointDriveState s = bringUp();
+  struct Injector : CanTransport {
+    CanIo send(const CanFrame&) noexcept override { return CanIo::ok; }
+    CanIo receive(CanFrame& f) noexcept override {
+      if (n >= frames.size()) return CanIo::wouldBlock;
+      f = frames[n++];
+      return CanIo::ok;
+    }
+    std::array<CanFrame, 3> frames{};
+    std::size_t n = 0;
+  } injector;
+  injector.frames[0] = cia402::makeTpdo1(40, {0x0008, 0});  // node 40 is not ours
+  injector.frames[1] = cia402::makeTpdo1(11, {0x0008, 0});
+  injector.frames[1].dlc = 4;
+  injector.frames[2] = cia402::makeEmcy(12, {0x1000, 1});
+  injector.frames[2].dlc = 3;
+  Cia402Bus other(busConfig(), injector, clock);
+  other.read();
+  EXPECT_EQ(other.counters().unknownFrames, 1u);
+  EXPECT_EQ(other.counters().badLength, 2u);
+  EXPECT_TRUE(s.allEnabled());
+}
+
+TEST_F(Cia402BusTest, CyclesDoNotAllocate) {
+  hal::JointDriveState s = bringUp();
+  const JointVector q = s.position;
+  test::NoAllocGuard guard;
+  for (int k = 0; k < 500; ++k) s = tick(q + JointVector::Constant(1e-4 * k));
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_TRUE(s.allEnabled());
+}
+
+TEST_F(Cia402BusTest, EmcyErrorResetCodeIsNotAFault) {
+  hal::JointDriveState s = bringUp();
+  struct OneFrame : CanTransport {
+    CanIo send(const CanFrame&) noexcept override { return CanIo::ok; }
+    CanIo receive(CanFrame& f) noexcept override {
+      if (done) return CanIo::wouldBlock;
+      done = true;
+      f = cia402::makeEmcy(13, {0x0000, 0});  // "error reset / no error"
+      return CanIo::ok;
+    }
+    bool done = false;
+  } emcyReset;
+  Cia402Bus other(busConfig(), emcyReset, clock);
+  other.read();
+  EXPECT_EQ(other.counters().emcyReceived, 1u);
+  EXPECT_EQ(other.lastEmcyCode(2), 0);
+  EXPECT_TRUE(s.allEnabled());
+}
+
+TEST(InProcessCanTransport, AFullReceiveQueueDropsAndCounts) {
+  std::array<Cia402SimNodeParams, 1> one{};
+  one[0].nodeId = 1;
+  InProcessCanTransport bus{one};
+  ASSERT_EQ(bus.send(cia402::makeNmt(cia402::kNmtStart, 1)), CanIo::ok);
+  for (int k = 0; k < 300; ++k) bus.send(cia402::makeSync());  // one TPDO each, nobody reading
+  EXPECT_EQ(bus.droppedFrames(), 300u - InProcessCanTransport::kQueueCapacity);
+  CanFrame f;
+  std::size_t n = 0;
+  while (bus.receive(f) == CanIo::ok) ++n;
+  EXPECT_EQ(n, InProcessCanTransport::kQueueCapacity);
+}
+
+TEST(Cia402BusConfig, IsValidatedAtStartUp) {
+  std::array<Cia402SimNodeParams, 0> none{};
+  InProcessCanTransport transport{none};
+  hal::SimulatedClock clock;
+  Cia402BusConfig c = busConfig();
+  c.nodeIds[5] = 11;
+  EXPECT_THROW(Cia402Bus(c, transport, clock), std::invalid_argument);
+  c = busConfig();
+  c.nodeIds[0] = 0;
+  EXPECT_THROW(Cia402Bus(c, transport, clock), std::invalid_argument);
+  c = busConfig();
+  c.scaling[3].countsPerRad = 0.0;
+  EXPECT_THROW(Cia402Bus(c, transport, clock), std::invalid_argument);
+  c = busConfig();
+  c.scaling[3].direction = 2;
+  EXPECT_THROW(Cia402Bus(c, transport, clock), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace isc::drivers

@@ -1,0 +1,87 @@
+// CiA 402 frames and state machine pieces: PDO round trips, statusword decoding.
+#include <gtest/gtest.h>
+
+#include "drivers/can/cia402.hpp"
+#include "drivers/can/cia402_sim_node.hpp"
+
+namespace isc::drivers::cia402 {
+namespace {
+
+TEST(Cia402, StatuswordOfEveryStateDecodesBack) {
+  for (State s : {State::notReadyToSwitchOn, State::switchOnDisabled, State::readyToSwitchOn, State::switchedOn,
+                  State::operationEnabled, State::quickStopActive, State::faultReactionActive, State::fault}) {
+    EXPECT_EQ(decodeStatusword(statuswordOf(s)), s);
+    // Manufacturer and unrelated bits (warning 7, remote 9, target reached 10) do not change the state.
+    EXPECT_EQ(decodeStatusword(static_cast<std::uint16_t>(statuswordOf(s) | 0x0680)), s);
+  }
+  EXPECT_EQ(decodeStatusword(0x0237), State::operationEnabled);  // a typical drive's "remote, enabled"
+  EXPECT_EQ(decodeStatusword(0x0008), State::fault);
+}
+
+TEST(Cia402, PdosRoundTripLittleEndian) {
+  const CanFrame r = makeRpdo1(5, {controlword::kEnableOperation, -123456});
+  EXPECT_EQ(r.id, 0x205u);
+  EXPECT_EQ(r.dlc, 6);
+  EXPECT_EQ(r.data[0], 0x0F);
+  EXPECT_EQ(r.data[1], 0x00);
+  Rpdo1 rb{};
+  ASSERT_TRUE(decodeRpdo1(r, rb));
+  EXPECT_EQ(rb.targetPosition, -123456);
+  const CanFrame t = makeTpdo1(5, {0x0237, 7654321});
+  EXPECT_EQ(t.id, 0x185u);
+  Tpdo1 tb{};
+  ASSERT_TRUE(decodeTpdo1(t, tb));
+  EXPECT_EQ(tb.statusword, 0x0237);
+  EXPECT_EQ(tb.actualPosition, 7654321);
+  CanFrame shortFrame = t;
+  shortFrame.dlc = 5;
+  EXPECT_FALSE(decodeTpdo1(shortFrame, tb));
+  const CanFrame e = makeEmcy(5, {0x2310, 0x03});
+  EXPECT_EQ(e.id, 0x085u);
+  Emcy eb{};
+  ASSERT_TRUE(decodeEmcy(e, eb));
+  EXPECT_EQ(eb.errorCode, 0x2310);
+  const CanFrame n = makeNmt(kNmtStart, 5);
+  EXPECT_EQ(n.id, 0u);
+  EXPECT_EQ(n.data[0], 0x01);
+  EXPECT_EQ(n.data[1], 5);
+  EXPECT_EQ(makeHeartbeat(5, kNmtOperational).id, 0x705u);
+  EXPECT_EQ(makeSync().dlc, 0);
+}
+
+struct Sink : CanFrameSink {
+  void deliver(const CanFrame& f) noexcept override { last = f, ++count; }
+  CanFrame last{};
+  int count = 0;
+};
+
+TEST(Cia402SimNode, WalksThePowerStateMachineAndIgnoresPdosBeforeNmtStart) {
+  Sink sink;
+  Cia402SimNode node({3, 0.01, 1e6, 0.01, 0});
+  node.onFrame(makeRpdo1(3, {controlword::kShutdown, 0}), sink);
+  EXPECT_EQ(node.state(), State::switchOnDisabled);  // pre-operational: PDO ignored
+  node.onFrame(makeNmt(kNmtStart, 3), sink);
+  EXPECT_EQ(node.nmtState(), kNmtOperational);
+  node.onFrame(makeRpdo1(3, {controlword::kEnableOperation, 0}), sink);
+  EXPECT_EQ(node.state(), State::switchOnDisabled);  // no shortcut past ready to switch on
+  node.onFrame(makeRpdo1(3, {controlword::kShutdown, 0}), sink);
+  EXPECT_EQ(node.state(), State::readyToSwitchOn);
+  node.onFrame(makeRpdo1(3, {controlword::kSwitchOn, 0}), sink);
+  EXPECT_EQ(node.state(), State::switchedOn);
+  node.onFrame(makeRpdo1(3, {controlword::kEnableOperation, 0}), sink);
+  EXPECT_EQ(node.state(), State::operationEnabled);
+  node.onFrame(makeRpdo1(3, {controlword::kQuickStop, 0}), sink);
+  EXPECT_EQ(node.state(), State::quickStopActive);
+  node.onFrame(makeRpdo1(3, {controlword::kDisableVoltage, 0}), sink);
+  EXPECT_EQ(node.state(), State::switchOnDisabled);
+  node.injectFault(0x5530, sink);
+  EXPECT_EQ(sink.last.id, 0x083u);
+  EXPECT_EQ(node.state(), State::fault);
+  node.onFrame(makeRpdo1(3, {controlword::kFaultReset, 0}), sink);
+  EXPECT_EQ(node.state(), State::switchOnDisabled);  // rising edge of bit 7
+  node.onFrame(makeSync(), sink);
+  EXPECT_EQ(sink.last.id, 0x183u);
+}
+
+}  // namespace
+}  // namespace isc::drivers::cia402

@@ -1,0 +1,286 @@
+// The Virtuose UDP link over loopback through a faulty proxy: nothing bad is ever
+// applied, every drop is counted, the link is lost after the timeout and recovers.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "drivers/common/crc32.hpp"
+#include "drivers/virtuose/virtuose_device_simulator.hpp"
+#include "drivers/virtuose/virtuose_udp_device.hpp"
+#include "hal/sim/simulated_clock.hpp"
+#include "tests/drivers/support/udp_proxy.hpp"
+#include "tests/support/alloc_counter.hpp"
+
+namespace isc::drivers {
+namespace {
+
+using Action = test::UdpProxy::Action;
+namespace w = virtuose::wire;
+
+constexpr double kTimeout = 0.05;
+
+class VirtuoseLink : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    UdpLinkConfig pc;
+    pc.peerPort = proxy.driverFacingPort();
+    pc.linkTimeout = kTimeout;
+    VirtuoseUdpConfig config;
+    config.link = pc;
+    config.maxForce = 10.0;
+    config.maxTorque = 0.5;
+    driver = std::make_unique<VirtuoseUdpDevice>(config, clock);
+    UdpLinkConfig dev;
+    dev.peerPort = proxy.deviceFacingPort();
+    dev.linkTimeout = kTimeout;
+    device = std::make_unique<VirtuoseDeviceSimulator>(dev, clock);
+    proxy.connect(device->localPort(), driver->localPort());
+  }
+
+  /// The device publishes y = (x, 0, 0, 0); the proxy forwards it (with its script).
+  void publish(double x, bool deadman = true) {
+    hal::HapticVector y = hal::HapticVector::Zero();
+    y[0] = x;
+    ASSERT_TRUE(device->publish(y, hal::HapticVector::Zero(), {deadman, false}, false));
+    proxy.pump(1);
+  }
+  hal::HapticState readAccepted(std::uint64_t accepted) {
+    return test::readUntil([&] { return driver->read(); },
+                           [&](const hal::HapticState&) { return driver->counters().accepted >= accepted; });
+  }
+
+  hal::SimulatedClock clock{100.0};
+  test::UdpProxy proxy;
+  std::unique_ptr<VirtuoseUdpDevice> driver;
+  std::unique_ptr<VirtuoseDeviceSimulator> device;
+};
+
+TEST_F(VirtuoseLink, GivenNoDatagramYetThenLinkLost) {
+  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::linkLost);
+}
+
+TEST_F(VirtuoseLink, StateAndCommandTravelBothWays) {
+  publish(0.01);
+  const hal::HapticState s = readAccepted(1);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+  EXPECT_DOUBLE_EQ(s.position[0], 0.01);
+  EXPECT_TRUE(s.buttons.deadman);
+  EXPECT_EQ(s.sequence, 1u);
+
+  hal::HapticCommand c;
+  c.force << 20.0, -1.0, 2.0, -3.0;  // clamped to 10 N and 0.5 Nm
+  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::ok);
+  proxy.pump();
+  test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
+  EXPECT_EQ(device->appliedForce(), (hal::HapticVector() << 10.0, -1.0, 2.0, -0.5).finished());
+
+  c.force[2] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(driver->write(c), hal::HapticWriteResult::rejected);
+}
+
+TEST_F(VirtuoseLink, WithoutDeadmanForcesAreSentDisabled) {
+  publish(0.0, /*deadman=*/false);
+  readAccepted(1);
+  hal::HapticCommand c;
+  c.force << 1.0, 1.0, 1.0, 0.1;
+  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::ok);
+  proxy.pump();
+  test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
+  EXPECT_EQ(device->appliedForce(), hal::HapticVector::Zero());
+}
+
+TEST_F(VirtuoseLink, DroppedDatagramKeepsThePreviousState) {
+  publish(0.01);
+  readAccepted(1);
+  proxy.script({Action::drop});
+  publish(0.02);
+  const hal::HapticState s = driver->read();
+  EXPECT_DOUBLE_EQ(s.position[0], 0.01);
+  EXPECT_EQ(driver->counters().received, 1u);
+  publish(0.03);
+  EXPECT_DOUBLE_EQ(readAccepted(2).position[0], 0.03);
+}
+
+TEST_F(VirtuoseLink, DuplicateIsCountedStale) {
+  proxy.script({Action::duplicate});
+  publish(0.01);
+  test::readUntil([&] { return driver->read(); },
+                  [&](const hal::HapticState&) { return driver->counters().received >= 2; });
+  EXPECT_EQ(driver->counters().accepted, 1u);
+  EXPECT_EQ(driver->counters().stale, 1u);
+}
+
+TEST_F(VirtuoseLink, ReorderedAndDelayedDatagramsAreNeverApplied) {
+  proxy.script({Action::hold});  // A held, B overtakes it
+  publish(0.01);
+  publish(0.02);
+  EXPECT_DOUBLE_EQ(readAccepted(1).position[0], 0.02);
+  proxy.releaseHeld();  // A arrives late
+  const hal::HapticState s = test::readUntil([&] { return driver->read(); },
+                                             [&](const hal::HapticState&) { return driver->counters().stale >= 1; });
+  EXPECT_DOUBLE_EQ(s.position[0], 0.02);
+  EXPECT_EQ(driver->counters().stale, 1u);
+  EXPECT_EQ(s.sequence, 2u);
+}
+
+TEST_F(VirtuoseLink, CorruptedDatagramFailsTheChecksum) {
+  proxy.script({Action::corrupt});
+  publish(0.05);
+  const hal::HapticState s = test::readUntil([&] { return driver->read(); },
+                                             [&](const hal::HapticState&) { return driver->counters().received >= 1; });
+  EXPECT_EQ(driver->counters().badChecksum, 1u);
+  EXPECT_EQ(driver->counters().accepted, 0u);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);
+  EXPECT_DOUBLE_EQ(s.position[0], 0.0);
+}
+
+TEST_F(VirtuoseLink, ForeignSenderIsIgnoredAndCannotAdvanceTheSequence) {
+  UdpSocket foreign("127.0.0.1", 0);
+  w::StatePayload p{{0.9, 0, 0, 0}, {0, 0, 0, 0}, w::kButtonDeadman, w::kDeviceOk, {}};
+  std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
+  w::encodeState(p, payload.data());
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> frame{};
+  datagram::encodeFrame(w::kStateFrame, 1000000, 0, payload.data(), frame.data());
+  ASSERT_TRUE(foreign.sendTo(makeAddress("127.0.0.1", driver->localPort()), frame.data(), frame.size()));
+  test::readUntil([&] { return driver->read(); },
+                  [&](const hal::HapticState&) { return driver->counters().received >= 1; });
+  EXPECT_EQ(driver->counters().wrongPeer, 1u);
+  publish(0.01);  // sequence 1 from the real device is still accepted
+  EXPECT_DOUBLE_EQ(readAccepted(1).position[0], 0.01);
+}
+
+TEST_F(VirtuoseLink, MalformedDatagramsFromThePeerAreCountedByKind) {
+  w::StatePayload p{{0.7, 0, 0, 0}, {0, 0, 0, 0}, 0, w::kDeviceOk, {}};
+  std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
+  w::encodeState(p, payload.data());
+  std::array<std::uint8_t, 1024> big{};
+  datagram::encodeFrame(w::kStateFrame, 5, 0, payload.data(), big.data());
+  const std::size_t size = w::kStateFrame.datagramSize();
+
+  proxy.injectToDriver(big.data(), size - 1);  // short
+  proxy.injectToDriver(big.data(), 600);       // oversized (beyond the receive buffer)
+  datagram::FrameSpec wrongMagic = w::kStateFrame;
+  wrongMagic.magic = 0x4A435349u;
+  std::array<std::uint8_t, 1024> other{};
+  datagram::encodeFrame(wrongMagic, 6, 0, payload.data(), other.data());
+  proxy.injectToDriver(other.data(), size);
+  datagram::FrameSpec wrongType = w::kStateFrame;
+  wrongType.type = w::kCommand;
+  datagram::encodeFrame(wrongType, 7, 0, payload.data(), other.data());
+  proxy.injectToDriver(other.data(), size);
+  datagram::encodeFrame(w::kStateFrame, 9, 0, payload.data(), other.data());
+  other[4] = 2;  // version 2, CRC made valid again
+  const std::uint32_t crc = crc32(other.data(), size - 4);
+  for (std::size_t i = 0; i < 4; ++i) other[size - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
+  proxy.injectToDriver(other.data(), size);
+  other[4] = 1;  // back to version 1, CRC now wrong
+  proxy.injectToDriver(other.data(), size);
+  p.position[1] = std::numeric_limits<double>::infinity();
+  w::encodeState(p, payload.data());
+  datagram::encodeFrame(w::kStateFrame, 8, 0, payload.data(), other.data());
+  proxy.injectToDriver(other.data(), size);
+
+  const hal::HapticState s = test::readUntil([&] { return driver->read(); },
+                                             [&](const hal::HapticState&) { return driver->counters().received >= 7; });
+  const LinkCounters& c = driver->counters();
+  EXPECT_EQ(c.badSize, 2u);
+  EXPECT_EQ(c.badMagic, 1u);
+  EXPECT_EQ(c.badType, 1u);
+  EXPECT_EQ(c.badVersion, 1u);
+  EXPECT_EQ(c.badChecksum, 1u);
+  EXPECT_EQ(c.badValue, 1u);
+  EXPECT_EQ(c.accepted, 0u);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);
+}
+
+TEST_F(VirtuoseLink, AFloodIsDrainedAtMostEightPerTick) {
+  w::StatePayload p{{0.1, 0, 0, 0}, {0, 0, 0, 0}, 0, w::kDeviceOk, {}};
+  std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
+  w::encodeState(p, payload.data());
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> frame{};
+  for (std::uint64_t seq = 1; seq <= 20; ++seq) {
+    datagram::encodeFrame(w::kStateFrame, seq, 0, payload.data(), frame.data());
+    proxy.injectToDriver(frame.data(), frame.size());
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  driver->read();
+  EXPECT_EQ(driver->counters().received, 8u);  // UdpLinkConfig::maxDatagramsPerTick
+  EXPECT_EQ(driver->counters().accepted, 1u);
+  EXPECT_EQ(driver->counters().superseded, 7u);
+  driver->read();
+  driver->read();
+  EXPECT_EQ(driver->counters().received, 20u);
+  EXPECT_EQ(driver->read().sequence, 20u);
+}
+
+TEST(VirtuoseUdpDeviceConfig, IsValidatedAtStartUp) {
+  hal::SimulatedClock clock;
+  VirtuoseUdpConfig config;
+  EXPECT_THROW(VirtuoseUdpDevice(config, clock), std::invalid_argument);  // no peer port
+  config.link.peerPort = 9;
+  config.link.linkTimeout = 0.0;
+  EXPECT_THROW(VirtuoseUdpDevice(config, clock), std::invalid_argument);
+  config.link.linkTimeout = 0.05;
+  config.link.localAddress = "not-an-address";
+  EXPECT_THROW(VirtuoseUdpDevice(config, clock), std::runtime_error);
+}
+
+TEST_F(VirtuoseLink, LinkLostAfterTimeoutThenRecovers) {
+  publish(0.01);
+  ASSERT_EQ(readAccepted(1).status, hal::HapticLinkStatus::ok);
+  proxy.setBlackhole(true);
+  clock.advance(kTimeout * 0.9);
+  publish(0.02);
+  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::ok);
+  clock.advance(kTimeout * 0.2);
+  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(driver->counters().linkLostEvents, 1u);
+  hal::HapticCommand c;
+  c.force << 1.0, 0.0, 0.0, 0.0;
+  driver->write(c);  // link lost: sent with forces disabled
+  proxy.pump();
+  test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
+  EXPECT_EQ(device->appliedForce(), hal::HapticVector::Zero());
+
+  proxy.setBlackhole(false);
+  publish(0.03);
+  const hal::HapticState s = readAccepted(2);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+  EXPECT_DOUBLE_EQ(s.position[0], 0.03);
+}
+
+TEST_F(VirtuoseLink, DeviceFaultIsReported) {
+  ASSERT_TRUE(device->publish(hal::HapticVector::Zero(), hal::HapticVector::Zero(), {true, true}, true));
+  proxy.pump(1);
+  const hal::HapticState s = readAccepted(1);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::fault);
+  EXPECT_TRUE(s.buttons.estop);
+}
+
+TEST_F(VirtuoseLink, ReadAndWriteDoNotAllocate) {
+  publish(0.01);
+  readAccepted(1);
+  hal::HapticCommand c;
+  c.force << 1.0, 2.0, 3.0, 0.1;
+  test::NoAllocGuard guard;
+  for (int k = 0; k < 200; ++k) {
+    device->publish(hal::HapticVector::Constant(0.001 * k), hal::HapticVector::Zero(), {true, false}, false);
+    proxy.pump();
+    const hal::HapticState s = driver->read();
+    driver->write(c);
+    proxy.pump();
+    device->poll();
+    clock.advance(0.001);
+    (void)s;
+  }
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_GT(driver->counters().accepted, 100u);
+}
+
+}  // namespace
+}  // namespace isc::drivers

@@ -1,0 +1,100 @@
+// isc-vision-sim --name SHM_NAME --duration S [--rate HZ]
+// Publishes a slowly moving object pose cMo and gripper pose cMg (camera frame) into
+// the shared-memory record until the duration has elapsed (exit 0), using only the C
+// API of drivers/vision_shm/isc_vision_writer.h. Bad arguments exit 2.
+#include <time.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "drivers/vision_shm/isc_vision_writer.h"
+
+namespace {
+
+int usage() {
+  std::fprintf(stderr, "usage: isc-vision-sim --name SHM_NAME --duration S [--rate HZ]\n");
+  return 2;
+}
+
+bool parsePositive(const char* text, double& out) {
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(text, &end);
+  return errno == 0 && end != text && *end == '\0' && std::isfinite(out) && out > 0.0;
+}
+
+/// Rotation of angle a (rad) about unit axis (x, y, z) as a quaternion w, x, y, z.
+void axisAngle(double a, double x, double y, double z, double q[4]) {
+  q[0] = std::cos(0.5 * a);
+  q[1] = x * std::sin(0.5 * a);
+  q[2] = y * std::sin(0.5 * a);
+  q[3] = z * std::sin(0.5 * a);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string name;
+  double duration = 0.0;
+  double rate = 30.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (i + 1 >= argc) return usage();
+    if (arg == "--name") {
+      name = argv[++i];
+    } else if (arg == "--duration") {
+      if (!parsePositive(argv[++i], duration)) return usage();
+    } else if (arg == "--rate") {
+      if (!parsePositive(argv[++i], rate) || rate > 1000.0) return usage();
+    } else {
+      return usage();
+    }
+  }
+  if (name.empty() || duration <= 0.0) return usage();
+
+  char err[256] = {};
+  isc_vision_writer* writer = isc_vision_writer_open(name.c_str(), 0640, err, sizeof(err));
+  if (writer == nullptr) {
+    std::fprintf(stderr, "isc-vision-sim: %s\n", err);
+    return 1;
+  }
+
+  const double start = isc_vision_clock_now();
+  const double period = 1.0 / rate;
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  for (long k = 0;; ++k) {
+    const double t = static_cast<double>(k) * period;
+    if (t > duration) break;
+    // Object 0.6 m in front of the camera, drifting on a 2 cm circle, turning slowly.
+    isc_vision_pose cMo{};
+    cMo.p[0] = 0.02 * std::cos(0.2 * t);
+    cMo.p[1] = 0.02 * std::sin(0.2 * t);
+    cMo.p[2] = 0.60;
+    axisAngle(0.1 * std::sin(0.1 * t), 0.0, 0.0, 1.0, cMo.q);
+    // Gripper approaching from 0.45 m to 0.55 m depth, slightly tilted.
+    isc_vision_pose cMg{};
+    cMg.p[0] = -0.05 + 0.01 * std::sin(0.3 * t);
+    cMg.p[1] = 0.03;
+    cMg.p[2] = 0.45 + 0.1 * (1.0 - std::exp(-0.05 * t));
+    axisAngle(0.2, 1.0, 0.0, 0.0, cMg.q);
+    if (isc_vision_writer_publish(writer, &cMo, ISC_VISION_OK, &cMg, ISC_VISION_OK, start + t) != 0) {
+      std::fprintf(stderr, "isc-vision-sim: publish refused\n");
+      isc_vision_writer_close(writer, 0);
+      return 1;
+    }
+    const long ns = next.tv_nsec + static_cast<long>(period * 1e9);
+    next.tv_sec += ns / 1000000000L;
+    next.tv_nsec = ns % 1000000000L;
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
+    }
+  }
+  std::printf("isc-vision-sim: published %llu samples to %s\n",
+              static_cast<unsigned long long>(isc_vision_writer_sequence(writer)), name.c_str());
+  isc_vision_writer_close(writer, 0);
+  return 0;
+}
