@@ -1,6 +1,8 @@
 # isc::control — the mathematics of the paper: kinematics, trajectories, costs,
 # corrector, cues and passivity. Links Eigen (and libccd for collision) only:
 # it knows nothing of devices, sockets or threads.
+find_package(ccd REQUIRED)
+
 add_library(isc_control)
 add_library(isc::control ALIAS isc_control)
 
@@ -14,7 +16,7 @@ endforeach()
 target_include_directories(isc_control PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
-target_link_libraries(isc_control PUBLIC Eigen3::Eigen PRIVATE isc_warnings)
+target_link_libraries(isc_control PUBLIC Eigen3::Eigen PRIVATE ccd isc_warnings)
 target_compile_features(isc_control PUBLIC cxx_std_20)
 set_target_properties(isc_control PROPERTIES OUTPUT_NAME isc_control POSITION_INDEPENDENT_CODE ON)
 install(TARGETS isc_control EXPORT iscTargets)

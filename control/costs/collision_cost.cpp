@@ -1,0 +1,125 @@
+#include "control/costs/collision_cost.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+
+namespace isc {
+namespace {
+
+bool movesWithQ(const CollisionShape& s) noexcept { return s.owner == ShapeOwner::kGripperArm && s.link >= 1; }
+int body(int link) noexcept { return link == 7 ? 6 : link; }
+
+const Pose& linkPose(const LinkFrames& frames, int link) noexcept {
+  static const Pose kBase{};
+  return link == 0 ? kBase : frames.frame[static_cast<std::size_t>(link - 1)];
+}
+
+}  // namespace
+
+int CollisionScene::add(const CollisionShape& shape) {
+  if (shape_count >= kMaxCollisionShapes) throw std::invalid_argument("shapes: more than kMaxCollisionShapes (32)");
+  shapes[static_cast<std::size_t>(shape_count)] = shape;
+  return shape_count++;
+}
+
+std::string CollisionCostParameters::validate() const {
+  if (!std::isfinite(k_C) || k_C < 0.0) return "k_C: must be finite and >= 0";
+  if (!std::isfinite(d_safe) || d_safe <= 0.0) return "d_safe: must be finite and > 0";
+  const Mat3& R = base_T_camera_base.R;
+  if (!R.allFinite() || !base_T_camera_base.p.allFinite() ||
+      (R.transpose() * R - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0.0) {
+    return "base_T_camera_base: rotation must be finite and orthonormal, translation finite";
+  }
+  return {};
+}
+
+bool CollisionCost::canCollide(const CollisionShape& a, const CollisionShape& b) noexcept {
+  if (!movesWithQ(a) && !movesWithQ(b)) return false;
+  if (a.owner == ShapeOwner::kGripperArm && b.owner == ShapeOwner::kGripperArm) {
+    return std::abs(body(a.link) - body(b.link)) > 1;
+  }
+  return true;
+}
+
+CollisionCost::CollisionCost(const CollisionScene& scene, const CollisionCostParameters& parameters)
+    : p_(parameters) {
+  if (const std::string problem = p_.validate(); !problem.empty()) throw std::invalid_argument(problem);
+  if (scene.shape_count < 0 || scene.shape_count > kMaxCollisionShapes) {
+    throw std::invalid_argument("shape_count: must be 0..kMaxCollisionShapes (32)");
+  }
+  shape_count_ = scene.shape_count;
+  for (int i = 0; i < shape_count_; ++i) {
+    const CollisionShape& s = scene.shapes[static_cast<std::size_t>(i)];
+    if (const std::string problem = s.validate(); !problem.empty()) {
+      throw std::invalid_argument("shapes[" + std::to_string(i) + "]." + problem);
+    }
+    shapes_[static_cast<std::size_t>(i)] = s;
+    bounding_centre_[static_cast<std::size_t>(i)] = s.bounding_centre();
+    bounding_radius_[static_cast<std::size_t>(i)] = s.bounding_radius();
+  }
+  int eligible = 0;
+  for (int i = 0; i < shape_count_; ++i) {
+    for (int j = i + 1; j < shape_count_; ++j) {
+      const CollisionShape& si = shapes_[static_cast<std::size_t>(i)];
+      const CollisionShape& sj = shapes_[static_cast<std::size_t>(j)];
+      if (!canCollide(si, sj)) continue;
+      if (eligible < kMaxCollisionPairs) {
+        // Put the shape that moves with q first: its witness point carries the gradient.
+        pairs_[static_cast<std::size_t>(eligible)] = movesWithQ(si) ? ShapePair{i, j} : ShapePair{j, i};
+      }
+      ++eligible;
+    }
+  }
+  if (eligible > kMaxCollisionPairs) {
+    throw std::invalid_argument("pairs: " + std::to_string(eligible) +
+                                " shape pairs can collide, more than kMaxCollisionPairs (32)");
+  }
+  pair_count_ = eligible;
+}
+
+CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& camera,
+                                  std::array<Separation, kMaxCollisionPairs>* separations) const noexcept {
+  std::array<PlacedShape, kMaxCollisionShapes> placed;
+  for (int i = 0; i < shape_count_; ++i) {
+    const CollisionShape& s = shapes_[static_cast<std::size_t>(i)];
+    Pose owner{};
+    if (s.owner == ShapeOwner::kGripperArm) {
+      owner = linkPose(gripper, s.link);
+    } else if (s.owner == ShapeOwner::kCameraArm) {
+      owner = p_.base_T_camera_base * linkPose(camera, s.link);
+    }
+    placed[static_cast<std::size_t>(i)] =
+        placeShape(s, owner, bounding_centre_[static_cast<std::size_t>(i)], bounding_radius_[static_cast<std::size_t>(i)]);
+  }
+  CostValue c;
+  for (int k = 0; k < pair_count_; ++k) {
+    const ShapePair& pr = pairs_[static_cast<std::size_t>(k)];
+    const PlacedShape& pa = placed[static_cast<std::size_t>(pr.a)];
+    const PlacedShape& pb = placed[static_cast<std::size_t>(pr.b)];
+    const double bound = separationLowerBound(pa, pb);
+    if (bound >= p_.d_safe) {
+      // Beyond d_safe for sure: no cost, and no distance query (most pairs, most of the time).
+      if (separations != nullptr) {
+        Separation far;
+        far.distance = bound;
+        far.exact = false;
+        (*separations)[static_cast<std::size_t>(k)] = far;
+      }
+      continue;
+    }
+    const Separation sep = separation(pa, pb);
+    if (separations != nullptr) (*separations)[static_cast<std::size_t>(k)] = sep;
+    if (!(sep.distance < p_.d_safe)) continue;
+    const double e = p_.d_safe - sep.distance;
+    c.H += p_.k_C * e * e;
+    const CollisionShape& sb = shapes_[static_cast<std::size_t>(pr.b)];
+    JointVector dd = (sep.normal.transpose() * pointJacobian(gripper, shapes_[static_cast<std::size_t>(pr.a)].link,
+                                                             sep.point_a)).transpose();
+    if (movesWithQ(sb)) dd -= (sep.normal.transpose() * pointJacobian(gripper, sb.link, sep.point_b)).transpose();
+    c.gradient -= (2.0 * p_.k_C * e) * dd;
+  }
+  return c;
+}
+
+}  // namespace isc

@@ -1,0 +1,404 @@
+#include "control/costs/convex_distance.hpp"
+
+#include <ccd/ccd.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace isc {
+namespace {
+
+/// Below this core distance (m) the direction between witness points is no longer
+/// trustworthy, and the cores are treated as overlapping.
+constexpr double kCoreContact = 1e-9;
+/// GJK stops when |v|² − v·w <= kGjkRelative |v|²: the distance is then within
+/// ~kGjkRelative/2 of the truth, relative.
+constexpr double kGjkRelative = 1e-13;
+
+bool isSegmentCore(ShapeKind k) noexcept { return k == ShapeKind::kSphere || k == ShapeKind::kCapsule; }
+
+/// Support point of the core (without the sweep radius) in direction d (base frame).
+Vec3 coreSupport(const PlacedShape& s, const Vec3& d) noexcept {
+  switch (s.kind) {
+    case ShapeKind::kSphere:
+      return s.p;
+    case ShapeKind::kCapsule:
+      return d.dot(s.b - s.a) >= 0.0 ? s.b : s.a;
+    case ShapeKind::kBox: {
+      const Vec3 dl = s.R.transpose() * d;
+      const Vec3& h = s.shape->half_extents;
+      const Vec3 local(dl.x() >= 0.0 ? h.x() : -h.x(), dl.y() >= 0.0 ? h.y() : -h.y(),
+                       dl.z() >= 0.0 ? h.z() : -h.z());
+      return s.R * local + s.p;
+    }
+    case ShapeKind::kConvexHull: {
+      const Vec3 dl = s.R.transpose() * d;
+      const auto& v = s.shape->vertices;
+      std::size_t best = 0;
+      double best_dot = v[0].dot(dl);
+      for (std::size_t i = 1; i < static_cast<std::size_t>(s.shape->vertex_count); ++i) {
+        const double dd = v[i].dot(dl);
+        if (dd > best_dot) {
+          best_dot = dd;
+          best = i;
+        }
+      }
+      return s.R * v[best] + s.p;
+    }
+  }
+  return s.p;
+}
+
+struct Simplex {
+  std::array<Vec3, 4> w;  // a − b, points of the Minkowski difference of the cores
+  std::array<Vec3, 4> a;
+  std::array<Vec3, 4> b;
+  std::array<double, 4> lambda;  // barycentric coordinates of the closest point
+  int n = 0;
+};
+
+/// The sub-simplex holding the closest point: vertex indices (ascending) and weights.
+/// Kept apart from the vertices so that reduction copies three doubles, not simplices.
+struct Feature {
+  std::array<int, 3> idx;
+  std::array<double, 3> lambda;
+  int n;
+  Vec3 v;  // the closest point itself
+};
+
+Feature feature1(const Simplex& s, int i) noexcept {
+  Feature f;
+  f.idx = {i, 0, 0};
+  f.lambda = {1.0, 0.0, 0.0};
+  f.n = 1;
+  f.v = s.w[static_cast<std::size_t>(i)];
+  return f;
+}
+
+Feature feature2(const Simplex& s, int i, int j, double t) noexcept {
+  Feature f;
+  f.idx = {i, j, 0};
+  f.lambda = {1.0 - t, t, 0.0};
+  f.n = 2;
+  f.v = (1.0 - t) * s.w[static_cast<std::size_t>(i)] + t * s.w[static_cast<std::size_t>(j)];
+  return f;
+}
+
+// Closest point of the triangle (i, j, k) of s to the origin (Ericson 5.1.5).
+Feature closestOnTriangle(const Simplex& s, int i, int j, int k) noexcept {
+  const Vec3& a = s.w[static_cast<std::size_t>(i)];
+  const Vec3& b = s.w[static_cast<std::size_t>(j)];
+  const Vec3& c = s.w[static_cast<std::size_t>(k)];
+  const Vec3 ab = b - a, ac = c - a;
+  const double d1 = -ab.dot(a), d2 = -ac.dot(a);
+  if (d1 <= 0.0 && d2 <= 0.0) return feature1(s, i);
+  const double d3 = -ab.dot(b), d4 = -ac.dot(b);
+  if (d3 >= 0.0 && d4 <= d3) return feature1(s, j);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return feature2(s, i, j, d1 / (d1 - d3));
+  const double d5 = -ab.dot(c), d6 = -ac.dot(c);
+  if (d6 >= 0.0 && d5 <= d6) return feature1(s, k);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return feature2(s, i, k, d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
+    return feature2(s, j, k, (d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  Feature f;
+  f.idx = {i, j, k};
+  f.lambda = {1.0 - v - w, v, w};
+  f.n = 3;
+  f.v = a + v * ab + w * ac;
+  return f;
+}
+
+// Reduces s in place to `f` (indices ascending, so forward copies never overwrite a source).
+void apply(Simplex& s, const Feature& f) noexcept {
+  for (int m = 0; m < f.n; ++m) {
+    const auto src = static_cast<std::size_t>(f.idx[static_cast<std::size_t>(m)]);
+    const auto dst = static_cast<std::size_t>(m);
+    if (src != dst) {
+      s.w[dst] = s.w[src];
+      s.a[dst] = s.a[src];
+      s.b[dst] = s.b[src];
+    }
+    s.lambda[dst] = f.lambda[dst];
+  }
+  s.n = f.n;
+}
+
+// The feature of s closest to the origin; false when the origin is inside the
+// tetrahedron (the cores overlap).
+bool closestFeature(const Simplex& s, Feature& out) noexcept {
+  switch (s.n) {
+    case 1:
+      out = feature1(s, 0);
+      return true;
+    case 2: {
+      const Vec3& a = s.w[0];
+      const Vec3 ab = s.w[1] - a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp(-a.dot(ab) / len2, 0.0, 1.0) : 0.0;
+      out = t <= 0.0 ? feature1(s, 0) : t >= 1.0 ? feature1(s, 1) : feature2(s, 0, 1, t);
+      return true;
+    }
+    case 3:
+      out = closestOnTriangle(s, 0, 1, 2);
+      return true;
+    default: {
+      // Ericson 5.1.6: only faces with the origin on their outer side can hold the closest
+      // point; "<= 0" also takes every face of a flat tetrahedron, which is then correct.
+      static constexpr int kFaces[4][4] = {{0, 1, 2, 3}, {0, 1, 3, 2}, {0, 2, 3, 1}, {1, 2, 3, 0}};
+      bool outside_any = false;
+      double best = 0.0;
+      for (const auto& f : kFaces) {
+        const Vec3& a = s.w[static_cast<std::size_t>(f[0])];
+        const Vec3 nrm = (s.w[static_cast<std::size_t>(f[1])] - a).cross(s.w[static_cast<std::size_t>(f[2])] - a);
+        const double sign_origin = -a.dot(nrm);
+        const double sign_opposite = (s.w[static_cast<std::size_t>(f[3])] - a).dot(nrm);
+        if (sign_origin * sign_opposite > 0.0) continue;
+        const Feature cand = closestOnTriangle(s, f[0], f[1], f[2]);
+        const double d2 = cand.v.squaredNorm();
+        if (!outside_any || d2 < best) {
+          best = d2;
+          out = cand;
+          outside_any = true;
+        }
+      }
+      return outside_any;
+    }
+  }
+}
+
+struct CoreDistance {
+  double distance = 0.0;  // m; 0 when the cores overlap
+  Vec3 a = Vec3::Zero();  // witness points on the cores
+  Vec3 b = Vec3::Zero();
+};
+
+CoreDistance gjk(const PlacedShape& A, const PlacedShape& B) noexcept {
+  Simplex s;
+  Vec3 d = A.centre - B.centre;
+  if (d.squaredNorm() == 0.0) d = Vec3::UnitX();
+  s.a[0] = coreSupport(A, -d);
+  s.b[0] = coreSupport(B, d);
+  s.w[0] = s.a[0] - s.b[0];
+  s.lambda[0] = 1.0;
+  s.n = 1;
+  Vec3 v = s.w[0];
+  CoreDistance out;
+  // v·w/|v| is a lower bound on the core distance: once it exceeds kCoreContact the cores are
+  // apart, and a later "origin inside" from a nearly flat tetrahedron is rounding, not contact.
+  bool apart = false;
+  for (int it = 0; it < kGjkMaxIterations; ++it) {
+    const double vv = v.squaredNorm();
+    if (vv <= kCoreContact * kCoreContact && !apart) return out;
+    const Vec3 wa = coreSupport(A, -v);
+    const Vec3 wb = coreSupport(B, v);
+    const Vec3 w = wa - wb;
+    const double vw = v.dot(w);
+    apart = apart || (vw > 0.0 && vw * vw > kCoreContact * kCoreContact * vv);
+    if (vv - vw <= kGjkRelative * vv) break;
+    bool duplicate = false;
+    for (int i = 0; i < s.n; ++i) duplicate = duplicate || (s.w[static_cast<std::size_t>(i)] - w).squaredNorm() == 0.0;
+    if (duplicate) break;
+    const auto slot = static_cast<std::size_t>(s.n);
+    s.w[slot] = w;
+    s.a[slot] = wa;
+    s.b[slot] = wb;
+    ++s.n;
+    Feature f;
+    if (!closestFeature(s, f)) {
+      if (apart) {
+        --s.n;  // back to the last simplex, whose closest point is v
+        break;
+      }
+      return out;
+    }
+    if (f.v.squaredNorm() >= vv) {  // no progress: rounding floor reached
+      --s.n;
+      break;
+    }
+    apply(s, f);
+    v = f.v;
+  }
+  for (int i = 0; i < s.n; ++i) {
+    out.a += s.lambda[static_cast<std::size_t>(i)] * s.a[static_cast<std::size_t>(i)];
+    out.b += s.lambda[static_cast<std::size_t>(i)] * s.b[static_cast<std::size_t>(i)];
+  }
+  out.distance = (out.a - out.b).norm();
+  return out;
+}
+
+Vec3 fromCcd(const ccd_vec3_t* v) noexcept { return {v->v[0], v->v[1], v->v[2]}; }
+void toCcd(const Vec3& x, ccd_vec3_t* v) noexcept {
+  v->v[0] = x.x();
+  v->v[1] = x.y();
+  v->v[2] = x.z();
+}
+
+// libccd callbacks: the full (swept) shape.
+void ccdSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
+  const auto* s = static_cast<const PlacedShape*>(obj);
+  const Vec3 d = fromCcd(dir);
+  const double n = d.norm();
+  Vec3 x = coreSupport(*s, d);
+  if (n > 0.0) x += (s->radius / n) * d;
+  toCcd(x, out);
+}
+
+void ccdCentre(const void* obj, ccd_vec3_t* out) { toCcd(static_cast<const PlacedShape*>(obj)->centre, out); }
+
+Separation fromCores(const PlacedShape& A, const PlacedShape& B, const Vec3& ca, const Vec3& cb,
+                     double core_distance) noexcept {
+  Separation s;
+  s.normal = (ca - cb) / core_distance;
+  s.distance = core_distance - A.radius - B.radius;
+  s.point_a = ca - A.radius * s.normal;
+  s.point_b = cb + B.radius * s.normal;
+  return s;
+}
+
+Separation penetration(const PlacedShape& A, const PlacedShape& B) noexcept {
+  ccd_t ccd{};
+  ccd.first_dir = ccdFirstDirDefault;
+  ccd.support1 = ccdSupport;
+  ccd.support2 = ccdSupport;
+  ccd.center1 = ccdCentre;
+  ccd.center2 = ccdCentre;
+  ccd.max_iterations = kMprMaxIterations;
+  ccd.epa_tolerance = 1e-6;
+  ccd.mpr_tolerance = 1e-9;
+  ccd.dist_tolerance = 1e-9;
+  ccd_real_t depth = 0.0;
+  ccd_vec3_t dir{};
+  ccd_vec3_t pos{};
+  Separation s;
+  // Penetration of obj2 into obj1: translating obj2 by depth·dir separates them, so with
+  // obj2 = a, dir is the direction that increases d(a, b).
+  if (ccdMPRPenetration(&B, &A, &ccd, &depth, &dir, &pos) == 0 && std::isfinite(depth)) {
+    const Vec3 n = fromCcd(&dir);
+    const double len = n.norm();
+    s.distance = -depth;
+    s.normal = len > 0.0 ? Vec3(n / len) : Vec3((A.centre - B.centre).normalized());
+    // pos lies midway between the two contact surfaces.
+    s.point_a = fromCcd(&pos) - 0.5 * depth * s.normal;
+    s.point_b = fromCcd(&pos) + 0.5 * depth * s.normal;
+    return s;
+  }
+  // Cores touching within kCoreContact but MPR finds no overlap: grazing contact.
+  s.distance = -(A.radius + B.radius);
+  const Vec3 c = A.centre - B.centre;
+  s.normal = c.squaredNorm() > 0.0 ? Vec3(c.normalized()) : Vec3::UnitZ();
+  s.point_a = A.centre;
+  s.point_b = B.centre;
+  return s;
+}
+
+// Distance from point x to the shape (m, negative inside up to the radius); for hulls
+// only the bounding-sphere bound.
+double pointDistanceBound(const PlacedShape& s, const Vec3& x) noexcept {
+  switch (s.kind) {
+    case ShapeKind::kSphere:
+      return (x - s.p).norm() - s.radius;
+    case ShapeKind::kCapsule: {
+      const Vec3 ab = s.b - s.a;
+      const double len2 = ab.squaredNorm();
+      const double t = len2 > 0.0 ? std::clamp((x - s.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      return (x - (s.a + t * ab)).norm() - s.radius;
+    }
+    case ShapeKind::kBox: {
+      const Vec3 local = s.R.transpose() * (x - s.p);
+      return (local.cwiseAbs() - s.shape->half_extents).cwiseMax(0.0).norm() - s.radius;
+    }
+    case ShapeKind::kConvexHull:
+      break;
+  }
+  return (x - s.centre).norm() - s.bounding_radius;
+}
+
+}  // namespace
+
+double separationLowerBound(const PlacedShape& a, const PlacedShape& b) noexcept {
+  // Every point of a is within bounding_radius of a.centre, so d(a, b) >= d(a.centre, b) − R_a.
+  return std::max(pointDistanceBound(b, a.centre) - a.bounding_radius,
+                  pointDistanceBound(a, b.centre) - b.bounding_radius);
+}
+
+PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) noexcept {
+  return placeShape(shape, base_T_owner, shape.bounding_centre(), shape.bounding_radius());
+}
+
+PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, const Vec3& bounding_centre,
+                       double bounding_radius) noexcept {
+  const Pose T = base_T_owner * shape.placement;
+  PlacedShape s;
+  s.kind = shape.kind;
+  s.R = T.R;
+  s.p = T.p;
+  s.radius = shape.radius;
+  s.shape = &shape;
+  s.centre = T * bounding_centre;
+  s.bounding_radius = bounding_radius;
+  if (shape.kind == ShapeKind::kCapsule) {
+    s.a = T * shape.segment_a;
+    s.b = T * shape.segment_b;
+  } else {
+    s.a = s.b = T.p;
+  }
+  return s;
+}
+
+void closestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, Vec3& c1,
+                             Vec3& c2) noexcept {
+  const Vec3 d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  constexpr double kTiny = 1e-24;  // m²: a segment this short is a point
+  double s = 0.0, t = 0.0;
+  if (a <= kTiny && e <= kTiny) {
+    // both points
+  } else if (a <= kTiny) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e <= kTiny) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2);
+      const double denom = a * e - b * b;
+      // Parallel segments: any s is closest; 0 is as good as another.
+      s = denom > 1e-14 * a * e ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0.0) {
+        t = 0.0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1.0) {
+        t = 1.0;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  c1 = p1 + s * d1;
+  c2 = p2 + t * d2;
+}
+
+Separation separation(const PlacedShape& a, const PlacedShape& b) noexcept {
+  Vec3 ca;
+  Vec3 cb;
+  double dist = 0.0;
+  if (isSegmentCore(a.kind) && isSegmentCore(b.kind)) {
+    closestPointsOfSegments(a.a, a.b, b.a, b.b, ca, cb);
+    dist = (ca - cb).norm();
+  } else {
+    const CoreDistance c = gjk(a, b);
+    ca = c.a;
+    cb = c.b;
+    dist = c.distance;
+  }
+  if (dist > kCoreContact) return fromCores(a, b, ca, cb, dist);
+  return penetration(a, b);
+}
+
+}  // namespace isc

@@ -1,0 +1,73 @@
+#pragma once
+// Signed distance between two placed convex shapes, with witness points and the
+// separating direction: what H_C and its gradient are made of.
+//
+// Separated cores: our own GJK distance (allocation-free, at most kGjkMaxIterations
+// support evaluations per shape), or the closed form for segment/point cores
+// (capsules, spheres), both exact to rounding. Overlapping cores (a box or hull sunk
+// into another shape): libccd's MPR penetration depth, an estimate along the portal
+// through the two centres rather than the minimal translation, so there d and n̂ are
+// approximate and may jump between neighbouring poses. Debian's libccd 2.0 has no GJK
+// distance query, and its EPA (ccdGJKPenetration) allocates its polytope on the heap,
+// so neither is used from the 1 kHz loop.
+#include <array>
+
+#include "control/costs/collision_shape.hpp"
+
+namespace isc {
+
+/// Upper bound on GJK iterations. For polytopes GJK terminates after finitely many
+/// steps (in practice < 10 for boxes and 16-vertex hulls); the cap only makes the
+/// worst case explicit, and on reaching it the current (over-estimated) distance is used.
+inline constexpr int kGjkMaxIterations = 32;
+/// ccd_t::max_iterations for libccd's MPR. libccd 2.0 applies it to the penetration
+/// phase (findPenetr); its portal discovery and refinement loops have no counter but
+/// terminate for convex support maps. This path runs only once the shapes' cores overlap.
+inline constexpr unsigned long kMprMaxIterations = 64;
+
+/// A shape placed in the gripper arm's base frame for one evaluation. No default member
+/// initialisers: the cost keeps a table of kMaxCollisionShapes of these on the stack per
+/// evaluation, and placeShape sets every field.
+struct PlacedShape {
+  ShapeKind kind;
+  Mat3 R;                ///< base_R_shape
+  Vec3 p;                ///< base_p_shape (m)
+  double radius;         ///< m
+  Vec3 a;                ///< segment core end points in the base frame (m); a = b = p otherwise
+  Vec3 b;
+  Vec3 centre;           ///< centre of the bounding sphere, inside the shape (m); MPR's interior point
+  double bounding_radius;  ///< the shape lies within this distance of `centre` (m)
+  const CollisionShape* shape;  ///< box extents, hull vertices (shape frame)
+};
+
+PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) noexcept;
+/// The same with the shape's bounding sphere (shape frame) computed once at start-up.
+PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, const Vec3& bounding_centre,
+                       double bounding_radius) noexcept;
+
+/// d(a, b) and its geometry. Convention: `normal` is the unit vector from b toward a,
+/// i.e. the direction in which translating a increases d; point_a/point_b are the
+/// witness points on the surfaces (base frame, m).
+struct Separation {
+  double distance = 0.0;  ///< m; > 0 apart, < 0 overlapping (−penetration depth)
+  Vec3 normal = Vec3::UnitZ();
+  Vec3 point_a = Vec3::Zero();
+  Vec3 point_b = Vec3::Zero();
+  /// False when only the bounding-sphere lower bound was computed (distance >= d_safe);
+  /// normal and points are then meaningless.
+  bool exact = true;
+};
+
+Separation separation(const PlacedShape& a, const PlacedShape& b) noexcept;
+
+/// Lower bound on d(a, b) (m), from each shape's bounding sphere against the other shape
+/// (exact point distance for spheres, capsules and boxes, bounding sphere for hulls). Pairs
+/// it puts beyond d_safe cannot contribute to H_C, so their exact distance is never computed.
+double separationLowerBound(const PlacedShape& a, const PlacedShape& b) noexcept;
+
+/// Closest points of segments p1–q1 and p2–q2 (m): the closed form used for capsules
+/// (Ericson, Real-Time Collision Detection, 5.1.9).
+void closestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, Vec3& c1,
+                             Vec3& c2) noexcept;
+
+}  // namespace isc

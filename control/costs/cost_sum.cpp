@@ -1,0 +1,51 @@
+#include "control/costs/cost_sum.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace isc {
+
+std::string CostParameters::validate() const {
+  if (!std::isfinite(joint_limits.k_JL) || joint_limits.k_JL < 0.0) return "joint_limits.k_JL: must be finite and >= 0";
+  if (!joint_limits.q_th.allFinite() || joint_limits.q_th.minCoeff() <= 0.0) return "joint_limits.q_th: must be finite and > 0";
+  if (std::string s = singularity.validate(); !s.empty()) return "singularity." + s;
+  if (std::string s = collision.validate(); !s.empty()) return "collision." + s;
+  return {};
+}
+
+namespace {
+
+const CostParameters& checked(const CostParameters& p) {
+  if (const std::string problem = p.validate(); !problem.empty()) throw std::invalid_argument(problem);
+  return p;
+}
+
+}  // namespace
+
+ConstraintCost::ConstraintCost(const ViperModel& model, const CollisionScene& scene, const CostParameters& parameters)
+    : model_(model),
+      joint_limit_(model.limits(), checked(parameters).joint_limits),
+      singularity_(parameters.singularity),
+      collision_(scene, parameters.collision) {}
+
+CostBreakdown ConstraintCost::evaluate(const JointVector& q, const LinkFrames& camera) const noexcept {
+  LinkFrames frames;
+  linkFrames(model_, q, frames);
+  return evaluate(frames, q, camera);
+}
+
+CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const JointVector& q,
+                                       const LinkFrames& camera) const noexcept {
+  const CostValue jl = joint_limit_.evaluate(q);
+  const CostValue s = singularity_.evaluate(gripper);
+  const CostValue c = collision_.evaluate(gripper, camera);
+  CostBreakdown b;
+  b.H_JL = jl.H;
+  b.H_S = s.H;
+  b.H_C = c.H;
+  b.H = jl.H + s.H + c.H;
+  b.gradient = jl.gradient + s.gradient + c.gradient;
+  return b;
+}
+
+}  // namespace isc

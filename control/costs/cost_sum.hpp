@@ -1,0 +1,53 @@
+#pragma once
+// H(q) = H_JL + H_S + H_C: eq. (18) of the paper plus the collision term, the cost
+// the autonomous corrector (eq. 9, 11) descends along the future trajectory.
+#include <string>
+
+#include "control/costs/collision_cost.hpp"
+#include "control/costs/joint_limit_cost.hpp"
+#include "control/costs/singularity_cost.hpp"
+#include "control/robot/viper_model.hpp"
+
+namespace isc {
+
+struct CostParameters {
+  JointLimitCostParameters joint_limits{};
+  SingularityCostParameters singularity{};
+  CollisionCostParameters collision{};
+
+  /// Empty when usable; otherwise "joint_limits.<name>: why" etc. Joint-limit bands are
+  /// checked against the model's limits by the ConstraintCost constructor.
+  std::string validate() const;
+};
+
+/// Each term of eq. (18) and the gradient of their sum dH/dq (1/rad).
+struct CostBreakdown {
+  double H = 0.0;
+  double H_JL = 0.0;
+  double H_S = 0.0;
+  double H_C = 0.0;
+  JointVector gradient = JointVector::Zero();
+};
+
+class ConstraintCost {
+ public:
+  /// Throws std::invalid_argument naming the bad parameter or shape.
+  ConstraintCost(const ViperModel& model, const CollisionScene& scene, const CostParameters& parameters);
+
+  /// H and dH/dq at q of the gripper arm; `camera` are the camera arm's link frames (own base).
+  CostBreakdown evaluate(const JointVector& q, const LinkFrames& camera) const noexcept;
+  /// The same from frames of q already computed (one FK shared with the caller).
+  CostBreakdown evaluate(const LinkFrames& gripper, const JointVector& q, const LinkFrames& camera) const noexcept;
+
+  const JointLimitCost& jointLimitCost() const noexcept { return joint_limit_; }
+  const SingularityCost& singularityCost() const noexcept { return singularity_; }
+  const CollisionCost& collisionCost() const noexcept { return collision_; }
+
+ private:
+  ViperModel model_;
+  JointLimitCost joint_limit_;
+  SingularityCost singularity_;
+  CollisionCost collision_;
+};
+
+}  // namespace isc

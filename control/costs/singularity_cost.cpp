@@ -1,0 +1,54 @@
+#include "control/costs/singularity_cost.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "control/robot/manipulability.hpp"
+
+namespace isc {
+
+std::string SingularityCostParameters::validate() const {
+  if (!std::isfinite(k_S) || k_S < 0.0) return "k_S: must be finite and >= 0";
+  if (!std::isfinite(epsilon) || epsilon <= 0.0) return "epsilon: must be finite and > 0";
+  if (!std::isfinite(w_min) || w_min <= 0.0 || w_min >= epsilon) return "w_min: must satisfy 0 < w_min < epsilon";
+  return {};
+}
+
+SingularityCost::SingularityCost(const SingularityCostParameters& parameters) : p_(parameters) {
+  if (const std::string problem = p_.validate(); !problem.empty()) throw std::invalid_argument(problem);
+}
+
+CostValue SingularityCost::evaluate(const LinkFrames& frames) const noexcept {
+  CostValue c;
+  // Away from singularities (most of the workspace) the determinant alone says H_S = 0; the
+  // gradient dw/dq costs ~10× more and is only formed inside the band.
+  const double det = jacobianDeterminant(frames);
+  if (p_.barrier == SingularityBarrier::kInverseManipulability ? std::fabs(det) >= p_.epsilon : det > p_.epsilon) {
+    return c;
+  }
+  const Manipulability m = manipulability(frames);
+  if (p_.barrier == SingularityBarrier::kInverseManipulability) {
+    if (m.w >= p_.epsilon) return c;
+    // g(w) = (1/w − 1/ε)², g'(w) = −2 (1/w − 1/ε) / w²; below w_min the tangent at w_min.
+    const double wf = std::max(m.w, p_.w_min);
+    const double e = 1.0 / wf - 1.0 / p_.epsilon;
+    const double slope = -2.0 * e / (wf * wf);
+    c.H = p_.k_S * (e * e + slope * (m.w - wf));
+    c.gradient = (p_.k_S * slope) * m.gradient;
+    return c;
+  }
+  if (m.det > p_.epsilon) return c;
+  if (m.w < p_.w_min) {
+    // Clamped: the sign of det is kept, as the paper's formula would give on either side.
+    c.H = p_.k_S / (m.det >= 0.0 ? p_.w_min : -p_.w_min);
+    return c;
+  }
+  // d det/dq = sign(det) dw/dq.
+  const double sign = m.det >= 0.0 ? 1.0 : -1.0;
+  c.H = p_.k_S / m.det;
+  c.gradient = (-p_.k_S / (m.det * m.det) * sign) * m.gradient;
+  return c;
+}
+
+}  // namespace isc

@@ -1,0 +1,86 @@
+#include "control/haptics/pspm_modulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace isc {
+
+std::string PspmParameters::validate() const {
+  if (!K_M.allFinite() || K_M.minCoeff() <= 0.0) return "K_M: must be finite and > 0";
+  if (!B_M.allFinite() || B_M.minCoeff() <= 0.0) return "B_M: must be finite and > 0";
+  if (!std::isfinite(T) || T <= 0.0) return "T: must be finite and > 0";
+  if (!std::isfinite(E_max) || E_max < 0.0) return "E_max: must be finite and >= 0";
+  if (!std::isfinite(E_0) || E_0 < 0.0 || E_0 > E_max) return "E_0: must satisfy 0 <= E_0 <= E_max";
+  return {};
+}
+
+PspmModulator::PspmModulator(const PspmParameters& parameters) : p_(parameters) {
+  if (const std::string problem = p_.validate(); !problem.empty()) throw std::invalid_argument(problem);
+  E_ = p_.E_0;
+}
+
+void PspmModulator::reset(const MasterVector& y_0, const MasterVector& psi_bar_0, double E_0) noexcept {
+  y_prev_ = y_0.allFinite() ? y_0 : MasterVector::Zero();
+  psi_bar_ = psi_bar_0.allFinite() ? psi_bar_0 : y_prev_;
+  E_ = std::isfinite(E_0) ? std::clamp(E_0, 0.0, p_.E_max) : 0.0;
+  last_D_ = 0.0;
+}
+
+double PspmModulator::springEnergy(const MasterVector& y, const MasterVector& a) const noexcept {
+  const MasterVector e = y - a;
+  return 0.5 * e.dot(p_.K_M.cwiseProduct(e));
+}
+
+const MasterVector& PspmModulator::update(const MasterVector& y_k, const MasterVector& psi_k) noexcept {
+  if (!y_k.allFinite()) return psi_bar_;
+  const MasterVector dy = y_k - y_prev_;
+  const double D = dy.dot(p_.B_M.cwiseProduct(dy)) / p_.T;
+  last_D_ = D;
+  y_prev_ = y_k;
+  const MasterVector target = psi_k.allFinite() ? psi_k : psi_bar_;
+  const double phi_prev = springEnergy(y_k, psi_bar_);
+  const double bound = phi_prev + E_ + D;  // φ(y_k, ψ̄(k)) may reach this (J)
+
+  MasterVector next;
+  if (springEnergy(y_k, target) <= bound) {
+    next = target;
+  } else {
+    // KKT of the projection onto {a : φ(y_k, a) <= bound}: a_i = y_i + δ_i / (1 + μ k_i),
+    // δ = ψ − y, with μ > 0 the root of the decreasing g(μ) = φ(μ) − bound. Since every
+    // 1 + μ k_i >= 1 + μ k_min, μ_hi = (sqrt(φ(0)/bound) − 1)/k_min is feasible; bisection
+    // keeps hi feasible, so the returned point always satisfies the constraint (up to rounding,
+    // absorbed by the clamp of E below). bound = 0 leaves only a = y_k.
+    const MasterVector delta = target - y_k;
+    const double phi0 = springEnergy(y_k, target);
+    if (!(bound > 0.0)) {
+      next = y_k;
+    } else {
+      const double k_min = p_.K_M.minCoeff();
+      double lo = 0.0;
+      double hi = (std::sqrt(phi0 / bound) - 1.0) / k_min;
+      const auto phiAt = [&](double mu) noexcept {
+        double phi = 0.0;
+        for (int i = 0; i < kMasterDofs; ++i) {
+          const double e = delta[i] / (1.0 + mu * p_.K_M[i]);
+          phi += 0.5 * p_.K_M[i] * e * e;
+        }
+        return phi;
+      };
+      for (int it = 0; it < kPspmBisectionIterations; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        if (phiAt(mid) <= bound) {
+          hi = mid;
+        } else {
+          lo = mid;
+        }
+      }
+      for (int i = 0; i < kMasterDofs; ++i) next[i] = y_k[i] + delta[i] / (1.0 + hi * p_.K_M[i]);
+    }
+  }
+  psi_bar_ = next;
+  E_ = std::clamp(E_ + D - (springEnergy(y_k, psi_bar_) - phi_prev), 0.0, p_.E_max);
+  return psi_bar_;
+}
+
+}  // namespace isc
