@@ -14,6 +14,7 @@ target_include_directories(isc_firmware PUBLIC
 target_link_libraries(isc_firmware PUBLIC isc::control isc::hal tomlplusplus::tomlplusplus PRIVATE isc_warnings)
 install(TARGETS isc_firmware EXPORT iscTargets)
 
-add_executable(isc-firmware main.cpp)
-target_link_libraries(isc-firmware PRIVATE isc::firmware isc_warnings)
+# The composition root: the only place that links the real drivers.
+add_executable(isc-firmware main.cpp hardware_devices.cpp)
+target_link_libraries(isc-firmware PRIVATE isc::firmware isc::drivers isc_warnings)
 install(TARGETS isc-firmware)

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "firmware/config/system_config.hpp"
+#include "firmware/hardware_devices.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/realtime.hpp"
@@ -63,14 +64,15 @@ int main(int argc, char** argv) {
 
   try {
     const isc::SystemConfig config = configPath ? isc::loadSystemConfig(*configPath) : isc::defaultSystemConfig();
-    if (config.hal != "sim") {
-      std::fprintf(stderr, "isc-firmware: %s: hal = \"%s\": the hardware device set is built by drivers/ "
-                           "(see docs/deploy.md); this build runs hal = \"sim\"\n",
-                   config.file.c_str(), config.hal.c_str());
-      return 1;
-    }
     RestingHand hand;
-    isc::SimCell cell(config, hand);
+    std::unique_ptr<isc::SimCell> cell;
+    std::unique_ptr<isc::HardwareDevices> hardware;
+    if (config.hal == "sim") {
+      cell = std::make_unique<isc::SimCell>(config, hand);
+    } else {
+      hardware = std::make_unique<isc::HardwareDevices>(config.hardware);
+    }
+    const isc::Devices devices = cell ? cell->devices() : hardware->devices();
 
     isc::SharedMemorySegment segment;
     std::optional<isc::TelemetryWriter> telemetry;
@@ -80,7 +82,7 @@ int main(int argc, char** argv) {
                                                  config.telemetry.shmMode);
       telemetry.emplace(segment.data(), capacity);
     }
-    isc::FirmwareLoop loop(config, cell.devices(), telemetry ? &*telemetry : nullptr);
+    isc::FirmwareLoop loop(config, devices, telemetry ? &*telemetry : nullptr);
 
     for (const std::string& w : isc::enterRealtime(config.realtime)) {
       std::fprintf(stderr, "isc-firmware: warning: %s\n", w.c_str());
@@ -98,7 +100,7 @@ int main(int argc, char** argv) {
         [&](int misses) {
           const isc::TickReport r = loop.tick(misses);
           stops += r.safetyStopFired ? 1 : 0;
-          cell.advance(noFaults);
+          if (cell) cell->advance(noFaults);
           return true;
         },
         maxTicks);

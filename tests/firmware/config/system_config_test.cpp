@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "control/costs/collision_cost.hpp"
 #include "firmware/controller/shared_controller.hpp"
 
 namespace isc {
@@ -21,7 +22,8 @@ TEST(SystemConfig, TheEmbeddedDefaultLoadsAndBuildsAController) {
   const SystemConfig c = defaultSystemConfig();
   EXPECT_EQ(c.hal, "sim");
   EXPECT_EQ(c.controller.trajectory.controlPointCount, 10);
-  EXPECT_EQ(c.controller.scene.shape_count, 5);
+  EXPECT_EQ(c.controller.scene.shape_count, 6);
+  EXPECT_EQ(CollisionCost(c.controller.scene, c.controller.costs.collision).pairCount(), 12);
   EXPECT_EQ(c.controller.corrector.samplesPerTick, 16);
   EXPECT_EQ(c.controller.pspm.K_M, c.controller.master.K_M);
   EXPECT_NO_THROW(SharedController{c.controller});

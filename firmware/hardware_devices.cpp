@@ -1,0 +1,79 @@
+#include "firmware/hardware_devices.hpp"
+
+#include "drivers/can/cia402_bus.hpp"
+#include "drivers/can/socketcan_transport.hpp"
+#include "drivers/clock/monotonic_clock.hpp"
+#include "drivers/joint_udp/joint_udp_drives.hpp"
+#include "drivers/virtuose/virtuose_udp_device.hpp"
+#include "drivers/vision_shm/vision_shm_reader.hpp"
+
+namespace isc {
+namespace {
+
+drivers::UdpLinkConfig link(const UdpEndpointConfig& e) {
+  drivers::UdpLinkConfig c;
+  c.localAddress = e.localAddress;
+  c.localPort = static_cast<std::uint16_t>(e.localPort);
+  c.peerAddress = e.peerAddress;
+  c.peerPort = static_cast<std::uint16_t>(e.peerPort);
+  c.linkTimeout = e.linkTimeout;
+  return c;
+}
+
+/// One arm's bus: CiA 402 over SocketCAN, or the UDP joint link.
+struct ArmBus {
+  std::unique_ptr<drivers::SocketCanTransport> can;
+  std::unique_ptr<drivers::Cia402Bus> cia402;
+  std::unique_ptr<drivers::JointUdpDrives> udp;
+
+  ArmBus(const ArmBusConfig& b, const hal::Clock& clock) {
+    if (b.transport == "can") {
+      can = std::make_unique<drivers::SocketCanTransport>(b.interface);
+      drivers::Cia402BusConfig c;
+      for (std::size_t i = 0; i < 6; ++i) {
+        c.nodeIds[i] = static_cast<std::uint8_t>(b.nodeIds[i]);
+        c.scaling[i].countsPerRad = b.countsPerRad[i];
+        c.scaling[i].offset = static_cast<std::int32_t>(b.offsetCounts[i]);
+        c.scaling[i].direction = b.directions[i];
+      }
+      c.heartbeatTimeout = b.heartbeatTimeout;
+      cia402 = std::make_unique<drivers::Cia402Bus>(c, *can, clock);
+      cia402->start();
+    } else {
+      udp = std::make_unique<drivers::JointUdpDrives>(link(b.udp), clock);
+    }
+  }
+  hal::JointDrives& drives() { return cia402 ? static_cast<hal::JointDrives&>(*cia402) : *udp; }
+};
+
+}  // namespace
+
+struct HardwareDevices::Impl {
+  drivers::MonotonicClock clock;
+  std::unique_ptr<drivers::VirtuoseUdpDevice> haptic;
+  std::unique_ptr<ArmBus> gripper;
+  std::unique_ptr<ArmBus> camera;
+  std::unique_ptr<drivers::VisionShmReader> vision;
+};
+
+HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make_unique<Impl>()) {
+  drivers::VirtuoseUdpConfig v;
+  v.link = link(config.haptic);
+  v.maxForce = config.maxForce;
+  v.maxTorque = config.maxTorque;
+  impl_->haptic = std::make_unique<drivers::VirtuoseUdpDevice>(v, impl_->clock);
+  impl_->gripper = std::make_unique<ArmBus>(config.gripperArm, impl_->clock);
+  impl_->camera = std::make_unique<ArmBus>(config.cameraArm, impl_->clock);
+  drivers::VisionShmReaderConfig r;
+  r.name = config.visionShm;
+  r.maxAttempts = config.visionAttempts;
+  impl_->vision = std::make_unique<drivers::VisionShmReader>(r);
+}
+
+HardwareDevices::~HardwareDevices() = default;
+
+Devices HardwareDevices::devices() noexcept {
+  return {*impl_->haptic, impl_->gripper->drives(), impl_->camera->drives(), *impl_->vision, impl_->clock};
+}
+
+}  // namespace isc
