@@ -112,7 +112,7 @@ void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose&
                           const JointVector& q) noexcept {
   snapshot_ = trajectory;
   baseToObject_ = baseToObject;
-  uniformSamples(uNow, p_.samples, grid_);
+  anchoredSamples(uNow, p_.samples, grid_);
   building_ = CorrectionResult{};
   building_.uStart = grid_.u[0];
   building_.firstMovable = trajectory.span(uNow) + 1;

@@ -23,3 +23,35 @@ bool uniformSamples(double uNow, int sampleCount, SampleGrid& grid) noexcept {
 }
 
 }  // namespace isc
+
+namespace isc {
+
+bool anchoredSamples(double uNow, int sampleCount, SampleGrid& grid) noexcept {
+  if (sampleCount < 2 || sampleCount > kMaxSamples) {
+    grid.count = 0;
+    return false;
+  }
+  const double u0 = !(uNow > 0.0) ? 0.0 : (uNow < 1.0 ? uNow : 1.0);
+  const double h = 1.0 / static_cast<double>(sampleCount - 1);
+  // u_now, then the fixed points k h beyond it (at least h/4 beyond, so the first
+  // interval never degenerates), ending at 1.
+  grid.u[0] = u0;
+  int n = 1;
+  for (int k = 1; k < sampleCount; ++k) {
+    const double uk = k == sampleCount - 1 ? 1.0 : static_cast<double>(k) * h;
+    if (uk > u0 + 0.25 * h) grid.u[static_cast<std::size_t>(n++)] = uk;
+  }
+  if (n == 1) {  // u_now at (or within h/4 of) the goal
+    grid.u[1] = 1.0;
+    n = 2;
+  }
+  grid.count = n;
+  for (int s = 0; s < n; ++s) {
+    const double left = s > 0 ? grid.u[static_cast<std::size_t>(s)] - grid.u[static_cast<std::size_t>(s - 1)] : 0.0;
+    const double right = s + 1 < n ? grid.u[static_cast<std::size_t>(s + 1)] - grid.u[static_cast<std::size_t>(s)] : 0.0;
+    grid.weight[static_cast<std::size_t>(s)] = 0.5 * (left + right);
+  }
+  return true;
+}
+
+}  // namespace isc

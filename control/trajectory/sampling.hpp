@@ -20,4 +20,10 @@ struct SampleGrid {
 /// grid.count = 0 when S is outside [2, kMaxSamples].
 bool uniformSamples(double uNow, int sampleCount, SampleGrid& grid) noexcept;
 
+/// u_now followed by the points of the FIXED grid k/(S-1) that lie beyond it, with
+/// trapezoid weights (Σ w = 1 - u_now, at most S samples, at least 2). As u advances the
+/// samples stay put instead of sliding with u_now, so a narrow cost bump between two
+/// grid points does not alias into a jittering integral and a jittering cue.
+bool anchoredSamples(double uNow, int sampleCount, SampleGrid& grid) noexcept;
+
 }  // namespace isc

@@ -179,7 +179,11 @@ void SharedController::step(const ControllerInputs& in, ControllerOutputs& out, 
   if (in.allow.edit) {
     editor_.apply(trajectory_, along_.u(), command.lambda, result.twist, dt);
   }
-  telemetry_.correctionActive = result.magnitude > config_.trajectory.correctionHoldThreshold;
+  // Hysteresis: hold above the threshold, release below half of it, so a correction
+  // hovering at the threshold does not toggle the motion every pass.
+  const double threshold = config_.trajectory.correctionHoldThreshold;
+  telemetry_.correctionActive = telemetry_.correctionActive ? result.magnitude > 0.5 * threshold
+                                                            : result.magnitude > threshold;
   const double u = along_.step(trajectory_, command.lambda_u, telemetry_.correctionActive || !in.allow.edit, dt);
   mark(TickPhase::kTrajectoryEdit);
 

@@ -86,6 +86,39 @@ TEST(TrajectorySampling, WeightsIntegrateTheRemainingInterval) {
   }
 }
 
+TEST(TrajectorySampling, AnchoredSamplesStayOnAFixedGridAndIntegrateTheRemainder) {
+  std::mt19937_64 rng(55);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double uNow = trial == 0 ? 0.0 : (trial == 1 ? 1.0 : unit(rng));
+    const int S = std::uniform_int_distribution<int>(2, kMaxSamples)(rng);
+    SampleGrid g;
+    ASSERT_TRUE(anchoredSamples(uNow, S, g));
+    ASSERT_GE(g.count, 2);
+    ASSERT_LE(g.count, S);
+    double sum = 0.0, linear = 0.0;
+    const double h = 1.0 / (S - 1);
+    for (std::size_t s = 0; s < static_cast<std::size_t>(g.count); ++s) {
+      sum += g.weight[s];
+      linear += g.weight[s] * g.u[s];
+      if (s > 0) {
+        EXPECT_TRUE(g.u[s] > g.u[s - 1] || uNow == 1.0);
+        // Every sample after the first is a point of the fixed grid.
+        EXPECT_NEAR(std::remainder(g.u[s], h), 0.0, 1e-12);
+      }
+    }
+    EXPECT_EQ(g.u[0], uNow);
+    EXPECT_EQ(g.u[static_cast<std::size_t>(g.count - 1)], 1.0);
+    EXPECT_NEAR(sum, 1.0 - uNow, 1e-14);
+    EXPECT_NEAR(linear, 0.5 * (1.0 - uNow * uNow), 1e-14);
+  }
+  // Moving u_now a little does not move the samples beyond it.
+  SampleGrid a, b;
+  anchoredSamples(0.30, 64, a);
+  anchoredSamples(0.301, 64, b);
+  EXPECT_EQ(a.u[5], b.u[5]);
+}
+
 TEST(TrajectorySampling, RejectsSampleCountsOutsideTheCapacity) {
   SampleGrid g;
   EXPECT_FALSE(uniformSamples(0.0, 1, g));
