@@ -18,5 +18,5 @@ target_include_directories(isc_control PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
 target_link_libraries(isc_control PUBLIC Eigen3::Eigen PRIVATE ccd isc_warnings)
 target_compile_features(isc_control PUBLIC cxx_std_20)
-set_target_properties(isc_control PROPERTIES OUTPUT_NAME isc_control POSITION_INDEPENDENT_CODE ON)
+set_target_properties(isc_control PROPERTIES OUTPUT_NAME isc_control EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)
 install(TARGETS isc_control EXPORT iscTargets)
