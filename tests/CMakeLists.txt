@@ -4,7 +4,7 @@ include(GoogleTest)
 # Counts heap allocations (operator new and, outside sanitizer builds, malloc) so
 # tests can prove that real-time calls never allocate.
 add_library(isc_test_support STATIC support/alloc_counter.cpp support/test_data.cpp)
-target_link_libraries(isc_test_support PUBLIC isc::control GTest::gtest PRIVATE isc_warnings)
+target_link_libraries(isc_test_support PUBLIC isc::control isc_heap_counter GTest::gtest PRIVATE isc_warnings)
 target_include_directories(isc_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(isc_test_support PUBLIC ISC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 

@@ -31,8 +31,13 @@ target_compile_definitions(isc-sim PRIVATE ISC_PLOT_SCRIPT="${CMAKE_CURRENT_SOUR
 install(TARGETS isc-sim)
 install(FILES sim/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/isc)
 
-add_executable(isc-audit audit/main.cpp audit/alloc_interposer.cpp)
-target_link_libraries(isc-audit PRIVATE isc::firmware isc_warnings)
+# Heap accounting by malloc interposition: linked by isc-audit and the test executables.
+add_library(isc_heap_counter STATIC common/heap_counter.cpp)
+target_include_directories(isc_heap_counter PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(isc_heap_counter PRIVATE isc_warnings)
+
+add_executable(isc-audit audit/main.cpp)
+target_link_libraries(isc-audit PRIVATE isc::firmware isc_heap_counter isc_warnings)
 target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)
 

@@ -19,7 +19,7 @@
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/realtime.hpp"
 #include "firmware/sim/sim_cell.hpp"
-#include "tools/audit/alloc_interposer.hpp"
+#include "tools/common/heap_counter.hpp"
 
 namespace {
 
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
       cell.advance(none);
     }
     paintStack();
-    const unsigned long long alloc0 = isc::audit::heapAllocations();
+    const unsigned long long alloc0 = isc::heap::allocations();
     const long faults0 = pageFaults();
     std::size_t k = 0;
     std::uint64_t misses = 0;
@@ -201,7 +201,7 @@ int main(int argc, char** argv) {
       const double period = config.controller.period * 1e6;
       misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > period; }));
     }
-    const unsigned long long allocations = isc::audit::heapAllocations() - alloc0;
+    const unsigned long long allocations = isc::heap::allocations() - alloc0;
     const long faults = pageFaults() - faults0;
     const std::size_t stack = measureStack();
     total.resize(k);

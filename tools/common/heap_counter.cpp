@@ -1,17 +1,17 @@
-// Counts every heap allocation of the isc-audit process (malloc family and, through
-// it, operator new), so the audit can show the loop allocates nothing after start-up.
+// Interposes the C allocator (glibc exports its implementation as __libc_*), so a
+// process can prove its real-time loop allocates nothing after start-up.
 #include <atomic>
 #include <cstddef>
 
-#include "tools/audit/alloc_interposer.hpp"
+#include "tools/common/heap_counter.hpp"
 
 namespace {
 std::atomic<unsigned long long> g_count{0};
 }
 
-namespace isc::audit {
-unsigned long long heapAllocations() noexcept { return g_count.load(std::memory_order_relaxed); }
-}  // namespace isc::audit
+namespace isc::heap {
+unsigned long long allocations() noexcept { return g_count.load(std::memory_order_relaxed); }
+}  // namespace isc::heap
 
 #if defined(ISC_SANITIZED)
 // The sanitizer owns malloc; count through its allocation hook instead.
