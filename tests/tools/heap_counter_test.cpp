@@ -14,7 +14,7 @@ TEST(HeapCounter, CountsOperatorNewAndMalloc) {
   test::NoAllocGuard guard;
   auto p = std::make_unique<std::vector<double>>(1000);
   EXPECT_GE(guard.allocations(), 2u);  // the vector object and its buffer
-  void* raw = std::malloc(64);
+  void* volatile raw = std::malloc(64);  // volatile: the compiler may not elide the pair
   EXPECT_GE(guard.allocations(), 3u);
   std::free(raw);
   EXPECT_EQ(p->size(), 1000u);
