@@ -56,11 +56,17 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
     const double k = t - kRoundMagic;
     const double r = ((x[i] - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
     const double z = r * r;
-    const double s = r + r * z * (kS1 + z * (kS2 + z * (kS3 + z * (kS4 + z * (kS5 + z * kS6)))));
+    // Estrin's scheme: the same polynomials as Horner's, with half the dependency depth
+    // (FK's latency is mostly this).
+    const double z2 = z * z;
+    const double z4 = z2 * z2;
+    const double ps = (kS1 + kS2 * z) + z2 * (kS3 + kS4 * z) + z4 * (kS5 + kS6 * z);
+    const double s = r + (r * z) * ps;
     const double hz = 0.5 * z;
     const double w = 1.0 - hz;
     // (1 - w) - hz recovers the rounding error of 1 - z/2 (fdlibm's trick).
-    const double c = w + (((1.0 - w) - hz) + z * z * (kC1 + z * (kC2 + z * (kC3 + z * (kC4 + z * (kC5 + z * kC6))))));
+    const double pc = (kC1 + kC2 * z) + z2 * (kC3 + kC4 * z) + z4 * (kC5 + kC6 * z);
+    const double c = w + (((1.0 - w) - hz) + z2 * pc);
     // Quadrant: odd k swaps sin and cos; the sign bits flip by k mod 4.
     const bool swap = (n & 1u) != 0;
     const std::uint64_t sinFlip = (n & 2u) << 62;

@@ -46,7 +46,12 @@ inline void dhStep(const DhRow& row, SinCos t, Mat3& R, Vec3& p) noexcept {
 
 template <typename Visit>
 inline void chain(const ViperModel& model, const JointTrig& t, Mat3& R, Vec3& p, Visit&& visit) noexcept {
-  dhStep<-1>(model.dh(0), t[0], R, p);
+  // Joint 1 from the base frame, written out: no product with the identity.
+  const DhRow& r1 = model.dh(0);
+  R << t.c[0], 0.0, -t.s[0],  //
+      t.s[0], 0.0, t.c[0],    //
+      0.0, -1.0, 0.0;
+  p << r1.a * t.c[0], r1.a * t.s[0], r1.d;
   visit(0);
   dhStep<0>(model.dh(1), t[1], R, p);
   visit(1);
@@ -64,19 +69,10 @@ inline void chain(const ViperModel& model, const JointTrig& t, Mat3& R, Vec3& p,
 }  // namespace
 
 Pose flangePose(const ViperModel& model, const JointVector& q) noexcept {
-  // Arm (joints 1–3) and wrist (joints 4–6) as two independent chains composed at
-  // the end: the CPU runs them in parallel, halving FK's dependency chain.
-  const JointTrig t = jointTrig(model, q);
-  Pose arm;
-  dhStep<-1>(model.dh(0), t[0], arm.R, arm.p);
-  dhStep<0>(model.dh(1), t[1], arm.R, arm.p);
-  dhStep<-1>(model.dh(2), t[2], arm.R, arm.p);
-  Pose wrist;
-  dhStep<1>(model.dh(3), t[3], wrist.R, wrist.p);
-  dhStep<-1>(model.dh(4), t[4], wrist.R, wrist.p);
-  dhStep<0>(model.dh(5), t[5], wrist.R, wrist.p);
-  wrist.p += model.flangeOffset() * wrist.R.col(2);
-  return arm * wrist;
+  Pose T;
+  chain(model, jointTrig(model, q), T.R, T.p, [](int) {});
+  T.p += model.flangeOffset() * T.R.col(2);
+  return T;
 }
 
 void linkFrames(const ViperModel& model, const JointVector& q, LinkFrames& out) noexcept {
