@@ -6,30 +6,18 @@
 #include "control/haptics/master_coupling.hpp"
 #include "control/haptics/pspm_modulator.hpp"
 #include "tests/control/corrector/corrector_fixture.hpp"
+#include "tests/control/costs/test_scene.hpp"
 
 namespace isc {
 namespace {
 
-/// Gripper-arm link capsules, a gripper box, table, two containers, a wall and the camera
-/// arm's links: 12 pairs that can collide (checked below).
+/// The 12-pair work cell of the cost tests (tests/control/costs/test_scene.hpp), with a
+/// safety distance large enough that every pair is evaluated exactly at every sample.
 void addCellGeometry(test::CorrectorCell& cell) {
-  using O = ShapeOwner;
-  CollisionScene& s = cell.scene;
-  s.add(CollisionShape::capsule(O::kGripperArm, 2, Vec3(0, 0, 0), Vec3(-0.365, 0, 0), 0.06));
-  s.add(CollisionShape::capsule(O::kGripperArm, 4, Vec3(0, 0, 0), Vec3(0, -0.3, 0), 0.05));
-  Pose g;
-  g.p = Vec3(0, 0, 0.05);
-  s.add(CollisionShape::box(O::kGripperArm, 7, g, Vec3(0.04, 0.06, 0.05)));
-  Pose table;
-  table.p = Vec3(0.5, 0.0, -0.05);
-  s.add(CollisionShape::box(O::kWorld, 0, table, Vec3(0.6, 0.8, 0.03)));
-  Pose bin;
-  bin.p = Vec3(0.45, -0.35, 0.1);
-  s.add(CollisionShape::box(O::kWorld, 0, bin, Vec3(0.12, 0.12, 0.1)));
-  bin.p = Vec3(0.45, 0.40, 0.1);
-  s.add(CollisionShape::box(O::kWorld, 0, bin, Vec3(0.12, 0.12, 0.1)));
-  s.add(CollisionShape::capsule(O::kCameraArm, 4, Vec3(0, 0, 0), Vec3(0, -0.3, 0), 0.05));
-  cell.costParams.collision.base_T_camera_base.p = Vec3(0.0, 0.9, 0.0);
+  cell.scene = test::workCell();
+  const CostParameters p = test::workCellParameters();
+  cell.costParams.collision = p.collision;
+  cell.costParams.collision.d_safe = 0.5;
 }
 
 void runPass(benchmark::State& state, bool collisions) {
