@@ -170,26 +170,27 @@ int main(int argc, char** argv) {
       loop.tick();
       cell.advance(none);
     }
+    // The runner's callbacks are built before counting: std::function may allocate.
+    std::size_t k = 0;
+    const isc::PeriodicRunner::Tick tickOnce = [&](int consecutive) {
+      loop.tick(consecutive);
+      cell.advance(none);
+      return true;
+    };
+    const isc::PeriodicRunner::Timing record = [&](std::int64_t latency, std::int64_t) {
+      total[k] = static_cast<double>(loop.phases().total()) / 1e3;
+      phases[k] = loop.phases().durations();
+      wake[k] = static_cast<double>(latency) / 1e3;
+      ++k;
+    };
+    const auto period = static_cast<std::int64_t>(config.controller.period * 1e9 + 0.5);
+    isc::PeriodicRunner runner(period, g_stop);
     paintStack();
     const unsigned long long alloc0 = isc::heap::allocations();
     const long faults0 = pageFaults();
-    std::size_t k = 0;
     std::uint64_t misses = 0;
     if (realtime) {
-      const auto period = static_cast<std::int64_t>(config.controller.period * 1e9 + 0.5);
-      isc::PeriodicRunner runner(period, g_stop);
-      const isc::RunnerStatistics s = runner.run(
-          [&](int consecutive) {
-            loop.tick(consecutive);
-            cell.advance(none);
-            return true;
-          },
-          static_cast<std::uint64_t>(n), [&](std::int64_t latency, std::int64_t) {
-            total[k] = static_cast<double>(loop.phases().total()) / 1e3;
-            phases[k] = loop.phases().durations();
-            wake[k] = static_cast<double>(latency) / 1e3;
-            ++k;
-          });
+      const isc::RunnerStatistics s = runner.run(tickOnce, static_cast<std::uint64_t>(n), record);
       misses = s.deadlineMisses;
     } else {
       for (; k < n; ++k) {
@@ -198,8 +199,8 @@ int main(int argc, char** argv) {
         phases[k] = loop.phases().durations();
         cell.advance(none);
       }
-      const double period = config.controller.period * 1e6;
-      misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > period; }));
+      const double periodUs = config.controller.period * 1e6;
+      misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > periodUs; }));
     }
     const unsigned long long allocations = isc::heap::allocations() - alloc0;
     const long faults = pageFaults() - faults0;
