@@ -9,6 +9,7 @@
 #include "control/robot/manipulability.hpp"
 #include "control/robot/reach.hpp"
 #include "control/robot/viper_ik.hpp"
+#include "control/trajectory/motion_directions.hpp"
 
 namespace isc {
 namespace {
@@ -152,6 +153,21 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
 }
 
 void Corrector::finishPass() noexcept {
+  // The last control point is the pre-grasp pose: at distance r from the object, pointing
+  // at it. Its correction is projected onto its motion directions (the operator's own
+  // m1, m2, m3, which keep both), so the corrector moves the goal around the object but
+  // never off that sphere or off its aim.
+  const int last = snapshot_.controlPointCount() - 1;
+  if (last >= building_.firstMovable) {
+    const MotionDirectionMatrix Q = motionDirections(snapshot_.position().controlPoint(last));
+    ControlPointTwist& t = building_.twist[static_cast<std::size_t>(last)];
+    Vec6 pi;
+    pi << t.linear, t.angular;
+    const Mat3 QtQ = Q.transpose() * Q + 1e-9 * Mat3::Identity();
+    const Vec6 projected = Q * QtQ.ldlt().solve(Q.transpose() * pi);
+    t.linear = projected.head<3>();
+    t.angular = projected.tail<3>();
+  }
   double sum = 0.0;
   int movable = 0;
   for (int i = building_.firstMovable; i < snapshot_.controlPointCount(); ++i) {
