@@ -37,3 +37,8 @@ endif()
 if(ISC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+if(ISC_BUILD_TESTS)
+  add_test(NAME IscSim.ContractDeterminismAndBadScenario
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_test.sh $<TARGET_FILE:isc-sim>)
+endif()
