@@ -15,6 +15,7 @@ option(ISC_SANITIZE "Build everything with AddressSanitizer + UBSan (test config
 option(ISC_EIGEN_NO_MALLOC "Make Eigen abort on any heap allocation inside guarded real-time regions of tests" ON)
 option(ISC_BUILD_TESTS "Build the unit tests" ON)
 option(ISC_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+option(ISC_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see tools/run-fuzz)" OFF)
 set(ISC_CPU "x86-64-v3" CACHE STRING
     "Target CPU level for -march (x86-64-v3 = AVX2+FMA, any x86 PC since ~2015); empty for the compiler default")
 option(ISC_WITH_KDL "Compare against orocos-kdl in the benchmarks when it is installed" ON)
@@ -48,6 +49,10 @@ add_subdirectory(tools)
 if(ISC_BUILD_TESTS OR ISC_BUILD_BENCHMARKS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(ISC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(cmake/IscInstall.cmake)
