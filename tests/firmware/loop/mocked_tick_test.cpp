@@ -1,0 +1,119 @@
+// The tick against GoogleMock HALs, GIVEN / WHEN / THEN: what the loop asks of each
+// device, tick by tick.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "firmware/loop/firmware_loop.hpp"
+#include "hal/mocks/mock_haptic_device.hpp"
+#include "hal/mocks/mock_joint_drives.hpp"
+#include "hal/mocks/mock_vision_pose_source.hpp"
+#include "hal/sim/simulated_clock.hpp"
+
+namespace isc {
+namespace {
+
+using ::testing::_;
+using ::testing::AnyNumber;
+using ::testing::NiceMock;
+using ::testing::Return;
+using ::testing::Truly;
+
+hal::JointDriveState enabledAt(const JointVector& q) {
+  hal::JointDriveState s;
+  s.position = q;
+  s.status.fill(hal::DriveStatus::enabled);
+  return s;
+}
+
+class MockedTick : public ::testing::Test {
+ protected:
+  SystemConfig config = defaultSystemConfig();
+  NiceMock<hal::MockHapticDevice> haptic;
+  NiceMock<hal::MockJointDrives> gripper;
+  NiceMock<hal::MockJointDrives> camera;
+  NiceMock<hal::MockVisionPoseSource> vision;
+  hal::SimulatedClock clock;
+  hal::HapticState hapticState;
+
+  void SetUp() override {
+    config.telemetry.enabled = false;
+    hapticState.status = hal::HapticLinkStatus::ok;
+    hapticState.buttons.deadman = true;
+    ON_CALL(haptic, read()).WillByDefault([this] { return hapticState; });
+    ON_CALL(gripper, read()).WillByDefault(Return(enabledAt(config.sim.gripperQ0)));
+    ON_CALL(camera, read()).WillByDefault(Return(enabledAt(config.sim.cameraQ0)));
+    hal::VisionReading reading;
+    reading.status = hal::VisionReadStatus::newSample;
+    reading.sample.cToQuality = reading.sample.cTgQuality = hal::PoseQuality::ok;
+    reading.sample.cTo.p = Vec3(0.0, 0.2, 0.9);
+    reading.sample.cTg.p = Vec3(0.1, -0.2, 0.8);
+    ON_CALL(vision, latest()).WillByDefault([this, reading]() mutable {
+      reading.sample.captureTime = clock.now();
+      ++reading.sample.sequence;
+      return reading;
+    });
+  }
+  Devices devices() { return {haptic, gripper, camera, vision, clock}; }
+  void ticks(FirmwareLoop& loop, int n) {
+    for (int k = 0; k < n; ++k) {
+      loop.tick();
+      clock.advance(config.controller.period);
+    }
+  }
+};
+
+TEST_F(MockedTick, GivenHealthyDevicesThenEveryTickWritesFiniteCommandsToEveryDevice) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  EXPECT_CALL(gripper, enable()).Times(1);
+  EXPECT_CALL(camera, enable()).Times(1);
+  EXPECT_CALL(gripper, writePositionTargets(Truly([](const JointVector& q) { return q.allFinite(); }))).Times(100);
+  EXPECT_CALL(camera, writePositionTargets(_)).Times(100);
+  EXPECT_CALL(haptic, write(Truly([](const hal::HapticCommand& c) { return c.force.allFinite(); }))).Times(100);
+  EXPECT_CALL(gripper, quickStop()).Times(0);
+  loop.start();
+  ticks(loop, 100);
+  EXPECT_EQ(loop.safety().activeFault(), FaultCode::kNone);
+}
+
+TEST_F(MockedTick, GivenADriveFaultWhenTheTickReadsItThenBothArmsQuickStopOnce) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 50);
+  hal::JointDriveState faulted = enabledAt(config.sim.gripperQ0);
+  faulted.status[2] = hal::DriveStatus::fault;
+  EXPECT_CALL(gripper, read()).WillRepeatedly(Return(faulted));
+  EXPECT_CALL(gripper, quickStop()).Times(1);
+  EXPECT_CALL(camera, quickStop()).Times(1);
+  ticks(loop, 20);
+  EXPECT_EQ(loop.safety().state(), SafetyState::kSafeStop);
+}
+
+TEST_F(MockedTick, GivenNanFromTheDeviceThenNoNanIsEverWritten) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 50);
+  hapticState.position[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_CALL(haptic, write(Truly([](const hal::HapticCommand& c) { return c.force.allFinite(); })))
+      .Times(AnyNumber());
+  EXPECT_CALL(haptic, write(Truly([](const hal::HapticCommand& c) { return !c.force.allFinite(); }))).Times(0);
+  EXPECT_CALL(gripper, writePositionTargets(Truly([](const JointVector& q) { return !q.allFinite(); }))).Times(0);
+  EXPECT_CALL(gripper, writePositionTargets(Truly([](const JointVector& q) { return q.allFinite(); })))
+      .Times(AnyNumber());
+  ticks(loop, 50);
+  EXPECT_EQ(loop.safety().activeFault(), FaultCode::kNonFiniteInput);
+}
+
+TEST_F(MockedTick, GivenTheDeadmanReleasedThenTheForceIsZero) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 50);
+  hapticState.buttons.deadman = false;
+  EXPECT_CALL(haptic, write(Truly([](const hal::HapticCommand& c) { return c.force.isZero(0.0); }))).Times(10);
+  ticks(loop, 10);
+  EXPECT_EQ(loop.safety().activeFault(), FaultCode::kDeadmanReleased);
+}
+
+}  // namespace
+}  // namespace isc
