@@ -42,3 +42,9 @@ if(ISC_BUILD_TESTS)
   add_test(NAME IscSim.ContractDeterminismAndBadScenario
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_test.sh $<TARGET_FILE:isc-sim>)
 endif()
+
+if(ISC_BUILD_TESTS)
+  add_test(NAME IscRecord.DrainsTheFirmwaresTelemetryRing
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/record/isc_record_test.sh
+                   $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-record> ${PROJECT_SOURCE_DIR}/config/sim.toml)
+endif()

@@ -70,17 +70,27 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 
+  // The firmware creates the segment, then initialises the ring: wait a little for both.
   isc::SharedMemorySegment segment;
-  try {
-    segment = isc::SharedMemorySegment::openReadOnly(name);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "isc-record: %s\n", e.what());
-    return 1;
-  }
   isc::TelemetryReader reader;
-  const char* why = nullptr;
-  if (!reader.attach(segment.data(), segment.size(), &why)) {
-    std::fprintf(stderr, "isc-record: %s: %s\n", name.c_str(), why);
+  std::string problem;
+  for (int attempt = 0; attempt < 200; ++attempt) {
+    try {
+      segment = isc::SharedMemorySegment::openReadOnly(name);
+      const char* why = nullptr;
+      if (reader.attach(segment.data(), segment.size(), &why)) {
+        problem.clear();
+        break;
+      }
+      problem = name + ": " + why;
+    } catch (const std::exception& e) {
+      problem = e.what();
+    }
+    const timespec nap{0, 10'000'000};
+    nanosleep(&nap, nullptr);
+  }
+  if (!problem.empty()) {
+    std::fprintf(stderr, "isc-record: %s\n", problem.c_str());
     return 1;
   }
   std::FILE* csv = out == "-" ? stdout : std::fopen(out.c_str(), "w");
