@@ -19,4 +19,9 @@ target_include_directories(isc_control PUBLIC
 target_link_libraries(isc_control PUBLIC Eigen3::Eigen PRIVATE ccd isc_warnings)
 target_compile_features(isc_control PUBLIC cxx_std_20)
 set_target_properties(isc_control PROPERTIES OUTPUT_NAME isc_control EXPORT_NAME control POSITION_INDEPENDENT_CODE ON)
+if(ISC_CPU)
+  # Eigen's fixed-size types are aligned for the vector width -march enables: code that
+  # uses the library must be compiled for the same level, so the option travels with it.
+  target_compile_options(isc_control INTERFACE -march=${ISC_CPU})
+endif()
 install(TARGETS isc_control EXPORT iscTargets)

@@ -365,11 +365,9 @@ SystemConfig parseSystemConfig(std::string_view text, const std::string& file, c
 
 SystemConfig loadSystemConfig(const std::string& path) {
   TomlReader reader = TomlReader::parseFile(path);
-  const auto slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash);
   SystemConfig config;
   config.file = path;
-  readSystemConfig(reader, dir, config);
+  readSystemConfig(reader, directoryOf(path), config);
   reader.finish();
   return config;
 }

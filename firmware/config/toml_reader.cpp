@@ -27,6 +27,11 @@ const char* typeName(const toml::node& n) {
 
 }  // namespace
 
+std::string directoryOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+}
+
 TomlReader TomlReader::parse(std::string_view text, std::string file) {
   std::shared_ptr<const toml::table> root;
   try {

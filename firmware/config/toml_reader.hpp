@@ -20,6 +20,10 @@ struct Range {
   double max;
 };
 
+/// The directory part of a file path ("." for a bare file name): where relative paths
+/// inside that config file are resolved.
+std::string directoryOf(const std::string& path);
+
 class TomlReader {
  public:
   /// Parses `text` (named `file` in errors); throws ConfigError on a syntax error.

@@ -108,10 +108,9 @@ Scenario parseScenario(std::string_view text, const std::string& file, const std
 
 Scenario loadScenario(const std::string& path) {
   TomlReader reader = TomlReader::parseFile(path);
-  const auto slash = path.find_last_of('/');
   Scenario s;
   s.file = path;
-  readScenario(reader, slash == std::string::npos ? "." : path.substr(0, slash), s);
+  readScenario(reader, directoryOf(path), s);
   reader.finish();
   return s;
 }
