@@ -9,6 +9,7 @@
 #include "control/robot/manipulability.hpp"
 #include "control/robot/reach.hpp"
 #include "control/robot/viper_ik.hpp"
+#include "control/robot/wrist_jacobian.hpp"
 #include "control/trajectory/motion_directions.hpp"
 
 namespace isc {
@@ -83,20 +84,19 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   const CostBreakdown h = cost_.evaluate(frames, q, cameraFrames);
   if (terms) *terms = h;
 
-  // g_f = (J J^T + μ² I)^-1 J ∇H, the damped J^-T ∇H: exact where the arm is far from
-  // singular (μ = 0 outside the band), bounded near it.
-  const Mat6 J = flangeJacobian(frames);
-  const double w = std::abs(jacobianDeterminant(frames));
+  // The damped J^-T ∇H, solved at the wrist centre where J is block-triangular (two
+  // 3×3 solves, wrist_jacobian.hpp): exact where the arm is far from singular (μ = 0
+  // outside the band), bounded near it.
+  const WristCentreJacobian J = wristCentreJacobian(frames);
+  const double w = std::abs(J.detA * J.detB);
   const double fade = w < p_.dampingBand ? 1.0 - (w / p_.dampingBand) * (w / p_.dampingBand) : 0.0;
-  // A floor keeps J Jᵀ + μ² I positive definite at an exact singularity (Cholesky below).
+  // A floor keeps the blocks' normal matrices positive definite at an exact singularity.
   const double mu2 = std::max(p_.damping * p_.damping * fade, 1e-12);
-  const Mat6 JJt = J * J.transpose() + mu2 * Mat6::Identity();
-  const Vec6 gf = JJt.llt().solve(J * h.gradient);  // SPD (or PD with damping): Cholesky, no pivoting
-  // Moved from the flange to the gripper point: a rotation δθ about the gripper point
-  // moves the flange by δθ × (p_f − p_g).
-  const Vec3 lever = frames.flange().p - baseToGripper.p;
-  gradient.head<3>() = gf.head<3>();
-  gradient.tail<3>() = gf.tail<3>() + lever.cross(gf.head<3>());
+  const Vec6 x = dampedTransposeSolve(J, h.gradient, mu2);
+  // The wrench (force f, torque m) at the wrist centre, moved to the gripper point: the
+  // force is the same, the torque gains (p_w − p_g) × f.
+  gradient.head<3>() = x.head<3>();
+  gradient.tail<3>() = x.tail<3>() + (J.centre - baseToGripper.p).cross(x.head<3>());
   double H = h.H;
   if (reach.excess > 0.0) {
     H += p_.reachWeight * reach.excess * reach.excess;

@@ -1,5 +1,5 @@
 #pragma once
-// sin and cos together, inline and branch-free, without a libm call: forward
+// sin and cos together (and atan2), inline and branch-free, without a libm call: forward
 // kinematics needs six pairs per call, and glibc's cost ~13 ns a pair here (a third
 // of FK's budget); the batched form below computes all six in ~13 ns with AVX2. Accuracy: within
 // 1 ulp of the correctly rounded result for |x| < 1e6 (tested against std::sin and
@@ -33,6 +33,18 @@ inline constexpr double kTwoOverPi = 6.36619772367581382433e-01;
 // that integer in the low mantissa bits, with no libm call and no int conversion.
 inline constexpr double kRoundMagic = 6755399441055744.0;
 inline constexpr double kLargest = 1.0e6;
+// atan kernel on [-7/16, 7/16] (fdlibm's minimax coefficients) and the split values
+// of atan(1/2), atan(1), pi/2 and pi (high part + the rounding error of it).
+inline constexpr double kT0 = 3.33333333333329318027e-01, kT1 = -1.99999999998764832476e-01,
+                        kT2 = 1.42857142725034663711e-01, kT3 = -1.11111104054623557880e-01,
+                        kT4 = 9.09088713343650656196e-02, kT5 = -7.69187620504482999495e-02,
+                        kT6 = 6.66107313738753120669e-02, kT7 = -5.83357013379057348645e-02,
+                        kT8 = 4.97687799461593236017e-02, kT9 = -3.65315727442169155270e-02,
+                        kT10 = 1.62858201153657823623e-02;
+inline constexpr double kAtanHalfHi = 4.63647609000806093515e-01, kAtanHalfLo = 2.26987774529616870924e-17;
+inline constexpr double kAtanOneHi = 7.85398163397448278999e-01, kAtanOneLo = 3.06161699786838301793e-17;
+inline constexpr double kPio2Hi2 = 1.57079632679489655800e+00, kPio2Lo2 = 6.12323399573676603587e-17;
+inline constexpr double kPiHi = 3.1415926535897931160e+00, kPiLo = 1.2246467991473531772e-16;
 
 }  // namespace detail
 
@@ -74,6 +86,44 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
     sinOut[i] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(swap ? c : s) ^ sinFlip);
     cosOut[i] = std::bit_cast<double>(std::bit_cast<std::uint64_t>(swap ? s : c) ^ cosFlip);
   }
+}
+
+/// atan2(y, x) in [-pi, pi], inline and branch-free (selects, one division): the
+/// closed-form IK takes six per solve along 64 samples a tick, and glibc's atan2 is a
+/// call with data-dependent paths (~20 ns each here). Within 2 ulp of libm for finite
+/// arguments (tested); atan2(±0, ±0) is ±0 whatever the sign of x's zero; a NaN gives
+/// NaN, and infinities are not given libm's limits (the IK checks its inputs before).
+inline double fastAtan2(double y, double x) noexcept {
+  using namespace detail;
+  const double ax = std::fabs(x);
+  const double ay = std::fabs(y);
+  const double big = ax > ay ? ax : ay;
+  const double small = ax > ay ? ay : ax;
+  const double a = big == 0.0 ? 0.0 : small / big;  // in [0, 1], or NaN for NaN input
+  // atan(a) = atan(c) + atan((a - c) / (1 + c a)) with c in {0, 1/2, 1} chosen so that
+  // the reduced argument stays within [-0.29, 0.44], where the kernel is accurate.
+  const bool useOne = a >= 0.6875;
+  const bool useHalf = !useOne && a >= 0.4375;
+  const double c = useOne ? 1.0 : (useHalf ? 0.5 : 0.0);
+  const double hi = useOne ? kAtanOneHi : (useHalf ? kAtanHalfHi : 0.0);
+  const double lo = useOne ? kAtanOneLo : (useHalf ? kAtanHalfLo : 0.0);
+  const double t = (a - c) / (1.0 + c * a);
+  const double z = t * t;
+  const double w = z * z;
+  // Odd and even halves of the kernel's polynomial in z, as fdlibm splits them.
+  const double s1 = z * (kT0 + w * (kT2 + w * (kT4 + w * (kT6 + w * (kT8 + w * kT10)))));
+  const double s2 = w * (kT1 + w * (kT3 + w * (kT5 + w * (kT7 + w * kT9))));
+  double r = hi - ((t * (s1 + s2) - lo) - t);
+  r = ay > ax ? kPio2Hi2 - (r - kPio2Lo2) : r;
+  r = x < 0.0 ? kPiHi - (r - kPiLo) : r;
+  return std::copysign(r, y);
+}
+
+/// atan2 of n pairs at once, as one straight loop the compiler turns into SIMD (the
+/// IK's six angles of one branch are independent once its sines and cosines are known).
+template <int N>
+inline void fastAtan2(const double* __restrict y, const double* __restrict x, double* __restrict out) noexcept {
+  for (int i = 0; i < N; ++i) out[i] = fastAtan2(y[i], x[i]);
 }
 
 inline SinCos fastSinCos(double x) noexcept {

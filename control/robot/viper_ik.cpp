@@ -4,6 +4,8 @@
 #include <limits>
 #include <numbers>
 
+#include "control/math/fast_trig.hpp"
+
 namespace isc {
 namespace {
 
@@ -123,10 +125,11 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
   double s1s[2];
   if (rho < tol.shoulder) {
     theta1[0] = reference[0] + model.dh(0).theta_offset;
-    c1s[0] = std::cos(theta1[0]);
-    s1s[0] = std::sin(theta1[0]);
+    const SinCos sc = fastSinCos(theta1[0]);
+    c1s[0] = sc.c;
+    s1s[0] = sc.s;
   } else {
-    theta1[0] = std::atan2(pw.y(), pw.x());
+    theta1[0] = fastAtan2(pw.y(), pw.x());
     c1s[0] = pw.x() / rho;
     s1s[0] = pw.y() / rho;
   }
@@ -150,10 +153,10 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
     if (std::fabs(D) > 1.0 + tol.elbow) continue;
     reachable = true;
     if (!(branches.shoulder & (1u << shoulder)) || !sink.worthExploring(bound1[shoulder])) continue;
-    D = std::fmin(1.0, std::fmax(-1.0, D));
+    D = D > 1.0 ? 1.0 : (D < -1.0 ? -1.0 : D);  // not fmin/fmax: libm calls here
     const double sinDeltaAbs = std::sqrt(1.0 - D * D);
     const double r = std::sqrt(r2);
-    const double delta0 = std::atan2(sinDeltaAbs, D);
+    const double delta0 = fastAtan2(sinDeltaAbs, D);
     const int elbowCount = sinDeltaAbs == 0.0 ? 1 : 2;  // both elbows coincide at full stretch/fold
 
     for (int elbow = 0; elbow < elbowCount; ++elbow) {
@@ -165,7 +168,7 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
       const double cg = (a2 + L * D) / r, sg = L * sd / r;
       const double c2 = ca * cg + sa * sg;
       const double s2 = sa * cg - ca * sg;
-      const double arm[3] = {theta1[shoulder], std::atan2(s2, c2), delta - model.forearmAngle()};
+      const double arm[3] = {theta1[shoulder], fastAtan2(s2, c2), delta - model.forearmAngle()};
       if (!sink.worthExploring(partialDistance(model, reference, arm, 3))) continue;
       const double theta2 = arm[1];
       const double theta3 = arm[2];
@@ -181,13 +184,13 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
         // Wrist singular: only theta4 +/- theta6 is determined; keep the reference q4.
         const double theta4 = reference[3] + model.dh(3).theta_offset;
         const double theta5 = M(2, 2) > 0.0 ? 0.0 : kPi;
-        const double theta6 = M(2, 2) > 0.0 ? std::atan2(M(1, 0), M(0, 0)) - theta4
-                                            : theta4 + std::atan2(M(1, 0), -M(0, 0));
+        const double theta6 = M(2, 2) > 0.0 ? fastAtan2(M(1, 0), M(0, 0)) - theta4
+                                            : theta4 + fastAtan2(M(1, 0), -M(0, 0));
         sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
         continue;
       }
-      const double theta4 = std::atan2(-M(1, 2), -M(0, 2));
-      const double theta5 = std::atan2(s5abs, M(2, 2));
+      const double theta4 = fastAtan2(-M(1, 2), -M(0, 2));
+      const double theta5 = fastAtan2(s5abs, M(2, 2));
       // theta6 from 5_R_6 = (3_R_5)^T 3_R_6 with the theta4 just computed, not from
       // row 2 of M alone: near the singularity both atan2 see tiny arguments, and only
       // this keeps their errors cancelling in theta4 + theta6.
@@ -195,12 +198,65 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
       const double c5 = M(2, 2), s5 = s5abs;
       const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
       const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
-      const double theta6 = std::atan2(r10, r00);
+      const double theta6 = fastAtan2(r10, r00);
       if (branches.wrist & 1u) sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
       if (branches.wrist & 2u) sink.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
     }
   }
   return reachable;
+}
+
+/// One branch (shoulder, elbow and wrist flip chosen by sign), straight-line: the
+/// continued IK's path. The six angles depend only on sines and cosines found
+/// algebraically, so one batch of atan2 ends it. Returns kOk with q, or
+/// kNoSolutionWithinLimits, or kUnreachable — also when the pose sits on a wrist or
+/// shoulder singular set, where the branches meet and only the general solve (which
+/// keeps the reference's q4 or q1) applies.
+IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw, double rho,
+                     const JointVector& reference, const IkTolerances& tol, double shoulderSign, double elbowSign,
+                     double wristSign, JointVector& q) noexcept {
+  if (rho < tol.shoulder) return IkStatus::kUnreachable;
+  const double a1 = model.dh(0).a;
+  const double d1 = model.dh(0).d;
+  const double a2 = model.dh(1).a;
+  const double L = model.forearmLength();
+  const double sa1 = model.sinAlpha(0);
+  const double c1 = shoulderSign * pw.x() / rho;
+  const double s1 = shoulderSign * pw.y() / rho;
+  const double X = c1 * pw.x() + s1 * pw.y() - a1;
+  const double Y = sa1 * (pw.z() - d1);
+  const double r2 = X * X + Y * Y;
+  double D = (r2 - a2 * a2 - L * L) / (2.0 * a2 * L);
+  if (std::fabs(D) > 1.0 + tol.elbow) return IkStatus::kUnreachable;
+  D = D > 1.0 ? 1.0 : (D < -1.0 ? -1.0 : D);  // not fmin/fmax: libm calls here
+  const double sd = elbowSign * std::sqrt(1.0 - D * D);
+  const double r = std::sqrt(r2);
+  const double ca = X / r, sa = Y / r;
+  const double cg = (a2 + L * D) / r, sg = L * sd / r;
+  const double c2 = ca * cg + sa * sg;
+  const double s2 = sa * cg - ca * sg;
+  const double cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
+  const double sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
+  const double cphi = c2 * cdb - s2 * sdb;
+  const double sphi = s2 * cdb + c2 * sdb;
+  const Mat3 M = frame3Rotation(c1, s1, cphi, sphi).transpose() * flange.R;  // 3_R_6
+  const double s5abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2));
+  if (s5abs < tol.wrist) return IkStatus::kUnreachable;
+  // The flipped wrist (theta4 + pi, -theta5, theta6 + pi) is the same atan2 with its
+  // sines and cosines negated; see solve() for why theta6 comes from 5_R_6.
+  const double c4 = -wristSign * M(0, 2) / s5abs, s4 = -wristSign * M(1, 2) / s5abs;
+  const double c5 = M(2, 2), s5 = wristSign * s5abs;
+  const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
+  const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
+  const double ys[6] = {s1, s2, sd, s4, s5, r10};
+  const double xs[6] = {c1, c2, D, c4, c5, r00};
+  double theta[6];
+  fastAtan2<6>(ys, xs, theta);
+  theta[2] -= model.forearmAngle();  // theta3 = delta - beta
+  for (int i = 0; i < 6; ++i) {
+    if (!jointValue(model, reference, i, theta[i], q[i])) return IkStatus::kNoSolutionWithinLimits;
+  }
+  return IkStatus::kOk;
 }
 
 }  // namespace
@@ -237,25 +293,28 @@ IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const Joi
                           const IkTolerances& tol) noexcept {
   if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
   constexpr double kNearSingular = 0.1;
-  const double sinDelta = std::sin(seed[2] + model.dh(2).theta_offset + model.forearmAngle());
-  const double sinTheta5 = std::sin(seed[4] + model.dh(4).theta_offset);
+  // The seed's branch from the signs of sin(delta), sin(theta5) and cos(theta1 - facing).
+  const double angles[3] = {seed[2] + model.dh(2).theta_offset + model.forearmAngle(),
+                            seed[4] + model.dh(4).theta_offset, seed[0] + model.dh(0).theta_offset};
+  double sines[3];
+  double cosines[3];
+  fastSinCos<3>(angles, sines, cosines);
+  const double sinDelta = sines[0];
+  const double sinTheta5 = sines[1];
   const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
   if (std::fabs(sinDelta) < kNearSingular || std::fabs(sinTheta5) < kNearSingular || rho < kNearSingular) {
     return solveIkNearest(model, flange, seed, out, tol);
   }
-  // The seed's shoulder: theta1 facing the wrist centre, or turned by pi.
-  const double facing = std::atan2(pw.y(), pw.x());
-  const double offFacing = std::fabs(wrapPi(seed[0] + model.dh(0).theta_offset - facing));
-  Branches branches;
-  branches.shoulder = offFacing < kPi / 2 ? 1u : 2u;
-  branches.elbow = sinDelta >= 0.0 ? 1u : 2u;
-  branches.wrist = sinTheta5 >= 0.0 ? 1u : 2u;
-  KeepNearest sink{model, seed};
-  if (solve(model, flange, seed, tol, sink, branches) && sink.found) {
-    out = sink.best;
+  // The seed's shoulder: theta1 within 90° of facing the wrist centre, or turned by pi.
+  const double shoulderSign = cosines[2] * pw.x() + sines[2] * pw.y() > 0.0 ? 1.0 : -1.0;
+  JointVector q;
+  if (solveBranch(model, flange, pw, rho, seed, tol, shoulderSign, sinDelta >= 0.0 ? 1.0 : -1.0,
+                  sinTheta5 >= 0.0 ? 1.0 : -1.0, q) == IkStatus::kOk) {
+    out = q;
     return IkStatus::kOk;
   }
+  // Out of this branch's reach or limits (the other shoulder may still reach): search all.
   return solveIkNearest(model, flange, seed, out, tol);
 }
 

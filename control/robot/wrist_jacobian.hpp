@@ -1,0 +1,37 @@
+#pragma once
+// The geometric Jacobian taken at the wrist centre instead of the flange. With a
+// spherical wrist the axes of joints 4–6 pass through that point, so their linear
+// columns vanish and the Jacobian is block lower-triangular:
+//   J_w = [ A  0 ]   A = [z_i × (p_w − o_i)]  (linear, joints 1–3)
+//         [ C  B ]   C = [z_0 z_1 z_2],  B = [z_3 z_4 z_5]  (angular)
+// det J = det A · det B (moving the reference point multiplies J by a matrix of
+// determinant 1), and J^-T g splits into two 3×3 solves: what the corrector needs
+// 64 times a pass, at a fraction of a 6×6 factorisation.
+#include <array>
+
+#include "control/math/types.hpp"
+#include "control/robot/viper_kinematics.hpp"
+
+namespace isc {
+
+struct WristCentreJacobian {
+  Vec3 centre = Vec3::Zero();      ///< p_w, base frame (m)
+  std::array<Vec3, 6> axis{};      ///< z_0 … z_5, the joint axes
+  std::array<Vec3, 3> lever{};     ///< p_w − o_i for joints 1–3 (m)
+  Mat3 A = Mat3::Zero();           ///< columns z_i × lever_i (m/rad)
+  Mat3 B = Mat3::Zero();           ///< columns z_3, z_4, z_5
+  Mat3 C = Mat3::Zero();           ///< columns z_0, z_1, z_2
+  double detA = 0.0;               ///< m³; zero at the shoulder and elbow singularities
+  double detB = 0.0;               ///< sin θ5 up to sign; zero at the wrist singularity
+};
+
+WristCentreJacobian wristCentreJacobian(const LinkFrames& frames) noexcept;
+
+/// x = (x_v, x_ω) with J_wᵀ x = g in the damped least-squares sense, block by block:
+/// x_ω = (B Bᵀ + μ² I)⁻¹ B g_ω, then x_v = (A Aᵀ + μ² I)⁻¹ A (g_v − Cᵀ x_ω). Exact
+/// (J_w⁻ᵀ g) for μ = 0 away from singularities; each block stays bounded near its own
+/// singular set. g: a joint-space covector (∂H/∂q); x: the matching wrench at the
+/// wrist centre (force, torque), base frame. mu2 > 0.
+Vec6 dampedTransposeSolve(const WristCentreJacobian& J, const JointVector& g, double mu2) noexcept;
+
+}  // namespace isc
