@@ -55,7 +55,8 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
       gripperToFlange_(parameters.flangeToGripper.inverse()) {}
 
 double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
-                             Vec6& gradient, CostBreakdown* terms, bool* unreachable) const noexcept {
+                             Vec6& gradient, CostBreakdown* terms, bool* unreachable,
+                             CollisionWarmStart* warm) const noexcept {
   gradient.setZero();
   const Pose target = baseToGripper * gripperToFlange_;
   // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
@@ -81,7 +82,7 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
 
   LinkFrames frames;
   linkFrames(relaxed_, q, frames);
-  const CostBreakdown h = cost_.evaluate(frames, q, cameraFrames);
+  const CostBreakdown h = cost_.evaluate(frames, q, cameraFrames, warm);
   if (terms) *terms = h;
 
   // The damped J^-T ∇H, solved at the wrist centre where J is block-triangular (two
@@ -131,7 +132,7 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
     Vec6 g;
     CostBreakdown terms;
     bool outside = false;
-    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside);
+    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_);
     const double w = grid_.weight[static_cast<std::size_t>(s)];
     building_.integratedCost += w * H;
     building_.maxCost = H > building_.maxCost ? H : building_.maxCost;

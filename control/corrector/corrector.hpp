@@ -86,8 +86,10 @@ class Corrector {
 
   /// The cost of one sample pose (what the integral adds up), for tests: H and the gradient
   /// w.r.t. the gripper pose twist (base frame, rows p then θ). seed is updated to q(u).
+  /// warm: H_C's GJK warm starts, carried from sample to sample.
   double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames, Vec6& gradient,
-                    CostBreakdown* terms = nullptr, bool* unreachable = nullptr) const noexcept;
+                    CostBreakdown* terms = nullptr, bool* unreachable = nullptr,
+                    CollisionWarmStart* warm = nullptr) const noexcept;
 
  private:
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
@@ -109,6 +111,7 @@ class Corrector {
   JointVector seed_ = JointVector::Zero();
   CorrectionResult building_;
   CorrectionResult result_;
+  CollisionWarmStart warm_;  ///< from the previous sample (or pass): only saves GJK iterations
 };
 
 }  // namespace isc

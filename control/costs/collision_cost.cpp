@@ -79,7 +79,8 @@ CollisionCost::CollisionCost(const CollisionScene& scene, const CollisionCostPar
 }
 
 CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& camera,
-                                  std::array<Separation, kMaxCollisionPairs>* separations) const noexcept {
+                                  std::array<Separation, kMaxCollisionPairs>* separations,
+                                  CollisionWarmStart* warm) const noexcept {
   std::array<PlacedShape, kMaxCollisionShapes> placed;
   for (int i = 0; i < shape_count_; ++i) {
     const CollisionShape& s = shapes_[static_cast<std::size_t>(i)];
@@ -97,9 +98,10 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
     const ShapePair& pr = pairs_[static_cast<std::size_t>(k)];
     const PlacedShape& pa = placed[static_cast<std::size_t>(pr.a)];
     const PlacedShape& pb = placed[static_cast<std::size_t>(pr.b)];
-    const double bound = separationLowerBound(pa, pb);
+    // Bounding spheres d_safe or more apart: no cost, and no distance query (most pairs,
+    // most of the time). The worst case, every pair near, is what the benchmark measures.
+    const double bound = (pa.centre - pb.centre).norm() - pa.bounding_radius - pb.bounding_radius;
     if (bound >= p_.d_safe) {
-      // Beyond d_safe for sure: no cost, and no distance query (most pairs, most of the time).
       if (separations != nullptr) {
         Separation far;
         far.distance = bound;
@@ -108,15 +110,15 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
       }
       continue;
     }
-    const Separation sep = separation(pa, pb);
+    const Separation sep = separation(pa, pb, warm != nullptr ? &warm->pair[static_cast<std::size_t>(k)] : nullptr);
     if (separations != nullptr) (*separations)[static_cast<std::size_t>(k)] = sep;
     if (!(sep.distance < p_.d_safe)) continue;
     const double e = p_.d_safe - sep.distance;
     c.H += p_.k_C * e * e;
     const CollisionShape& sb = shapes_[static_cast<std::size_t>(pr.b)];
-    JointVector dd = (sep.normal.transpose() * pointJacobian(gripper, shapes_[static_cast<std::size_t>(pr.a)].link,
-                                                             sep.point_a)).transpose();
-    if (movesWithQ(sb)) dd -= (sep.normal.transpose() * pointJacobian(gripper, sb.link, sep.point_b)).transpose();
+    JointVector dd = pointJacobianTransposeTimes(gripper, shapes_[static_cast<std::size_t>(pr.a)].link,
+                                                 sep.point_a, sep.normal);
+    if (movesWithQ(sb)) dd -= pointJacobianTransposeTimes(gripper, sb.link, sep.point_b, sep.normal);
     c.gradient -= (2.0 * p_.k_C * e) * dd;
   }
   return c;

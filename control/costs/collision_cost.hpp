@@ -20,6 +20,12 @@ struct ShapePair {
   int b = 0;
 };
 
+/// One GJK warm start per pair (see GjkWarmStart), owned by whoever evaluates H_C along
+/// a sequence of nearby configurations (the corrector, sample after sample).
+struct CollisionWarmStart {
+  std::array<GjkWarmStart, kMaxCollisionPairs> pair{};
+};
+
 /// The geometry, fixed at start-up.
 struct CollisionScene {
   std::array<CollisionShape, kMaxCollisionShapes> shapes{};
@@ -67,8 +73,10 @@ class CollisionCost {
   /// arm's in its own base (held fixed during the evaluation). Writes each pair's
   /// separation to `separations` when given (index = pair index); pairs whose bounding
   /// spheres are d_safe or more apart get only that lower bound (Separation::exact false).
+  /// `warm` (optional) starts each pair's GJK from the previous call's result.
   CostValue evaluate(const LinkFrames& gripper, const LinkFrames& camera,
-                     std::array<Separation, kMaxCollisionPairs>* separations = nullptr) const noexcept;
+                     std::array<Separation, kMaxCollisionPairs>* separations = nullptr,
+                     CollisionWarmStart* warm = nullptr) const noexcept;
 
   int pairCount() const noexcept { return pair_count_; }
   const ShapePair& pair(int i) const noexcept { return pairs_[static_cast<std::size_t>(i)]; }

@@ -17,18 +17,25 @@ constexpr double kGjkRelative = 1e-13;
 
 bool isSegmentCore(ShapeKind k) noexcept { return k == ShapeKind::kSphere || k == ShapeKind::kCapsule; }
 
-/// Support point of the core (without the sweep radius) in direction d (base frame).
-Vec3 coreSupport(const PlacedShape& s, const Vec3& d) noexcept {
+/// Support point of the core (without the sweep radius) in direction d (base frame),
+/// and the id of the vertex it is (GjkWarmStart): the end (0 = a, 1 = b) of a segment,
+/// the corner of a box (bit i set = +half extent along axis i), the index in a hull.
+Vec3 coreSupport(const PlacedShape& s, const Vec3& d, std::uint8_t& id) noexcept {
   switch (s.kind) {
     case ShapeKind::kSphere:
+      id = 0;
       return s.p;
-    case ShapeKind::kCapsule:
-      return d.dot(s.b - s.a) >= 0.0 ? s.b : s.a;
+    case ShapeKind::kCapsule: {
+      const bool toB = d.dot(s.b - s.a) >= 0.0;
+      id = toB ? 1 : 0;
+      return toB ? s.b : s.a;
+    }
     case ShapeKind::kBox: {
       const Vec3 dl = s.R.transpose() * d;
       const Vec3& h = s.shape->half_extents;
-      const Vec3 local(dl.x() >= 0.0 ? h.x() : -h.x(), dl.y() >= 0.0 ? h.y() : -h.y(),
-                       dl.z() >= 0.0 ? h.z() : -h.z());
+      const bool px = dl.x() >= 0.0, py = dl.y() >= 0.0, pz = dl.z() >= 0.0;
+      id = static_cast<std::uint8_t>((px ? 1 : 0) | (py ? 2 : 0) | (pz ? 4 : 0));
+      const Vec3 local(px ? h.x() : -h.x(), py ? h.y() : -h.y(), pz ? h.z() : -h.z());
       return s.R * local + s.p;
     }
     case ShapeKind::kConvexHull: {
@@ -43,10 +50,41 @@ Vec3 coreSupport(const PlacedShape& s, const Vec3& d) noexcept {
           best = i;
         }
       }
+      id = static_cast<std::uint8_t>(best);
       return s.R * v[best] + s.p;
     }
   }
+  id = 0;
   return s.p;
+}
+
+Vec3 coreSupport(const PlacedShape& s, const Vec3& d) noexcept {
+  std::uint8_t id = 0;
+  return coreSupport(s, d, id);
+}
+
+/// The core vertex with a given id at the shape's current placement; false for an id
+/// the shape does not have (a warm start from another pair's table is never trusted).
+bool coreVertex(const PlacedShape& s, std::uint8_t id, Vec3& out) noexcept {
+  switch (s.kind) {
+    case ShapeKind::kSphere:
+      out = s.p;
+      return id == 0;
+    case ShapeKind::kCapsule:
+      out = id == 1 ? s.b : s.a;
+      return id <= 1;
+    case ShapeKind::kBox: {
+      const Vec3& h = s.shape->half_extents;
+      const Vec3 local((id & 1) ? h.x() : -h.x(), (id & 2) ? h.y() : -h.y(), (id & 4) ? h.z() : -h.z());
+      out = s.R * local + s.p;
+      return id < 8;
+    }
+    case ShapeKind::kConvexHull:
+      if (id >= s.shape->vertex_count) return false;
+      out = s.R * s.shape->vertices[id] + s.p;
+      return true;
+  }
+  return false;
 }
 
 struct Simplex {
@@ -54,6 +92,8 @@ struct Simplex {
   std::array<Vec3, 4> a;
   std::array<Vec3, 4> b;
   std::array<double, 4> lambda;  // barycentric coordinates of the closest point
+  std::array<std::uint8_t, 4> ida;  // vertex ids of a[i] and b[i] (coreSupport)
+  std::array<std::uint8_t, 4> idb;
   int n = 0;
 };
 
@@ -123,6 +163,8 @@ void apply(Simplex& s, const Feature& f) noexcept {
       s.w[dst] = s.w[src];
       s.a[dst] = s.a[src];
       s.b[dst] = s.b[src];
+      s.ida[dst] = s.ida[src];
+      s.idb[dst] = s.idb[src];
     }
     s.lambda[dst] = f.lambda[dst];
   }
@@ -178,16 +220,47 @@ struct CoreDistance {
   Vec3 b = Vec3::Zero();
 };
 
-CoreDistance gjk(const PlacedShape& A, const PlacedShape& B) noexcept {
+/// Rebuilds the simplex of the last query from its vertex ids at the new placements and
+/// reduces it to its closest feature: consecutive samples along a trajectory move the
+/// shapes little, so that feature is usually the answer and GJK only has to confirm it.
+/// False (start cold) when there is nothing usable.
+bool warmSimplex(const PlacedShape& A, const PlacedShape& B, const GjkWarmStart& warm, Simplex& s,
+                 Vec3& v) noexcept {
+  s.n = 0;
+  for (int i = 0; i < warm.count && i < 3; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const auto slot = static_cast<std::size_t>(s.n);
+    if (!coreVertex(A, warm.a[k], s.a[slot]) || !coreVertex(B, warm.b[k], s.b[slot])) return false;
+    s.w[slot] = s.a[slot] - s.b[slot];
+    bool duplicate = false;
+    for (std::size_t j = 0; j < slot; ++j) duplicate = duplicate || (s.w[j] - s.w[slot]).squaredNorm() == 0.0;
+    if (duplicate) continue;
+    s.ida[slot] = warm.a[k];
+    s.idb[slot] = warm.b[k];
+    ++s.n;
+  }
+  if (s.n == 0) return false;
+  Feature f;
+  if (!closestFeature(s, f) || !f.v.allFinite()) return false;
+  apply(s, f);
+  v = f.v;
+  return true;
+}
+
+CoreDistance gjk(const PlacedShape& A, const PlacedShape& B, GjkWarmStart* warm) noexcept {
   Simplex s;
-  Vec3 d = A.centre - B.centre;
-  if (d.squaredNorm() == 0.0) d = Vec3::UnitX();
-  s.a[0] = coreSupport(A, -d);
-  s.b[0] = coreSupport(B, d);
-  s.w[0] = s.a[0] - s.b[0];
-  s.lambda[0] = 1.0;
-  s.n = 1;
-  Vec3 v = s.w[0];
+  Vec3 v;
+  if (warm == nullptr || warm->count == 0 || !warmSimplex(A, B, *warm, s, v)) {
+    Vec3 d = A.centre - B.centre;
+    if (d.squaredNorm() == 0.0) d = Vec3::UnitX();
+    s.a[0] = coreSupport(A, -d, s.ida[0]);
+    s.b[0] = coreSupport(B, d, s.idb[0]);
+    s.w[0] = s.a[0] - s.b[0];
+    s.lambda[0] = 1.0;
+    s.n = 1;
+    v = s.w[0];
+  }
+  if (warm != nullptr) warm->count = 0;  // set again below once the query ends apart
   CoreDistance out;
   // v·w/|v| is a lower bound on the core distance: once it exceeds kCoreContact the cores are
   // apart, and a later "origin inside" from a nearly flat tetrahedron is rounding, not contact.
@@ -195,8 +268,10 @@ CoreDistance gjk(const PlacedShape& A, const PlacedShape& B) noexcept {
   for (int it = 0; it < kGjkMaxIterations; ++it) {
     const double vv = v.squaredNorm();
     if (vv <= kCoreContact * kCoreContact && !apart) return out;
-    const Vec3 wa = coreSupport(A, -v);
-    const Vec3 wb = coreSupport(B, v);
+    std::uint8_t ia = 0;
+    std::uint8_t ib = 0;
+    const Vec3 wa = coreSupport(A, -v, ia);
+    const Vec3 wb = coreSupport(B, v, ib);
     const Vec3 w = wa - wb;
     const double vw = v.dot(w);
     apart = apart || (vw > 0.0 && vw * vw > kCoreContact * kCoreContact * vv);
@@ -208,6 +283,8 @@ CoreDistance gjk(const PlacedShape& A, const PlacedShape& B) noexcept {
     s.w[slot] = w;
     s.a[slot] = wa;
     s.b[slot] = wb;
+    s.ida[slot] = ia;
+    s.idb[slot] = ib;
     ++s.n;
     Feature f;
     if (!closestFeature(s, f)) {
@@ -229,6 +306,13 @@ CoreDistance gjk(const PlacedShape& A, const PlacedShape& B) noexcept {
     out.b += s.lambda[static_cast<std::size_t>(i)] * s.b[static_cast<std::size_t>(i)];
   }
   out.distance = (out.a - out.b).norm();
+  if (warm != nullptr && s.n <= 3) {
+    warm->count = static_cast<std::uint8_t>(s.n);
+    for (int i = 0; i < s.n; ++i) {
+      warm->a[static_cast<std::size_t>(i)] = s.ida[static_cast<std::size_t>(i)];
+      warm->b[static_cast<std::size_t>(i)] = s.idb[static_cast<std::size_t>(i)];
+    }
+  }
   return out;
 }
 
@@ -297,35 +381,7 @@ Separation penetration(const PlacedShape& A, const PlacedShape& B) noexcept {
   return s;
 }
 
-// Distance from point x to the shape (m, negative inside up to the radius); for hulls
-// only the bounding-sphere bound.
-double pointDistanceBound(const PlacedShape& s, const Vec3& x) noexcept {
-  switch (s.kind) {
-    case ShapeKind::kSphere:
-      return (x - s.p).norm() - s.radius;
-    case ShapeKind::kCapsule: {
-      const Vec3 ab = s.b - s.a;
-      const double len2 = ab.squaredNorm();
-      const double t = len2 > 0.0 ? std::clamp((x - s.a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-      return (x - (s.a + t * ab)).norm() - s.radius;
-    }
-    case ShapeKind::kBox: {
-      const Vec3 local = s.R.transpose() * (x - s.p);
-      return (local.cwiseAbs() - s.shape->half_extents).cwiseMax(0.0).norm() - s.radius;
-    }
-    case ShapeKind::kConvexHull:
-      break;
-  }
-  return (x - s.centre).norm() - s.bounding_radius;
-}
-
 }  // namespace
-
-double separationLowerBound(const PlacedShape& a, const PlacedShape& b) noexcept {
-  // Every point of a is within bounding_radius of a.centre, so d(a, b) >= d(a.centre, b) − R_a.
-  return std::max(pointDistanceBound(b, a.centre) - a.bounding_radius,
-                  pointDistanceBound(a, b.centre) - b.bounding_radius);
-}
 
 PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) noexcept {
   return placeShape(shape, base_T_owner, shape.bounding_centre(), shape.bounding_radius());
@@ -384,7 +440,7 @@ void closestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2, con
   c2 = p2 + t * d2;
 }
 
-Separation separation(const PlacedShape& a, const PlacedShape& b) noexcept {
+Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm) noexcept {
   Vec3 ca;
   Vec3 cb;
   double dist = 0.0;
@@ -392,7 +448,7 @@ Separation separation(const PlacedShape& a, const PlacedShape& b) noexcept {
     closestPointsOfSegments(a.a, a.b, b.a, b.b, ca, cb);
     dist = (ca - cb).norm();
   } else {
-    const CoreDistance c = gjk(a, b);
+    const CoreDistance c = gjk(a, b, warm);
     ca = c.a;
     cb = c.b;
     dist = c.distance;

@@ -11,6 +11,7 @@
 // distance query, and its EPA (ccdGJKPenetration) allocates its polytope on the heap,
 // so neither is used from the 1 kHz loop.
 #include <array>
+#include <cstdint>
 
 #include "control/costs/collision_shape.hpp"
 
@@ -58,12 +59,20 @@ struct Separation {
   bool exact = true;
 };
 
-Separation separation(const PlacedShape& a, const PlacedShape& b) noexcept;
+/// The final simplex of a pair's last GJK query, as vertex ids of each core (segment
+/// end, box corner, hull vertex). A query started from it — the same vertices at the
+/// shapes' new placements — usually only confirms it: along a sampled trajectory the
+/// closest features rarely change between samples. Any content is safe: a stale or
+/// foreign warm start only costs iterations (ids a shape lacks are ignored), and the
+/// result is the same distance to within GJK's tolerance.
+struct GjkWarmStart {
+  std::uint8_t count = 0;  ///< 0: start cold
+  std::array<std::uint8_t, 3> a{};
+  std::array<std::uint8_t, 3> b{};
+};
 
-/// Lower bound on d(a, b) (m), from each shape's bounding sphere against the other shape
-/// (exact point distance for spheres, capsules and boxes, bounding sphere for hulls). Pairs
-/// it puts beyond d_safe cannot contribute to H_C, so their exact distance is never computed.
-double separationLowerBound(const PlacedShape& a, const PlacedShape& b) noexcept;
+/// `warm` (optional) is read to start GJK and updated with its final simplex.
+Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm = nullptr) noexcept;
 
 /// Closest points of segments p1–q1 and p2–q2 (m): the closed form used for capsules
 /// (Ericson, Real-Time Collision Detection, 5.1.9).

@@ -35,10 +35,10 @@ CostBreakdown ConstraintCost::evaluate(const JointVector& q, const LinkFrames& c
 }
 
 CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const JointVector& q,
-                                       const LinkFrames& camera) const noexcept {
+                                       const LinkFrames& camera, CollisionWarmStart* warm) const noexcept {
   const CostValue jl = joint_limit_.evaluate(q);
   const CostValue s = singularity_.evaluate(gripper);
-  const CostValue c = collision_.evaluate(gripper, camera);
+  const CostValue c = collision_.evaluate(gripper, camera, nullptr, warm);
   CostBreakdown b;
   b.H_JL = jl.H;
   b.H_S = s.H;

@@ -36,8 +36,10 @@ class ConstraintCost {
 
   /// H and dH/dq at q of the gripper arm; `camera` are the camera arm's link frames (own base).
   CostBreakdown evaluate(const JointVector& q, const LinkFrames& camera) const noexcept;
-  /// The same from frames of q already computed (one FK shared with the caller).
-  CostBreakdown evaluate(const LinkFrames& gripper, const JointVector& q, const LinkFrames& camera) const noexcept;
+  /// The same from frames of q already computed (one FK shared with the caller); `warm`
+  /// (optional) carries H_C's GJK warm starts from one call to the next.
+  CostBreakdown evaluate(const LinkFrames& gripper, const JointVector& q, const LinkFrames& camera,
+                         CollisionWarmStart* warm = nullptr) const noexcept;
 
   const JointLimitCost& jointLimitCost() const noexcept { return joint_limit_; }
   const SingularityCost& singularityCost() const noexcept { return singularity_; }
