@@ -11,7 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "control/corrector/corrector.hpp"
 #include "control/robot/viper_kinematics.hpp"
+#include "control/trajectory/sampling.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/sim/sim_cell.hpp"
 #include "tools/sim/scenario.hpp"
@@ -60,6 +62,44 @@ struct Snapshot {
   double t;
   std::string json;
 };
+
+/// The cost terms along the remaining planned trajectory. The loop only publishes ∫H du and
+/// the terms at the current pose; the paper's Figs. 7c and 8c show which constraint the
+/// plan runs into, so isc-sim evaluates each term on the corrector's own grid, off the loop.
+struct PlanCosts {
+  double jl = 0.0, s = 0.0, c = 0.0;           ///< ∫ H_JL du, ∫ H_S du, ∫ H_C du
+  double maxJl = 0.0, maxS = 0.0;              ///< max over the samples
+  double minMargin = 1e9;                      ///< rad, over the samples' IK joints
+  int marginJoint = 0;                         ///< 1-based joint with that margin
+};
+
+PlanCosts planCosts(const isc::Corrector& probe, const isc::ViperModel& arm, const isc::Trajectory& trajectory,
+                    double u, const isc::Pose& baseToObject, isc::JointVector seed, const isc::LinkFrames& camera) {
+  PlanCosts r;
+  isc::SampleGrid grid;
+  isc::anchoredSamples(u, probe.parameters().samples, grid);
+  isc::TrajectorySample sample;
+  for (int s = 0; s < grid.count; ++s) {
+    const auto k = static_cast<std::size_t>(s);
+    trajectory.sample(grid.u[k], sample);
+    isc::Vec6 g;
+    isc::CostBreakdown terms;
+    probe.sampleCost(baseToObject * sample.pose, seed, camera, g, &terms);
+    r.jl += grid.weight[k] * terms.H_JL;
+    r.s += grid.weight[k] * terms.H_S;
+    r.c += grid.weight[k] * terms.H_C;
+    r.maxJl = std::max(r.maxJl, terms.H_JL);
+    r.maxS = std::max(r.maxS, terms.H_S);
+    for (int j = 0; j < 6; ++j) {
+      const double m = std::min(seed[j] - arm.limits().lower[j], arm.limits().upper[j] - seed[j]);
+      if (m < r.minMargin) {
+        r.minMargin = m;
+        r.marginJoint = j + 1;
+      }
+    }
+  }
+  return r;
+}
 
 }  // namespace
 
@@ -121,6 +161,14 @@ int main(int argc, char** argv) {
     std::fprintf(csv, "%.*s\n", static_cast<int>(header.size()), header.data());
 
     double maxH = 0.0, maxHtraj = 0.0, minMargin = 1e9, minTank = 1e9, initialTank = 0.0;
+    const isc::ConstraintCost probeCost(*cc.gripperArm, cc.scene, cc.costs);
+    const isc::Corrector probe(*cc.gripperArm, probeCost, cc.corrector);
+    std::FILE* costs = std::fopen((out + "/plan_costs.csv").c_str(), "w");
+    if (!costs) throw std::runtime_error("cannot write " + out + "/plan_costs.csv");
+    std::fputs("t,u,H_JL_traj,H_S_traj,H_C_traj,max_H_JL,max_H_S,min_margin_rad,margin_joint\n", costs);
+    // 10 Hz: the plan changes on the operator's and the corrector's time scales (seconds).
+    const auto probeEvery = static_cast<std::uint64_t>(std::max(1L, std::lround(0.1 / cc.period)));
+    double maxPlanJl = 0.0, maxPlanS = 0.0, minPlanMargin = 1e9;
     std::vector<Snapshot> snapshots;
     const std::uint64_t snapEvery = ticks / 4 > 0 ? ticks / 4 : 1;
     char line[isc::kTelemetryCsvLineMax];
@@ -138,6 +186,20 @@ int main(int argc, char** argv) {
       minMargin = std::min(minMargin, cc.gripperArm->limits().minMargin(cell.gripperJoints()));
       if (k == 0) initialTank = r.tank;
       minTank = std::min(minTank, r.tank);
+      if (k % probeEvery == 0 && loop.controller().phase() == isc::ControllerPhase::kRunning) {
+        isc::LinkFrames cameraFrames;
+        isc::JointVector qc;
+        for (int i = 0; i < 6; ++i) qc[i] = r.qc[static_cast<std::size_t>(i)];
+        isc::linkFrames(*cc.cameraArm, qc, cameraFrames);
+        const PlanCosts p = planCosts(probe, *cc.gripperArm, loop.controller().trajectory(), r.u,
+                                      loop.controller().telemetry().baseToObject, cell.gripperJoints(), cameraFrames);
+        std::fprintf(costs, "%s,%s,%s,%s,%s,%s,%s,%s,%d\n", num(t).c_str(), num(r.u).c_str(), num(p.jl).c_str(),
+                     num(p.s).c_str(), num(p.c).c_str(), num(p.maxJl).c_str(), num(p.maxS).c_str(),
+                     num(p.minMargin).c_str(), p.marginJoint);
+        maxPlanJl = std::max(maxPlanJl, p.maxJl);
+        maxPlanS = std::max(maxPlanS, p.maxS);
+        minPlanMargin = std::min(minPlanMargin, p.minMargin);
+      }
       if (k % snapEvery == 0 || k + 1 == ticks) {
         const isc::Pose baseToObject = loop.controller().telemetry().baseToObject;
         std::string traj = "[";
@@ -158,6 +220,7 @@ int main(int argc, char** argv) {
     }
     std::fclose(csv);
     csv = nullptr;
+    std::fclose(costs);
 
     const isc::Pose g = cell.gripperPose();
     const isc::Pose& o = cell.objectPose();
@@ -178,7 +241,9 @@ int main(int argc, char** argv) {
         ",\n  \"min_tank_J\": " + num(minTank) + ",\n  \"energy_to_operator_J\": " + num(cell.actuatorWork()) +
         ",\n  \"energy_dissipated_J\": " + num(cell.dissipated()) + ",\n  \"deadline_misses\": 0" +
         ",\n  \"faults\": " + faults + ",\n  \"object_position_m\": " + point(o.p) +
-        ",\n  \"approach_distance_m\": " + num(cc.trajectory.approachDistance) + "\n}\n";
+        ",\n  \"approach_distance_m\": " + num(cc.trajectory.approachDistance) +
+        ",\n  \"max_planned_H_JL\": " + num(maxPlanJl) + ",\n  \"max_planned_H_S\": " + num(maxPlanS) +
+        ",\n  \"min_planned_joint_margin_rad\": " + num(minPlanMargin) + "\n}\n";
     std::FILE* js = std::fopen((out + "/summary.json").c_str(), "w");
     if (!js) throw std::runtime_error("cannot write " + out + "/summary.json");
     std::fputs(summary.c_str(), js);
