@@ -1,0 +1,247 @@
+#!/usr/bin/env python3
+"""Checks one isc-sim run (written with --every 1) against the simulated cell issue's contract.
+
+    check_run.py OUT_DIR SCENARIO CHECK [CHECK ...]
+
+Checks (each prints what it measured; any failure exits 1):
+  final                 u_final >= 0.999, final distance error <= 5 mm, pointing error <= 2 deg
+  safety                never beyond a joint limit (summary and every row's q), reservoir never negative
+  energy                W = sum tau_k . (y_k+1 - y_k), recomputed from the rows, matches the summary and
+                        never exceeds E(0) + phi(y_0, psibar_0) + Z_k (docs/simulation.md, "Energy")
+  cues-off              |f| = 0 on every row where H_traj = 0
+  push:FROM:TO:N:DOFS   while the operator pushes (FROM..TO s), |f| > N somewhere; at its peak the cue
+                        opposes the command on each of DOFS (e.g. 13: f_1 lambda_1 < 0 and f_3 lambda_3 < 0),
+                        the plan is in a constraint's band (plan_costs.csv) and H_traj > 0
+  cue-on:FROM:TO:N      |f| > N somewhere in FROM..TO s (no direction asked)
+  no-jump               per tick, the commanded gripper pose moves at most max_speed_m_s * T and turns at
+                        most max_angular_speed_rad_s * T; qcmd moves at most max_joint_velocity * T
+  fault:KIND:FROM:TO    the fault injected over FROM..TO s is visible in the `fault` column and in the
+                        summary, and does what docs/telemetry.md says (KIND: vision_dropout,
+                        haptic_link_loss, drive_fault)
+Reads the scenario's system config (or config/sim.toml, the embedded default) for the limits and gains.
+"""
+import csv
+import json
+import math
+import os
+import sys
+import tomllib
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
+DEG = math.pi / 180.0
+
+FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_fault": 5}
+
+failures = []
+
+
+def check(ok, what):
+    print(("  ok   " if ok else "  FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def load_system(scenario_path):
+    with open(scenario_path, "rb") as f:
+        scenario = tomllib.load(f)
+    system = scenario.get("system")
+    path = os.path.join(os.path.dirname(scenario_path), system) if system else os.path.join(SOURCE, "config", "sim.toml")
+    with open(path, "rb") as f:
+        return scenario, tomllib.load(f), os.path.dirname(path)
+
+
+def joint_limits(system, system_dir):
+    robot = system.get("gripper_arm", {}).get("robot", "embedded")
+    path = os.path.join(SOURCE, "config", "robot", "viper850.toml") if robot == "embedded" else os.path.join(system_dir, robot)
+    with open(path, "rb") as f:
+        lim = tomllib.load(f)["limits"]
+    return [v * DEG for v in lim["lower_deg"]], [v * DEG for v in lim["upper_deg"]]
+
+
+def read_rows(out):
+    with open(os.path.join(out, "telemetry.csv"), newline="") as f:
+        r = csv.reader(f)
+        header = next(r)
+        cols = {name: [] for name in header}
+        lists = [cols[name] for name in header]
+        for row in r:
+            for lst, v in zip(lists, row):
+                lst.append(float(v))
+    return cols
+
+
+def read_plan(out):
+    with open(os.path.join(out, "plan_costs.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+
+
+def quat_angle(a, b):
+    """Rotation angle between two unit quaternions (w, x, y, z); atan2 keeps small angles exact."""
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    w = aw * bw + ax * bx + ay * by + az * bz
+    x = aw * bx - ax * bw - ay * bz + az * by
+    y = aw * by + ax * bz - ay * bw - az * bx
+    z = aw * bz - ax * by + ay * bx - az * bw
+    return 2.0 * math.atan2(math.sqrt(x * x + y * y + z * z), abs(w))
+
+
+def main():
+    out, scenario_path, checks = sys.argv[1], sys.argv[2], sys.argv[3:]
+    scenario, system, system_dir = load_system(scenario_path)
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    d = read_rows(out)
+    t = d["t"]
+    n = len(t)
+    period = system.get("period_s", 1e-3)
+    if n < 2 or abs((t[1] - t[0]) - period) > 1e-9:
+        print("check_run: needs a run written with --every 1")
+        return 2
+    f = list(zip(d["f_1"], d["f_2"], d["f_3"]))
+    fnorm = [math.sqrt(a * a + b * b + c * c) for a, b, c in f]
+    lam = list(zip(d["lambda_1"], d["lambda_2"], d["lambda_3"]))
+    kinds = [e["kind"] for e in s["faults"]]
+
+    def window(a, b):
+        return [k for k in range(n) if a <= t[k] <= b]
+
+    for c in checks:
+        name, *args = c.split(":")
+        print(c)
+        if name == "final":
+            check(s["u_final"] >= 0.999, f"u_final = {s['u_final']:.6f} >= 0.999")
+            check(s["final_distance_error_m"] <= 0.005, f"final distance error {s['final_distance_error_m'] * 1e3:.3f} mm <= 5 mm")
+            check(s["final_pointing_error_rad"] <= 2 * DEG, f"final pointing error {s['final_pointing_error_rad'] / DEG:.3f} deg <= 2 deg")
+        elif name == "safety":
+            lo, hi = joint_limits(system, system_dir)
+            worst = min(min(min(q - lo[j], hi[j] - q) for q in d[f"q_{j + 1}"]) for j in range(6))
+            check(s["min_joint_margin_rad"] >= 0.0, f"summary min_joint_margin_rad = {s['min_joint_margin_rad']:.4f} >= 0")
+            check(worst >= 0.0, f"smallest margin to a limit over the rows = {worst:.4f} rad >= 0")
+            check(s["min_tank_J"] >= 0.0 and min(d["tank"]) >= 0.0, f"min reservoir {s['min_tank_J']:.4g} J >= 0")
+        elif name == "energy":
+            hap = system.get("haptics", {})
+            K = hap.get("stiffness", [150.0, 150.0, 150.0, 1.5])
+            B = hap.get("damping", [5.0, 5.0, 5.0, 0.05])
+            y = [d[f"y_{i + 1}"] for i in range(4)]
+            tau = [d[f"tau_{i + 1}"] for i in range(4)]
+            pb = [d[f"psibar_{i + 1}"] for i in range(3)]
+            phi0 = 0.5 * sum(K[i] * (y[i][0] - pb[i][0]) ** 2 for i in range(3)) + 0.5 * K[3] * y[3][0] ** 2
+            bound0 = s["initial_tank_J"] + phi0
+            W = spring = damper_dd = 0.0
+            worst = -math.inf
+            worst_t = 0.0
+            dy_prev = [0.0] * 4
+            for k in range(n - 1):
+                dy_k = [y[i][k] - y[i][k - 1] for i in range(4)] if k else [0.0] * 4
+                Z = spring + (0.5 * sum(B[i] * dy_k[i] ** 2 for i in range(4)) + 0.5 * damper_dd) / period
+                if W - (bound0 + Z) > worst:
+                    worst, worst_t = W - (bound0 + Z), t[k]
+                dy = [y[i][k + 1] - y[i][k] for i in range(4)]
+                W += sum(tau[i][k] * dy[i] for i in range(4))
+                spring += 0.5 * sum(K[i] * dy[i] ** 2 for i in range(4))
+                damper_dd += sum(B[i] * (dy[i] - dy_k[i]) ** 2 for i in range(4))
+                dy_prev = dy
+            del dy_prev
+            # The summary integrates one tick more (the last row's force over the last step).
+            check(abs(W - s["energy_to_operator_J"]) <= 1e-6 + 1e-3 * abs(W) + 0.01 * s["energy_dissipated_J"] / n,
+                  f"W from the rows {W:.6g} J ~ summary energy_to_operator_J {s['energy_to_operator_J']:.6g} J")
+            check(s["energy_to_operator_J"] <= bound0 + Z + 1e-9,
+                  f"energy_to_operator_J {s['energy_to_operator_J']:.6g} J <= E(0) + phi_0 + Z = {bound0:.4g} + {Z:.4g} J")
+            check(worst <= 1e-9, f"max over ticks of W_k - (E(0) + phi_0 + Z_k) = {worst:.3g} J (at {worst_t:.3f} s) <= 1e-9 J")
+            check(Z <= 0.05 * max(s["energy_dissipated_J"], 1e-12) or Z < 1e-6,
+                  f"the zero-order-hold term Z = {Z:.4g} J is small next to the dissipated {s['energy_dissipated_J']:.4g} J")
+        elif name == "cues-off":
+            free = [k for k in range(n) if d["H_traj"][k] == 0.0]
+            bad = [k for k in free if fnorm[k] != 0.0]
+            check(len(free) > 0, f"{len(free)} rows with H_traj = 0")
+            check(not bad, f"|f| = 0 on all of them" + (f" (not at t = {t[bad[0]]:.3f} s: {fnorm[bad[0]]:.3g} N)" if bad else ""))
+        elif name in ("push", "cue-on"):
+            a, b, threshold = float(args[0]), float(args[1]), float(args[2])
+            w = window(a, b)
+            k = max(w, key=lambda i: fnorm[i])
+            check(fnorm[k] > threshold, f"max |f| over {a}..{b} s = {fnorm[k]:.3f} N at {t[k]:.2f} s > {threshold} N")
+            if name == "push":
+                for j in (int(c) - 1 for c in args[3]):
+                    check(f[k][j] * lam[k][j] < 0.0, f"at the peak f_{j + 1} = {f[k][j]:.3f} N opposes lambda_{j + 1} = {lam[k][j]:.5f}")
+                plan = read_plan(out)
+                pw = [i for i in range(len(plan["t"])) if a <= plan["t"][i] <= b]
+                hjl = max(plan["max_H_JL"][i] for i in pw)
+                hs = max(plan["max_H_S"][i] for i in pw)
+                check(max(hjl, hs) > 1e-3, f"the plan is in a band meanwhile: max along it H_JL {hjl:.3g}, H_S {hs:.3g} > 1e-3")
+                check(d["H_traj"][k] > 0.0, f"H_traj = {d['H_traj'][k]:.3g} > 0 at the peak")
+        elif name == "no-jump":
+            tr = system.get("trajectory", {})
+            vmax = tr.get("max_speed_m_s", 0.05) * period
+            wmax = tr.get("max_angular_speed_rad_s", 0.5) * period
+            qv = system.get("gripper_arm", {}).get("max_joint_velocity_rad_s", [1.0, 1.0, 1.0, 1.5, 1.5, 1.5])
+            p = list(zip(d["grip_x"], d["grip_y"], d["grip_z"]))
+            q = list(zip(d["grip_qw"], d["grip_qx"], d["grip_qy"], d["grip_qz"]))
+            # Before the first object estimate there is no trajectory: the placeholder is the
+            # identity in the object frame (docs/telemetry.md), and nothing is commanded from it.
+            first = next(k for k in range(n) if p[k] != (0.0, 0.0, 0.0) or q[k] != (1.0, 0.0, 0.0, 0.0))
+            check(t[first] <= 0.2, f"the commanded pose exists from {t[first]:.3f} s (first vision sample) on")
+            step = max(math.dist(p[k], p[k - 1]) for k in range(first + 1, n))
+            turn = max(quat_angle(q[k], q[k - 1]) for k in range(first + 1, n))
+            qstep = [max(abs(d[f"qcmd_{j + 1}"][k] - d[f"qcmd_{j + 1}"][k - 1]) for k in range(1, n)) / period for j in range(6)]
+            moved = math.dist(p[first], p[-1])
+            check(moved > 0.01, f"the commanded gripper pose moved ({moved:.3f} m from start to end)")
+            # 0.1 %: the limiter (control/trajectory/along_trajectory_motion.cpp) scales du by the
+            # path's derivatives at the start of the tick, a first-order estimate of the step; a jump
+            # would be orders of magnitude beyond it.
+            check(step <= vmax * (1 + 1e-3), f"largest per-tick step {step * 1e6:.3f} um <= {vmax * 1e6:.3f} um (+0.1 %)")
+            check(turn <= wmax * (1 + 1e-3), f"largest per-tick turn {turn * 1e6:.3f} urad <= {wmax * 1e6:.3f} urad (+0.1 %)")
+            check(all(qstep[j] <= qv[j] * (1 + 1e-6) for j in range(6)),
+                  "largest qcmd rates " + ", ".join(f"{v:.3f}" for v in qstep) + " rad/s within max_joint_velocity_rad_s")
+        elif name == "fault":
+            kind, a, b = args[0], float(args[1]), float(args[2])
+            codes = d["fault"]
+            if kind == "vision_dropout":
+                rows = [k for k in range(n) if codes[k] == FAULT["vision_stale"]]
+                check(len(rows) > 0 and "vision_stale" in kinds, f"vision_stale in {len(rows)} rows and in the summary ({kinds})")
+                if rows:
+                    check(a <= t[rows[0]] <= b + 0.1, f"it starts inside the dropout ({t[rows[0]]:.3f} s)")
+                    cols = ["u", "grip_x", "grip_y", "grip_z", "grip_qw", "grip_qx", "grip_qy", "grip_qz"]
+                    frozen = all(d[c][k] == d[c][rows[0]] for c in cols for k in rows)
+                    check(frozen, "u and grip_* constant while vision is stale")
+                    before = window(a - 0.5, a)
+                    check(d["u"][before[-1]] != d["u"][before[0]], "u was moving before the dropout (the freeze is real)")
+                    after = [k for k in range(rows[-1] + 1, n) if t[k] <= t[rows[-1]] + 1.0]
+                    check(after and d["u"][after[-1]] != d["u"][after[0]] and codes[after[-1]] == 0,
+                          "motion resumes after it, with no fault left")
+            elif kind == "haptic_link_loss":
+                rows = [k for k in range(n) if codes[k] == FAULT["haptic_link_lost"]]
+                check(len(rows) > 0 and "haptic_link_lost" in kinds, f"haptic_link_lost in {len(rows)} rows and in the summary ({kinds})")
+                if rows:
+                    check(a <= t[rows[0]] <= b, f"it starts inside the loss ({t[rows[0]]:.3f} s)")
+                    held = all(d[f"qcmd_{j + 1}"][k] == d[f"qcmd_{j + 1}"][rows[0]] for j in range(6) for k in rows)
+                    check(held, "qcmd constant (slave held) while the link is lost")
+                    check(all(d[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in rows), "tau = 0 while the link is lost")
+                    before = window(a - 0.5, a)
+                    check(any(d[f"qcmd_{j + 1}"][before[-1]] != d[f"qcmd_{j + 1}"][before[0]] for j in range(6)),
+                          "qcmd was moving before the loss (the hold is real)")
+            elif kind == "drive_fault":
+                rows = [k for k in range(n) if codes[k] == FAULT["drive_fault"]]
+                check(len(rows) > 0 and "drive_fault" in kinds, f"drive_fault in {len(rows)} rows and in the summary ({kinds})")
+                if rows:
+                    check(a <= t[rows[0]] <= a + 0.01, f"raised within 10 ms of the injection ({t[rows[0]]:.3f} s)")
+                    check(rows[-1] == n - 1, "latched to the end of the run")
+                    settle = [k for k in rows if t[k] >= t[rows[0]] + 0.005]
+                    still = all(d[f"{arm}_{j + 1}"][k] == d[f"{arm}_{j + 1}"][settle[0]]
+                                for arm in ("q", "qc") for j in range(6) for k in settle)
+                    check(still, "both arms' measured joints constant from 5 ms after the fault (every drive stopped)")
+                    before = window(a - 0.5, a)
+                    check(any(d[f"{arm}_{j + 1}"][before[-1]] != d[f"{arm}_{j + 1}"][before[0]] for arm in ("q", "qc") for j in range(6)),
+                          "the arms were moving before the fault (the stop is real)")
+            else:
+                check(False, f"unknown fault kind {kind}")
+        else:
+            check(False, f"unknown check {c}")
+    print(f"check_run: {len(failures)} failure(s)")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
