@@ -81,7 +81,10 @@ ControllerPermissions SafetySupervisor::evaluate(const SafetyInputs& in) noexcep
   for (const FaultCode c : kSeverity) {
     if (rising & bit(c)) record(in.t, c);
   }
-  activeMask_ = mask;
+  // guardOutputs owns the output-rejected bit (it is known only after the step); keeping it
+  // here is what makes a rejection that lasts many ticks one log entry, not one per tick,
+  // which would push the stop's cause out of the 64-entry log.
+  activeMask_ = mask | (activeMask_ & bit(FaultCode::kOutputRejected));
 
   if (state_ == SafetyState::kNormal && (mask & kLatching)) {
     for (const FaultCode c : kSeverity) {

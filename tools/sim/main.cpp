@@ -228,7 +228,9 @@ int main(int argc, char** argv) {
     const double distanceError = std::fabs(toObject.norm() - cc.trajectory.approachDistance);
     const double pointingError = std::acos(std::clamp(g.R.col(2).dot(toObject.normalized()), -1.0, 1.0));
     std::string faults = "[";
-    for (int i = 0; i < loop.safety().faultCount(); ++i) {
+    // The log keeps the newest kFaultLogCapacity entries; faultCount() counts all of them.
+    const int logged = loop.safety().faultCount() - loop.safety().droppedFaults();
+    for (int i = 0; i < logged; ++i) {
       const isc::FaultEvent& e = loop.safety().fault(i);
       faults += std::string(i ? ", " : "") + "{\"t\": " + num(e.t) + ", \"kind\": \"" + faultName(e.code) + "\"}";
     }
@@ -240,7 +242,7 @@ int main(int argc, char** argv) {
         ",\n  \"min_joint_margin_rad\": " + num(minMargin) + ",\n  \"initial_tank_J\": " + num(initialTank) +
         ",\n  \"min_tank_J\": " + num(minTank) + ",\n  \"energy_to_operator_J\": " + num(cell.actuatorWork()) +
         ",\n  \"energy_dissipated_J\": " + num(cell.dissipated()) + ",\n  \"deadline_misses\": 0" +
-        ",\n  \"faults\": " + faults + ",\n  \"object_position_m\": " + point(o.p) +
+        ",\n  \"faults\": " + faults + ",\n  \"faults_dropped\": " + std::to_string(loop.safety().droppedFaults()) + ",\n  \"object_position_m\": " + point(o.p) +
         ",\n  \"approach_distance_m\": " + num(cc.trajectory.approachDistance) +
         ",\n  \"max_planned_H_JL\": " + num(maxPlanJl) + ",\n  \"max_planned_H_S\": " + num(maxPlanS) +
         ",\n  \"min_planned_joint_margin_rad\": " + num(minPlanMargin) + "\n}\n";

@@ -105,5 +105,24 @@ TEST_F(Supervisor, OutputGuardHoldsNanAndClampsJumps) {
   EXPECT_EQ(s.activeFault(), FaultCode::kOutputRejected);
 }
 
+TEST_F(Supervisor, ARejectionLastingManyTicksIsLoggedOnceAndKeepsTheStopsCause) {
+  SafetyInputs stopped = healthy(0.0);
+  stopped.estop = true;
+  s.evaluate(stopped);
+  const JointVector previous = healthy(0.0).qGripper;
+  for (int k = 1; k <= 200; ++k) {
+    s.evaluate(stopped);
+    ControllerOutputs out;
+    out.qGripperCommand = previous;
+    out.qCameraCommand = previous;
+    out.qCameraCommand[1] += 0.5;  // rejected on every tick
+    s.guardOutputs(out, previous, previous, JointVector::Constant(0.001), MasterVector::Constant(30.0));
+  }
+  ASSERT_EQ(s.faultCount(), 2);
+  EXPECT_EQ(s.fault(0).code, FaultCode::kEStop);
+  EXPECT_EQ(s.fault(1).code, FaultCode::kOutputRejected);
+  EXPECT_EQ(s.droppedFaults(), 0);
+}
+
 }  // namespace
 }  // namespace isc
