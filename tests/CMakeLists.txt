@@ -41,6 +41,27 @@ endif()
 if(ISC_BUILD_TESTS)
   add_test(NAME IscSim.ContractDeterminismAndBadScenario
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_test.sh $<TARGET_FILE:isc-sim>)
+
+  # The paper's experiments, whole, at full telemetry rate (docs/experiments.md, "Tests").
+  # About 10 s each in Release; the sanitizer tree (-O1, ASan) would take minutes, so there
+  # they are left out, like the benchmarks: the same code runs under ASan in the short
+  # closed-loop and fault tests.
+  set(sim_check bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/run_and_check.sh $<TARGET_FILE:isc-sim>)
+  set(scenarios ${PROJECT_SOURCE_DIR}/config/scenarios)
+  if(NOT ISC_SANITIZE)
+    add_test(NAME IscSim.Experiment1
+             COMMAND ${sim_check} ${scenarios}/experiment1.toml
+                     final safety energy cues-off push:7:34:2:2 push:51:57:3:1 no-jump)
+    add_test(NAME IscSim.Experiment2
+             COMMAND ${sim_check} ${scenarios}/experiment2.toml
+                     final safety energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump)
+    set_tests_properties(IscSim.Experiment1 IscSim.Experiment2 PROPERTIES LABELS experiment TIMEOUT 300)
+  endif()
+  foreach(kind vision_dropout haptic_link_loss drive_fault)
+    add_test(NAME IscSim.Fault.${kind}
+             COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_${kind}.toml
+                     fault:${kind}:2.0:2.3 safety energy)
+  endforeach()
 endif()
 
 if(ISC_BUILD_TESTS)
