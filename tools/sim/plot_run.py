@@ -14,7 +14,11 @@ import csv
 import json
 import os
 import sys
-import tomllib
+
+try:
+    import tomllib  # Python 3.11: only for shading the scenario's hand windows
+except ImportError:
+    tomllib = None
 
 import matplotlib
 
@@ -37,7 +41,7 @@ def main():
         return 1
     t = d["t"]
     windows = []
-    if len(sys.argv) > 2:
+    if len(sys.argv) > 2 and tomllib:
         with open(sys.argv[2], "rb") as f:
             windows = tomllib.load(f).get("hand", [])
     fig, ax = plt.subplots(3, 1, figsize=(9, 8), sharex=True)

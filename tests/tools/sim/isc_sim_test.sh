@@ -8,7 +8,7 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 "$sim" --scenario "$here/short.toml" --out "$out/a" --every 1 --no-plots
 "$sim" --scenario "$here/short.toml" --out "$out/b" --every 1 --no-plots
-for f in telemetry.csv summary.json scene.json; do
+for f in telemetry.csv summary.json scene.json plan_costs.csv; do
   cmp "$out/a/$f" "$out/b/$f" || { echo "FAIL: $f differs between two runs"; exit 1; }
 done
 lines=$(wc -l < "$out/a/telemetry.csv")
