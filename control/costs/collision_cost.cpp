@@ -9,6 +9,8 @@ namespace {
 
 bool movesWithQ(const CollisionShape& s) noexcept { return s.owner == ShapeOwner::kGripperArm && s.link >= 1; }
 int body(int link) noexcept { return link == 7 ? 6 : link; }
+/// Joints that move a point of a gripper-arm link: 1..link (the flange, 7, moves with 6).
+int movingJoints(int link) noexcept { return link > 6 ? 6 : link; }
 
 const Pose& linkPose(const LinkFrames& frames, int link) noexcept {
   static const Pose kBase{};
@@ -94,6 +96,14 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
         placeShape(s, owner, bounding_centre_[static_cast<std::size_t>(i)], bounding_radius_[static_cast<std::size_t>(i)]);
   }
   CostValue c;
+  // Per moving body (index = how many joints move it, 1..6): the total force of the
+  // gradient on its witness points and that force's moment about the base origin.
+  std::array<Vec3, 7> force;
+  std::array<Vec3, 7> moment;
+  for (std::size_t m = 0; m < force.size(); ++m) {
+    force[m].setZero();
+    moment[m].setZero();
+  }
   for (int k = 0; k < pair_count_; ++k) {
     const ShapePair& pr = pairs_[static_cast<std::size_t>(k)];
     const PlacedShape& pa = placed[static_cast<std::size_t>(pr.a)];
@@ -115,11 +125,29 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
     if (!(sep.distance < p_.d_safe)) continue;
     const double e = p_.d_safe - sep.distance;
     c.H += p_.k_C * e * e;
+    // ∂H/∂d = −2 k_C e: a force along n̂ on a's witness point (and its opposite on b's).
+    const Vec3 F = (-2.0 * p_.k_C * e) * sep.normal;
+    const auto ma = static_cast<std::size_t>(movingJoints(shapes_[static_cast<std::size_t>(pr.a)].link));
+    force[ma] += F;
+    moment[ma] += sep.point_a.cross(F);
     const CollisionShape& sb = shapes_[static_cast<std::size_t>(pr.b)];
-    JointVector dd = pointJacobianTransposeTimes(gripper, shapes_[static_cast<std::size_t>(pr.a)].link,
-                                                 sep.point_a, sep.normal);
-    if (movesWithQ(sb)) dd -= pointJacobianTransposeTimes(gripper, sb.link, sep.point_b, sep.normal);
-    c.gradient -= (2.0 * p_.k_C * e) * dd;
+    if (movesWithQ(sb)) {
+      const auto mb = static_cast<std::size_t>(movingJoints(sb.link));
+      force[mb] -= F;
+      moment[mb] -= sep.point_b.cross(F);
+    }
+  }
+  // J_pᵀF summed over every witness point, without one Jacobian per point: a force F at p
+  // gives joint k (if it moves p) z_k · ((p − o_k) × F) = z_k · (p × F) + (o_k × z_k) · F,
+  // so each body needs only its total force and moment about the base origin, and joint k
+  // sees the sum over the bodies it carries.
+  Vec3 Fc = Vec3::Zero();
+  Vec3 Tc = Vec3::Zero();
+  for (int k = 5; k >= 0; --k) {
+    Fc += force[static_cast<std::size_t>(k + 1)];
+    Tc += moment[static_cast<std::size_t>(k + 1)];
+    const Vec3 z = gripper.jointAxis(k);
+    c.gradient[k] = z.dot(Tc) + gripper.jointOrigin(k).cross(z).dot(Fc);
   }
   return c;
 }

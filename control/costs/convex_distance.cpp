@@ -31,27 +31,23 @@ Vec3 coreSupport(const PlacedShape& s, const Vec3& d, std::uint8_t& id) noexcept
       return toB ? s.b : s.a;
     }
     case ShapeKind::kBox: {
-      const Vec3 dl = s.R.transpose() * d;
-      const Vec3& h = s.shape->half_extents;
-      const bool px = dl.x() >= 0.0, py = dl.y() >= 0.0, pz = dl.z() >= 0.0;
+      const bool px = d.dot(s.axis[0]) >= 0.0, py = d.dot(s.axis[1]) >= 0.0, pz = d.dot(s.axis[2]) >= 0.0;
       id = static_cast<std::uint8_t>((px ? 1 : 0) | (py ? 2 : 0) | (pz ? 4 : 0));
-      const Vec3 local(px ? h.x() : -h.x(), py ? h.y() : -h.y(), pz ? h.z() : -h.z());
-      return s.R * local + s.p;
+      return s.vertex[id];
     }
     case ShapeKind::kConvexHull: {
-      const Vec3 dl = s.R.transpose() * d;
-      const auto& v = s.shape->vertices;
+      const auto& v = s.vertex;
       std::size_t best = 0;
-      double best_dot = v[0].dot(dl);
-      for (std::size_t i = 1; i < static_cast<std::size_t>(s.shape->vertex_count); ++i) {
-        const double dd = v[i].dot(dl);
+      double best_dot = v[0].dot(d);
+      for (std::size_t i = 1; i < static_cast<std::size_t>(s.vertex_count); ++i) {
+        const double dd = v[i].dot(d);
         if (dd > best_dot) {
           best_dot = dd;
           best = i;
         }
       }
       id = static_cast<std::uint8_t>(best);
-      return s.R * v[best] + s.p;
+      return v[best];
     }
   }
   id = 0;
@@ -73,15 +69,10 @@ bool coreVertex(const PlacedShape& s, std::uint8_t id, Vec3& out) noexcept {
     case ShapeKind::kCapsule:
       out = id == 1 ? s.b : s.a;
       return id <= 1;
-    case ShapeKind::kBox: {
-      const Vec3& h = s.shape->half_extents;
-      const Vec3 local((id & 1) ? h.x() : -h.x(), (id & 2) ? h.y() : -h.y(), (id & 4) ? h.z() : -h.z());
-      out = s.R * local + s.p;
-      return id < 8;
-    }
+    case ShapeKind::kBox:
     case ShapeKind::kConvexHull:
-      if (id >= s.shape->vertex_count) return false;
-      out = s.R * s.shape->vertices[id] + s.p;
+      if (id >= s.vertex_count) return false;
+      out = s.vertex[id];
       return true;
   }
   return false;
@@ -403,6 +394,20 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, co
     s.b = T * shape.segment_b;
   } else {
     s.a = s.b = T.p;
+  }
+  s.vertex_count = 0;
+  if (shape.kind == ShapeKind::kBox) {
+    for (int i = 0; i < 3; ++i) s.axis[static_cast<std::size_t>(i)] = shape.half_extents[i] * T.R.col(i);
+    for (std::size_t id = 0; id < 8; ++id) {
+      s.vertex[id] = T.p + ((id & 1) ? s.axis[0] : Vec3(-s.axis[0])) + ((id & 2) ? s.axis[1] : Vec3(-s.axis[1])) +
+                     ((id & 4) ? s.axis[2] : Vec3(-s.axis[2]));
+    }
+    s.vertex_count = 8;
+  } else if (shape.kind == ShapeKind::kConvexHull) {
+    for (int i = 0; i < shape.vertex_count; ++i) {
+      s.vertex[static_cast<std::size_t>(i)] = T * shape.vertices[static_cast<std::size_t>(i)];
+    }
+    s.vertex_count = shape.vertex_count;
   }
   return s;
 }

@@ -39,6 +39,12 @@ struct PlacedShape {
   Vec3 centre;           ///< centre of the bounding sphere, inside the shape (m); MPR's interior point
   double bounding_radius;  ///< the shape lies within this distance of `centre` (m)
   const CollisionShape* shape;  ///< box extents, hull vertices (shape frame)
+  /// Box: the half-extent axes R h_i (base frame), what the support function tests.
+  std::array<Vec3, 3> axis;
+  /// The core's vertices in the base frame, indexed by the ids GJK uses (box corner bits,
+  /// hull index): placed once per evaluation, so support and warm-start lookups are loads.
+  std::array<Vec3, kMaxHullVertices> vertex;
+  int vertex_count;
 };
 
 PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) noexcept;

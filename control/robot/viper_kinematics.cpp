@@ -109,15 +109,4 @@ Eigen::Matrix<double, 3, 6> pointJacobian(const LinkFrames& frames, int link, co
   return J;
 }
 
-JointVector pointJacobianTransposeTimes(const LinkFrames& frames, int link, const Vec3& point, const Vec3& n) noexcept {
-  JointVector g;
-  const int moving = link > 6 ? 6 : link;
-  // n · (z_k × (p − o_k)), with a fixed trip count: joints beyond the link give 0.
-  for (int k = 0; k < 6; ++k) {
-    const double value = frames.jointAxis(k).cross(point - frames.jointOrigin(k)).dot(n);
-    g[k] = k < moving ? value : 0.0;
-  }
-  return g;
-}
-
 }  // namespace isc

@@ -38,8 +38,4 @@ Mat6 flangeJacobian(const LinkFrames& frames) noexcept;
 /// closest points of collision geometry.
 Eigen::Matrix<double, 3, 6> pointJacobian(const LinkFrames& frames, int link, const Vec3& point) noexcept;
 
-/// J_pᵀ n for the same point: the joint-space image of a force n at it (H_C's gradient),
-/// without forming J_p.
-JointVector pointJacobianTransposeTimes(const LinkFrames& frames, int link, const Vec3& point, const Vec3& n) noexcept;
-
 }  // namespace isc

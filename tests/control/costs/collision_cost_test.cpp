@@ -176,6 +176,64 @@ TEST(ConvexDistance, BoxAndHullDistancesCarryASeparatingPlaneCertificate) {
   EXPECT_GT(overlap, 100);
 }
 
+TEST(ConvexDistance, WarmStartedQueriesAgreeWithColdOnesAlongARandomWalk) {
+  // GIVEN boxes, hulls and capsules moving in small random steps (as along the corrector's
+  // samples), each pair queried warm (its last simplex) and cold
+  std::mt19937_64 rng(307);
+  std::normal_distribution<double> step(0.0, 0.004);
+  int apart = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    Vec3 pts[8];
+    for (Vec3& x : pts) x = randomVec(rng, -0.06, 0.06);
+    const CollisionShape shapes[3] = {
+        CollisionShape::box(O::kWorld, 0, Pose{}, randomVec(rng, 0.02, 0.1)),
+        CollisionShape::hull(O::kWorld, 0, Pose{}, pts, 8),
+        CollisionShape::capsule(O::kWorld, 0, randomVec(rng, -0.1, 0.1), randomVec(rng, -0.1, 0.1), 0.02)};
+    const CollisionShape& A = shapes[trial % 3];
+    const CollisionShape& B = shapes[(trial / 3) % 2 == 0 ? (trial + 1) % 3 : trial % 2];
+    Pose Ta, Tb;
+    Ta.R = randomRotation(rng);
+    Tb.R = randomRotation(rng);
+    Tb.p = randomVec(rng, 0.15, 0.3);
+    GjkWarmStart warm;
+    for (int k = 0; k < 200; ++k) {
+      Ta.p += Vec3(step(rng), step(rng), step(rng));
+      Ta.R = Ta.R * Eigen::AngleAxisd(5 * step(rng), Vec3::UnitZ()).toRotationMatrix();
+      const PlacedShape pa = placeShape(A, Ta), pb = placeShape(B, Tb);
+      const Separation cold = separation(pa, pb);
+      const Separation hot = separation(pa, pb, &warm);
+      // THEN the distance is the same to GJK's tolerance, and so are the witnesses when unique
+      EXPECT_NEAR(hot.distance, cold.distance, 1e-9) << trial << " " << k;
+      if (cold.distance > 1e-6) {
+        EXPECT_NEAR(hot.normal.dot(cold.normal), 1.0, 1e-6) << trial << " " << k;
+        ++apart;
+      }
+    }
+  }
+  EXPECT_GT(apart, 5000);
+}
+
+TEST(ConvexDistance, AForeignOrStaleWarmStartOnlyCostsIterations) {
+  // GIVEN a warm start holding ids a box or capsule does not have, or another pair's simplex
+  const CollisionShape box = CollisionShape::box(O::kWorld, 0, Pose{}, Vec3(0.05, 0.05, 0.05));
+  const CollisionShape cap = CollisionShape::capsule(O::kWorld, 0, Vec3(0.2, -0.1, 0.0), Vec3(0.2, 0.1, 0.0), 0.02);
+  const PlacedShape pa = placeShape(box, Pose{}), pb = placeShape(cap, Pose{});
+  const double expected = separation(pa, pb).distance;
+  ASSERT_NEAR(expected, 0.2 - 0.05 - 0.02, 1e-12);
+  GjkWarmStart foreign;
+  foreign.count = 3;
+  foreign.a = {200, 9, 3};
+  foreign.b = {7, 1, 250};
+  EXPECT_NEAR(separation(pa, pb, &foreign).distance, expected, 1e-12);
+  GjkWarmStart stale;
+  stale.count = 2;
+  stale.a = {0, 1, 0};  // box corners on the far side
+  stale.b = {0, 0, 0};
+  EXPECT_NEAR(separation(pa, pb, &stale).distance, expected, 1e-12);
+  // AND the warm start now holds the answer's own simplex
+  EXPECT_GE(stale.count, 1);
+}
+
 TEST(ConvexDistance, BoxPenetrationDepthAndDirectionFromLibccd) {
   // GIVEN two axis-aligned boxes overlapping 0.02 m along x (less than along y, z)
   const CollisionShape a = CollisionShape::box(O::kGripperArm, 7, Pose{}, Vec3(0.1, 0.1, 0.1));
