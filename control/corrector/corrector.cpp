@@ -63,13 +63,15 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
   const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);
   JointVector q;
-  // The solution continued from the previous sample: its branch, unless near a singular set.
-  IkStatus status = solveIkContinued(model_, reach.flange, seed, q);
+  // The solution continued from the previous sample: its branch, unless near a singular
+  // set (the arm follows a path on one branch; see solveIkOnBranch).
+  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, q);
   bool outside = reach.excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
-    // Reachable only beyond a joint limit: take the nearest configuration ignoring the
-    // limits; the joint-limit penalty keeps growing past the limit and pushes it back.
-    status = solveIkNearest(relaxed_, reach.flange, seed, q);
+    // That branch leaves the joint limits here: the same branch ignoring the limits (one
+    // straight-line solve), and the joint-limit penalty, which keeps growing past the
+    // limit, pushes the path back.
+    status = solveIkOnBranch(relaxed_, reach.flange, seed, q);
     outside = true;
   }
   if (unreachable) *unreachable = outside;

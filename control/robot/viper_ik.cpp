@@ -289,8 +289,13 @@ IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const Joint
   return IkStatus::kOk;
 }
 
-IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
-                          const IkTolerances& tol) noexcept {
+namespace {
+
+/// The seed's branch; `searched` tells whether the answer already comes from the full
+/// search (near a singular set, or this shoulder out of reach), so that no caller repeats it.
+IkStatus continueBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                        const IkTolerances& tol, bool& searched) noexcept {
+  searched = false;
   if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
   constexpr double kNearSingular = 0.1;
   // The seed's branch from the signs of sin(delta), sin(theta5) and cos(theta1 - facing).
@@ -304,18 +309,41 @@ IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const Joi
   const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
   if (std::fabs(sinDelta) < kNearSingular || std::fabs(sinTheta5) < kNearSingular || rho < kNearSingular) {
+    searched = true;
     return solveIkNearest(model, flange, seed, out, tol);
   }
   // The seed's shoulder: theta1 within 90° of facing the wrist centre, or turned by pi.
   const double shoulderSign = cosines[2] * pw.x() + sines[2] * pw.y() > 0.0 ? 1.0 : -1.0;
   JointVector q;
-  if (solveBranch(model, flange, pw, rho, seed, tol, shoulderSign, sinDelta >= 0.0 ? 1.0 : -1.0,
-                  sinTheta5 >= 0.0 ? 1.0 : -1.0, q) == IkStatus::kOk) {
+  const IkStatus status = solveBranch(model, flange, pw, rho, seed, tol, shoulderSign, sinDelta >= 0.0 ? 1.0 : -1.0,
+                                      sinTheta5 >= 0.0 ? 1.0 : -1.0, q);
+  if (status == IkStatus::kOk) {
     out = q;
-    return IkStatus::kOk;
+    return status;
   }
-  // Out of this branch's reach or limits (the other shoulder may still reach): search all.
-  return solveIkNearest(model, flange, seed, out, tol);
+  if (status == IkStatus::kUnreachable) {
+    // Out of this shoulder's reach, or on a singular set: the other branches decide.
+    searched = true;
+    return solveIkNearest(model, flange, seed, out, tol);
+  }
+  return status;
+}
+
+}  // namespace
+
+IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                         const IkTolerances& tol) noexcept {
+  bool searched = false;
+  return continueBranch(model, flange, seed, out, tol, searched);
+}
+
+IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                          const IkTolerances& tol) noexcept {
+  bool searched = false;
+  const IkStatus status = continueBranch(model, flange, seed, out, tol, searched);
+  // The seed's branch leaves the limits: another branch may still be within them.
+  if (status == IkStatus::kNoSolutionWithinLimits && !searched) return solveIkNearest(model, flange, seed, out, tol);
+  return status;
 }
 
 }  // namespace isc

@@ -49,4 +49,13 @@ IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const Joint
 IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                           const IkTolerances& tol = {}) noexcept;
 
+/// The same without the fallback when the seed's branch leaves the limits: returns
+/// kNoSolutionWithinLimits then, even if another branch is within them. What a path
+/// needs: the arm cannot change branch without passing a singular set, so a pose whose
+/// in-limit solutions all lie on other branches is, for the arm on this branch, beyond
+/// its limits. Near a singular set (where branches meet) and when this shoulder cannot
+/// reach, it still searches every branch.
+IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                         const IkTolerances& tol = {}) noexcept;
+
 }  // namespace isc

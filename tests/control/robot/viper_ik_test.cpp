@@ -254,5 +254,55 @@ TEST_F(ViperIk, DoesNotAllocate) {
   EXPECT_GT(m.w, 0.0);
 }
 
+
+TEST_F(ViperIk, OnBranchAgreesWithContinuedWithinLimitsAndNeverJumpsBranch) {
+  // A model whose wrist roll q4 is limited to ±1.6 rad: the flipped wrist (q4 ± pi) of a
+  // pose with |q4| < 1 is then beyond the limits while q itself is within them.
+  ViperParameters tight = model.parameters();
+  tight.limits.lower[3] = -1.6;
+  tight.limits.upper[3] = 1.6;
+  const ViperModel m(tight);
+  ViperParameters wide = model.parameters();
+  wide.limits.lower.setConstant(-3.0 * std::numbers::pi + 1e-9);
+  wide.limits.upper.setConstant(3.0 * std::numbers::pi - 1e-9);
+  wide.limits.margin.setZero();
+  const ViperModel relaxed(wide);
+  std::mt19937_64 rng(25);
+  int checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    JointVector q = randomWithinLimits(m.limits(), rng);
+    q[3] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+    const SingularDistance s = singularDistance(m, q);
+    if (s.wrist < 0.2 || s.elbow < 0.2 || s.shoulder < 0.1) continue;
+    const Pose T = flangePose(m, q);
+    // GIVEN a seed on q's branch: on-branch and continued both give q
+    const JointVector seed = q + JointVector::Constant(0.03);
+    JointVector onBranch, continued;
+    ASSERT_EQ(solveIkOnBranch(m, T, seed, onBranch), IkStatus::kOk);
+    ASSERT_EQ(solveIkContinued(m, T, seed, continued), IkStatus::kOk);
+    EXPECT_LT((onBranch - q).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_LT((onBranch - continued).cwiseAbs().maxCoeff(), 1e-12);
+    // GIVEN a seed on the flipped wrist, whose solution for T has q4 beyond ±1.6
+    JointVector flipped = q;
+    flipped[3] += flipped[3] > 0.0 ? -std::numbers::pi : std::numbers::pi;
+    flipped[4] = -flipped[4];
+    flipped[5] += flipped[5] > 0.0 ? -std::numbers::pi : std::numbers::pi;
+    JointVector onFlip;
+    ASSERT_EQ(solveIkOnBranch(relaxed, T, flipped, onFlip), IkStatus::kOk);
+    EXPECT_LE(poseError(flangePose(relaxed, onFlip), T), 1e-9);
+    EXPECT_GT(std::fabs(onFlip[3]), 2.0);
+    // THEN on-branch reports the limit and leaves its output alone; continued jumps to
+    // another branch within the limits
+    JointVector untouched = JointVector::Constant(7.0);
+    EXPECT_EQ(solveIkOnBranch(m, T, flipped, untouched), IkStatus::kNoSolutionWithinLimits);
+    EXPECT_EQ(untouched, JointVector::Constant(7.0));
+    ASSERT_EQ(solveIkContinued(m, T, flipped, continued), IkStatus::kOk);
+    EXPECT_LE(poseError(flangePose(m, continued), T), 1e-9);
+    EXPECT_TRUE(m.limits().contains(continued));
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+}
+
 }  // namespace
 }  // namespace isc
