@@ -24,7 +24,7 @@ TEST(SystemConfig, TheEmbeddedDefaultLoadsAndBuildsAController) {
   EXPECT_EQ(c.controller.trajectory.controlPointCount, 10);
   EXPECT_EQ(c.controller.scene.shape_count, 6);
   EXPECT_EQ(CollisionCost(c.controller.scene, c.controller.costs.collision).pairCount(), 12);
-  EXPECT_EQ(c.controller.corrector.samplesPerTick, 16);
+  EXPECT_EQ(c.controller.corrector.samplesPerTick, 8);
   EXPECT_EQ(c.controller.pspm.K_M, c.controller.master.K_M);
   EXPECT_NO_THROW(SharedController{c.controller});
 }
@@ -75,7 +75,7 @@ INSTANTIATE_TEST_SUITE_P(
              "trajectory.approach_axis"},
         Edit{"short joint array", "max_joint_velocity_rad_s = [1.0, 1.0, 1.0, 1.5, 1.5, 1.5]",
              "max_joint_velocity_rad_s = [1.0, 1.0]", "gripper_arm.max_joint_velocity_rad_s"},
-        Edit{"samples per tick above samples", "samples_per_tick = 16", "samples_per_tick = 65",
+        Edit{"samples per tick above samples", "samples_per_tick = 8 ", "samples_per_tick = 65",
              "corrector.samples_per_tick"},
         Edit{"bad singularity form", "form = \"barrier\"", "form = \"inverse\"", "costs.singularity.form"},
         Edit{"bad shape kind", "kind = \"box\"", "kind = \"cone\"", "costs.collision.shape[0].kind"},
