@@ -84,13 +84,13 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
 
   LinkFrames frames;
   linkFrames(relaxed_, q, frames);
-  const CostBreakdown h = cost_.evaluate(frames, q, cameraFrames, warm);
+  const WristCentreJacobian J = wristCentreJacobian(frames);  // for H_S and the solve below
+  const CostBreakdown h = cost_.evaluate(frames, J, q, cameraFrames, warm);
   if (terms) *terms = h;
 
   // The damped J^-T ∇H, solved at the wrist centre where J is block-triangular (two
   // 3×3 solves, wrist_jacobian.hpp): exact where the arm is far from singular (μ = 0
   // outside the band), bounded near it.
-  const WristCentreJacobian J = wristCentreJacobian(frames);
   const double w = std::abs(J.detA * J.detB);
   const double fade = w < p_.dampingBand ? 1.0 - (w / p_.dampingBand) * (w / p_.dampingBand) : 0.0;
   // A floor keeps the blocks' normal matrices positive definite at an exact singularity.

@@ -83,6 +83,8 @@ CollisionCost::CollisionCost(const CollisionScene& scene, const CollisionCostPar
 CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& camera,
                                   std::array<Separation, kMaxCollisionPairs>* separations,
                                   CollisionWarmStart* warm) const noexcept {
+  CostValue c;
+  if (pair_count_ == 0) return c;
   std::array<PlacedShape, kMaxCollisionShapes> placed;
   for (int i = 0; i < shape_count_; ++i) {
     const CollisionShape& s = shapes_[static_cast<std::size_t>(i)];
@@ -95,7 +97,6 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
     placed[static_cast<std::size_t>(i)] =
         placeShape(s, owner, bounding_centre_[static_cast<std::size_t>(i)], bounding_radius_[static_cast<std::size_t>(i)]);
   }
-  CostValue c;
   // Per moving body (index = how many joints move it, 1..6): the total force of the
   // gradient on its witness points and that force's moment about the base origin.
   std::array<Vec3, 7> force;
@@ -104,6 +105,7 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
     force[m].setZero();
     moment[m].setZero();
   }
+  bool active = false;
   for (int k = 0; k < pair_count_; ++k) {
     const ShapePair& pr = pairs_[static_cast<std::size_t>(k)];
     const PlacedShape& pa = placed[static_cast<std::size_t>(pr.a)];
@@ -125,6 +127,7 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
     if (!(sep.distance < p_.d_safe)) continue;
     const double e = p_.d_safe - sep.distance;
     c.H += p_.k_C * e * e;
+    active = true;
     // ∂H/∂d = −2 k_C e: a force along n̂ on a's witness point (and its opposite on b's).
     const Vec3 F = (-2.0 * p_.k_C * e) * sep.normal;
     const auto ma = static_cast<std::size_t>(movingJoints(shapes_[static_cast<std::size_t>(pr.a)].link));
@@ -141,6 +144,7 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
   // gives joint k (if it moves p) z_k · ((p − o_k) × F) = z_k · (p × F) + (o_k × z_k) · F,
   // so each body needs only its total force and moment about the base origin, and joint k
   // sees the sum over the bodies it carries.
+  if (!active) return c;
   Vec3 Fc = Vec3::Zero();
   Vec3 Tc = Vec3::Zero();
   for (int k = 5; k >= 0; --k) {

@@ -36,8 +36,14 @@ CostBreakdown ConstraintCost::evaluate(const JointVector& q, const LinkFrames& c
 
 CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const JointVector& q,
                                        const LinkFrames& camera, CollisionWarmStart* warm) const noexcept {
+  return evaluate(gripper, wristCentreJacobian(gripper), q, camera, warm);
+}
+
+CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const WristCentreJacobian& wrist,
+                                       const JointVector& q, const LinkFrames& camera,
+                                       CollisionWarmStart* warm) const noexcept {
   const CostValue jl = joint_limit_.evaluate(q);
-  const CostValue s = singularity_.evaluate(gripper);
+  const CostValue s = singularity_.evaluate(wrist);
   const CostValue c = collision_.evaluate(gripper, camera, nullptr, warm);
   CostBreakdown b;
   b.H_JL = jl.H;

@@ -40,6 +40,9 @@ class ConstraintCost {
   /// (optional) carries H_C's GJK warm starts from one call to the next.
   CostBreakdown evaluate(const LinkFrames& gripper, const JointVector& q, const LinkFrames& camera,
                          CollisionWarmStart* warm = nullptr) const noexcept;
+  /// The same with the gripper frames' wrist-centre Jacobian already computed.
+  CostBreakdown evaluate(const LinkFrames& gripper, const WristCentreJacobian& wrist, const JointVector& q,
+                         const LinkFrames& camera, CollisionWarmStart* warm = nullptr) const noexcept;
 
   const JointLimitCost& jointLimitCost() const noexcept { return joint_limit_; }
   const SingularityCost& singularityCost() const noexcept { return singularity_; }

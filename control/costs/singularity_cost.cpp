@@ -20,14 +20,18 @@ SingularityCost::SingularityCost(const SingularityCostParameters& parameters) : 
 }
 
 CostValue SingularityCost::evaluate(const LinkFrames& frames) const noexcept {
+  return evaluate(wristCentreJacobian(frames));
+}
+
+CostValue SingularityCost::evaluate(const WristCentreJacobian& J) const noexcept {
   CostValue c;
   // Away from singularities (most of the workspace) the determinant alone says H_S = 0; the
-  // gradient dw/dq costs ~10× more and is only formed inside the band.
-  const double det = jacobianDeterminant(frames);
+  // gradient dw/dq costs several times more and is only formed inside the band.
+  const double det = J.detA * J.detB;
   if (p_.barrier == SingularityBarrier::kInverseManipulability ? std::fabs(det) >= p_.epsilon : det > p_.epsilon) {
     return c;
   }
-  const Manipulability m = manipulability(frames);
+  const Manipulability m = manipulability(J);
   if (p_.barrier == SingularityBarrier::kInverseManipulability) {
     if (m.w >= p_.epsilon) return c;
     // g(w) = (1/w − 1/ε)², g'(w) = −2 (1/w − 1/ε) / w²; below w_min the tangent at w_min.

@@ -5,6 +5,7 @@
 
 #include "control/costs/cost_value.hpp"
 #include "control/robot/viper_kinematics.hpp"
+#include "control/robot/wrist_jacobian.hpp"
 
 namespace isc {
 
@@ -40,6 +41,8 @@ class SingularityCost {
 
   /// H_S and dH_S/dq from the link frames of q (no second FK).
   CostValue evaluate(const LinkFrames& frames) const noexcept;
+  /// The same from the frames' wrist-centre Jacobian (shared with the corrector's solve).
+  CostValue evaluate(const WristCentreJacobian& J) const noexcept;
 
   const SingularityCostParameters& parameters() const noexcept { return p_; }
 

@@ -93,7 +93,7 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
 /// call with data-dependent paths (~20 ns each here). Within 2 ulp of libm for finite
 /// arguments (tested); atan2(±0, ±0) is ±0 whatever the sign of x's zero; a NaN gives
 /// NaN, and infinities are not given libm's limits (the IK checks its inputs before).
-inline double fastAtan2(double y, double x) noexcept {
+[[gnu::always_inline]] inline double fastAtan2(double y, double x) noexcept {
   using namespace detail;
   const double ax = std::fabs(x);
   const double ay = std::fabs(y);

@@ -9,8 +9,9 @@ double jacobianDeterminant(const LinkFrames& frames) noexcept {
   return f.detA * f.detB;
 }
 
-Manipulability manipulability(const LinkFrames& frames) noexcept {
-  const WristCentreJacobian f = wristCentreJacobian(frames);
+Manipulability manipulability(const LinkFrames& frames) noexcept { return manipulability(wristCentreJacobian(frames)); }
+
+Manipulability manipulability(const WristCentreJacobian& f) noexcept {
   Manipulability m;
   m.det = f.detA * f.detB;
   m.w = std::abs(m.det);

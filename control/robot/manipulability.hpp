@@ -7,6 +7,7 @@
 // is ever formed and the gradient stays finite at the singularities themselves.
 #include "control/math/types.hpp"
 #include "control/robot/viper_kinematics.hpp"
+#include "control/robot/wrist_jacobian.hpp"
 
 namespace isc {
 
@@ -20,6 +21,8 @@ struct Manipulability {
 double jacobianDeterminant(const LinkFrames& frames) noexcept;
 
 Manipulability manipulability(const LinkFrames& frames) noexcept;
+/// The same from the wrist-centre Jacobian of those frames, when the caller has it.
+Manipulability manipulability(const WristCentreJacobian& J) noexcept;
 Manipulability manipulability(const ViperModel& model, const JointVector& q) noexcept;
 
 }  // namespace isc

@@ -1,4 +1,4 @@
-// isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json]
+// isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json] [--period-us N]
 // Runs the firmware's own tick (same code, same config) against the simulated devices and
 // reports per-phase and whole-tick compute time (min, median, p99, p99.9, max), wake-up
 // latency (real-time mode), deadline misses, heap allocations and page faults inside the
@@ -24,13 +24,15 @@
 namespace {
 
 const char* const kUsage =
-    "usage: isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json]\n"
+    "usage: isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json] [--period-us N]\n"
     "  --ticks       ticks to run (default 100000)\n"
     "  --realtime    one tick per period on clock_nanosleep, SCHED_FIFO when permitted\n"
     "  --fast        back to back, as fast as possible (default)\n"
     "  --worst-case  every cost active at once: joint-limit and singularity bands and obstacles\n"
     "                reached along the whole trajectory\n"
-    "  --json        machine-readable report\n";
+    "  --json        machine-readable report\n"
+    "  --period-us   loop period instead of the config's (100..10000 us; 250 = 4 kHz): the\n"
+    "                real-time period, and what a fast-mode tick must fit in\n";
 
 /// The operator keeps reshaping the trajectory and moving along it: every part works.
 struct BusyHand : isc::HandScript {
@@ -119,6 +121,7 @@ int main(int argc, char** argv) {
   std::string configPath;
   long long ticks = 100000;
   bool realtime = false, worst = false, asJson = false;
+  long long periodUs = 0;  // 0: the config's
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--config" && i + 1 < argc) configPath = argv[++i];
@@ -127,6 +130,13 @@ int main(int argc, char** argv) {
       ticks = std::strtoll(argv[++i], &end, 10);
       if (*end != '\0' || ticks < 1) {
         std::fprintf(stderr, "isc-audit: --ticks must be a positive integer\n");
+        return 2;
+      }
+    } else if (a == "--period-us" && i + 1 < argc) {
+      char* end = nullptr;
+      periodUs = std::strtoll(argv[++i], &end, 10);
+      if (*end != '\0' || periodUs < 100 || periodUs > 10000) {
+        std::fprintf(stderr, "isc-audit: --period-us must be an integer in [100, 10000] (period_s's range)\n");
         return 2;
       }
     } else if (a == "--realtime") realtime = true;
@@ -142,6 +152,11 @@ int main(int argc, char** argv) {
     isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);
     config.telemetry.enabled = false;
     if (worst) makeWorstCase(config);
+    if (periodUs > 0) {
+      // As if the config said period_s (same range); PSPM's sample time follows it there.
+      config.controller.period = static_cast<double>(periodUs) * 1e-6;
+      config.controller.pspm.T = config.controller.period;
+    }
     const BusyHand hand(config.sim.deviceTravel);
     isc::SimCell cell(config, hand);
     isc::TelemetryWriter* telemetryWriter = nullptr;
@@ -199,8 +214,8 @@ int main(int argc, char** argv) {
         phases[k] = loop.phases().durations();
         cell.advance(none);
       }
-      const double periodUs = config.controller.period * 1e6;
-      misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > periodUs; }));
+      const double budgetUs = config.controller.period * 1e6;
+      misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > budgetUs; }));
     }
     const unsigned long long allocations = isc::heap::allocations() - alloc0;
     const long faults = pageFaults() - faults0;
@@ -218,8 +233,9 @@ int main(int argc, char** argv) {
       phaseStats.push_back(statsOf(v));
     }
     if (asJson) {
-      std::printf("{\n  \"mode\": \"%s\",\n  \"worst_case\": %s,\n  \"ticks\": %zu,\n  \"tick_us\": %s,\n", realtime ? "realtime" : "fast",
-                  worst ? "true" : "false", k, json(tickStats).c_str());
+      std::printf("{\n  \"mode\": \"%s\",\n  \"worst_case\": %s,\n  \"period_us\": %.1f,\n  \"ticks\": %zu,\n  \"tick_us\": %s,\n",
+                  realtime ? "realtime" : "fast", worst ? "true" : "false", config.controller.period * 1e6, k,
+                  json(tickStats).c_str());
       std::printf("  \"wakeup_latency_us\": {\"median\": %.3f, \"p99\": %.3f, \"max\": %.3f},\n", wakeStats.median,
                   wakeStats.p99, wakeStats.max);
       std::printf("  \"deadline_misses\": %llu,\n  \"heap_allocations\": %llu,\n  \"page_faults\": %ld,\n",
@@ -236,8 +252,8 @@ int main(int argc, char** argv) {
       }
       std::printf("}}\n}\n");
     } else {
-      std::printf("isc-audit: %zu ticks, %s mode%s\n", k, realtime ? "real-time" : "as-fast-as-possible",
-                  worst ? ", worst case (every cost active)" : "");
+      std::printf("isc-audit: %zu ticks, %s mode, period %.0f us%s\n", k, realtime ? "real-time" : "as-fast-as-possible",
+                  config.controller.period * 1e6, worst ? ", worst case (every cost active)" : "");
       for (const std::string& w : warnings) std::printf("  warning: %s\n", w.c_str());
       std::printf("%-22s %9s %9s %9s %9s %9s   (us)\n", "phase", "min", "median", "p99", "p99.9", "max");
       for (int p = 0; p < isc::kTickPhases; ++p) {
