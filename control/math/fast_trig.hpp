@@ -88,22 +88,23 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
   }
 }
 
-/// atan2(y, x) in [-pi, pi], inline and branch-free (selects, one division): the
-/// closed-form IK takes six per solve along 64 samples a tick, and glibc's atan2 is a
-/// call with data-dependent paths (~20 ns each here). Within 2 ulp of libm for finite
-/// arguments (tested); atan2(±0, ±0) is ±0 whatever the sign of x's zero; a NaN gives
-/// NaN, and infinities are not given libm's limits (the IK checks its inputs before).
+/// atan2(y, x) in [-pi, pi], inline, without a libm call: the closed-form IK takes six per
+/// solve along 64 samples a tick, and glibc's atan2 is a call with data-dependent paths
+/// (~20 ns each here). Within 2 ulp of libm for finite arguments (tested); atan2(±0, ±0)
+/// is ±0 whatever the sign of x's zero; a NaN gives NaN, and infinities are not given
+/// libm's limits (the IK checks its inputs before). The batched form below is the one
+/// for hot paths: it has no data-dependent branch at all.
 [[gnu::always_inline]] inline double fastAtan2(double y, double x) noexcept {
   using namespace detail;
   const double ax = std::fabs(x);
   const double ay = std::fabs(y);
   const double big = ax > ay ? ax : ay;
   const double small = ax > ay ? ay : ax;
-  const double a = big == 0.0 ? 0.0 : small / big;  // in [0, 1], or NaN for NaN input
+  const double a = small / (big == 0.0 ? 1.0 : big);  // in [0, 1] (small = 0 when big = 0), or NaN
   // atan(a) = atan(c) + atan((a - c) / (1 + c a)) with c in {0, 1/2, 1} chosen so that
   // the reduced argument stays within [-0.29, 0.44], where the kernel is accurate.
   const bool useOne = a >= 0.6875;
-  const bool useHalf = !useOne && a >= 0.4375;
+  const bool useHalf = a >= 0.4375;
   const double c = useOne ? 1.0 : (useHalf ? 0.5 : 0.0);
   const double hi = useOne ? kAtanOneHi : (useHalf ? kAtanHalfHi : 0.0);
   const double lo = useOne ? kAtanOneLo : (useHalf ? kAtanHalfLo : 0.0);
@@ -119,11 +120,64 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
   return std::copysign(r, y);
 }
 
-/// atan2 of n pairs at once, as one straight loop the compiler turns into SIMD (the
-/// IK's six angles of one branch are independent once its sines and cosines are known).
+#if defined(__AVX__)
+namespace detail {
+
+// The same, four lanes in GCC's vector extension (AVX registers): comparisons give lane
+// masks and ?: selects per lane, so nothing branches on data. Scalar code above compiles
+// its selects to branches, mispredicted about half the time on the IK's arbitrary angles.
+using Double4 = double __attribute__((vector_size(32)));
+using Mask4 = long long __attribute__((vector_size(32)));
+
+[[gnu::always_inline]] inline Double4 splat(double v) noexcept { return Double4{v, v, v, v}; }
+
+[[gnu::always_inline]] inline Double4 atan2x4(Double4 y, Double4 x) noexcept {
+  const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
+  const Double4 ax = reinterpret_cast<Double4>(reinterpret_cast<Mask4>(x) & ~signBit);
+  const Double4 ay = reinterpret_cast<Double4>(reinterpret_cast<Mask4>(y) & ~signBit);
+  const Mask4 xBigger = ax > ay;
+  const Double4 big = xBigger ? ax : ay;
+  const Double4 small = xBigger ? ay : ax;
+  const Double4 a = small / (big == 0.0 ? splat(1.0) : big);
+  const Mask4 useOne = a >= 0.6875;
+  const Mask4 useHalf = a >= 0.4375;
+  const Double4 c = useOne ? splat(1.0) : (useHalf ? splat(0.5) : splat(0.0));
+  const Double4 hi = useOne ? splat(kAtanOneHi) : (useHalf ? splat(kAtanHalfHi) : splat(0.0));
+  const Double4 lo = useOne ? splat(kAtanOneLo) : (useHalf ? splat(kAtanHalfLo) : splat(0.0));
+  const Double4 t = (a - c) / (1.0 + c * a);
+  const Double4 z = t * t;
+  const Double4 w = z * z;
+  const Double4 s1 = z * (kT0 + w * (kT2 + w * (kT4 + w * (kT6 + w * (kT8 + w * kT10)))));
+  const Double4 s2 = w * (kT1 + w * (kT3 + w * (kT5 + w * (kT7 + w * kT9))));
+  Double4 r = hi - ((t * (s1 + s2) - lo) - t);
+  r = ay > ax ? kPio2Hi2 - (r - kPio2Lo2) : r;
+  r = x < 0.0 ? kPiHi - (r - kPiLo) : r;
+  // copysign(r, y)
+  return reinterpret_cast<Double4>((reinterpret_cast<Mask4>(r) & ~signBit) | (reinterpret_cast<Mask4>(y) & signBit));
+}
+
+}  // namespace detail
+#endif
+
+/// atan2 of n pairs at once (the IK's six angles of one branch are independent once its
+/// sines and cosines are known): four lanes at a time with AVX, else the scalar form.
 template <int N>
 inline void fastAtan2(const double* __restrict y, const double* __restrict x, double* __restrict out) noexcept {
+#if defined(__AVX__)
+  using detail::Double4;
+  for (int i = 0; i < N; i += 4) {
+    Double4 yv{0.0, 0.0, 0.0, 0.0};
+    Double4 xv{1.0, 1.0, 1.0, 1.0};
+    for (int k = 0; k < 4 && i + k < N; ++k) {
+      yv[k] = y[i + k];
+      xv[k] = x[i + k];
+    }
+    const Double4 r = detail::atan2x4(yv, xv);
+    for (int k = 0; k < 4 && i + k < N; ++k) out[i + k] = r[k];
+  }
+#else
   for (int i = 0; i < N; ++i) out[i] = fastAtan2(y[i], x[i]);
+#endif
 }
 
 inline SinCos fastSinCos(double x) noexcept {

@@ -83,5 +83,23 @@ TEST(FastAtan2, NonFiniteGivesNan) {
   EXPECT_TRUE(std::isnan(fastAtan2(1.0, std::numeric_limits<double>::quiet_NaN())));
 }
 
+
+TEST(FastAtan2, BatchedFormWithinTwoUlpOfLibm) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = 0.0;
+  for (int i = 0; i < 50000; ++i) {
+    double y[6], x[6], out[6];
+    for (int k = 0; k < 6; ++k) {
+      y[k] = unit(rng) * std::pow(10.0, 4.0 * unit(rng));
+      x[k] = unit(rng) * std::pow(10.0, 4.0 * unit(rng));
+    }
+    if (i == 0) y[5] = x[5] = 0.0;
+    fastAtan2<6>(y, x, out);
+    for (int k = 0; k < 6; ++k) worst = std::max(worst, ulps(out[k], std::atan2(y[k], x[k])));
+  }
+  EXPECT_LE(worst, 2.0);
+}
+
 }  // namespace
 }  // namespace isc
