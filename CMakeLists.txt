@@ -30,7 +30,6 @@ add_compile_options(-ffp-contract=fast)
 include(cmake/IscWarnings.cmake)
 include(cmake/IscSanitizers.cmake)
 include(cmake/IscEmbed.cmake)
-include(cmake/IscLto.cmake)
 
 if(ISC_EIGEN_NO_MALLOC)
   # Active where eigen_assert is (non-NDEBUG builds, e.g. the sanitizer build);

@@ -24,5 +24,4 @@ if(ISC_CPU)
   # uses the library must be compiled for the same level, so the option travels with it.
   target_compile_options(isc_control INTERFACE -march=${ISC_CPU})
 endif()
-isc_lto_library(isc_control)
 install(TARGETS isc_control EXPORT iscTargets)

@@ -55,5 +55,4 @@ target_include_directories(isc_drivers PUBLIC
 target_link_libraries(isc_drivers PUBLIC isc::hal isc::vision_writer PRIVATE isc_warnings rt)
 target_compile_features(isc_drivers PUBLIC cxx_std_20)
 set_target_properties(isc_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME drivers)
-isc_lto_library(isc_drivers)
 install(TARGETS isc_drivers isc_vision_writer EXPORT iscTargets)

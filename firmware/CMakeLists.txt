@@ -13,11 +13,9 @@ target_include_directories(isc_firmware PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
 target_link_libraries(isc_firmware PUBLIC isc::control isc::hal tomlplusplus::tomlplusplus PRIVATE isc_warnings)
 set_target_properties(isc_firmware PROPERTIES EXPORT_NAME firmware)
-isc_lto_library(isc_firmware)
 install(TARGETS isc_firmware EXPORT iscTargets)
 
 # The composition root: the only place that links the real drivers.
 add_executable(isc-firmware main.cpp hardware_devices.cpp)
 target_link_libraries(isc-firmware PRIVATE isc::firmware isc::drivers isc_warnings)
-isc_lto_executable(isc-firmware)
 install(TARGETS isc-firmware)

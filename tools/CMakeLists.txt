@@ -17,7 +17,6 @@ target_include_directories(isc_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURC
 
 add_executable(isc-sim sim/main.cpp)
 target_link_libraries(isc-sim PRIVATE isc_scenario isc_warnings)
-isc_lto_executable(isc-sim)
 # GCC 12 reports a false -Wrestrict on std::string concatenation (GCC bug 105329).
 target_compile_options(isc-sim PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # Debian's interpreter, where python3-matplotlib lives (a pyenv or venv python3 earlier in
@@ -40,7 +39,6 @@ target_link_libraries(isc_heap_counter PRIVATE isc_warnings)
 add_executable(isc-audit audit/main.cpp)
 target_link_libraries(isc-audit PRIVATE isc::firmware isc_heap_counter isc_warnings)
 target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
-isc_lto_executable(isc-audit)
 install(TARGETS isc-audit)
 
 # Tools owned by other areas add their own folder with a CMakeLists.txt.

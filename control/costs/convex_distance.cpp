@@ -314,17 +314,34 @@ void toCcd(const Vec3& x, ccd_vec3_t* v) noexcept {
   v->v[2] = x.z();
 }
 
-// libccd callbacks: the full (swept) shape.
+/// What libccd sees of a shape during one penetration query: the shape, and the
+/// support-evaluation budget both shapes of the query draw from.
+struct MprShape {
+  const PlacedShape* shape;
+  int* supportCalls;
+  int budget;
+};
+
+// libccd callbacks: the full (swept) shape. Once the query's budget is spent both shapes
+// answer the origin, so the Minkowski support point is 0: each of MPR's loops (portal
+// discovery, refinement, penetration) then stops at its next test (a support point not
+// beyond the portal, or the tolerance reached). That bounds loops libccd itself does not
+// count, whatever the geometry.
 void ccdSupport(const void* obj, const ccd_vec3_t* dir, ccd_vec3_t* out) {
-  const auto* s = static_cast<const PlacedShape*>(obj);
+  const auto* m = static_cast<const MprShape*>(obj);
+  if (++*m->supportCalls > m->budget) {
+    toCcd(Vec3::Zero(), out);
+    return;
+  }
+  const PlacedShape& s = *m->shape;
   const Vec3 d = fromCcd(dir);
   const double n = d.norm();
-  Vec3 x = coreSupport(*s, d);
-  if (n > 0.0) x += (s->radius / n) * d;
+  Vec3 x = coreSupport(s, d);
+  if (n > 0.0) x += (s.radius / n) * d;
   toCcd(x, out);
 }
 
-void ccdCentre(const void* obj, ccd_vec3_t* out) { toCcd(static_cast<const PlacedShape*>(obj)->centre, out); }
+void ccdCentre(const void* obj, ccd_vec3_t* out) { toCcd(static_cast<const MprShape*>(obj)->shape->centre, out); }
 
 Separation fromCores(const PlacedShape& A, const PlacedShape& B, const Vec3& ca, const Vec3& cb,
                      double core_distance) noexcept {
@@ -336,7 +353,9 @@ Separation fromCores(const PlacedShape& A, const PlacedShape& B, const Vec3& ca,
   return s;
 }
 
-Separation penetration(const PlacedShape& A, const PlacedShape& B) noexcept {
+}  // namespace
+
+Separation penetration(const PlacedShape& A, const PlacedShape& B, int supportBudget) noexcept {
   ccd_t ccd{};
   ccd.first_dir = ccdFirstDirDefault;
   ccd.support1 = ccdSupport;
@@ -353,7 +372,10 @@ Separation penetration(const PlacedShape& A, const PlacedShape& B) noexcept {
   Separation s;
   // Penetration of obj2 into obj1: translating obj2 by depth·dir separates them, so with
   // obj2 = a, dir is the direction that increases d(a, b).
-  if (ccdMPRPenetration(&B, &A, &ccd, &depth, &dir, &pos) == 0 && std::isfinite(depth)) {
+  int calls = 0;
+  const MprShape a{&A, &calls, supportBudget};
+  const MprShape b{&B, &calls, supportBudget};
+  if (ccdMPRPenetration(&b, &a, &ccd, &depth, &dir, &pos) == 0 && std::isfinite(depth) && calls <= supportBudget) {
     const Vec3 n = fromCcd(&dir);
     const double len = n.norm();
     s.distance = -depth;
@@ -363,8 +385,12 @@ Separation penetration(const PlacedShape& A, const PlacedShape& B) noexcept {
     s.point_b = fromCcd(&pos) + 0.5 * depth * s.normal;
     return s;
   }
-  // Cores touching within kCoreContact but MPR finds no overlap: grazing contact.
-  s.distance = -(A.radius + B.radius);
+  // Cores touching within kCoreContact but MPR finds no overlap: grazing contact, the
+  // shapes overlap by their sweep radii. The budget ran out: the cores overlap by an
+  // unknown depth, taken as the bounding spheres' overlap (an over-estimate: the cost
+  // pushes harder, never less). Either way apart along the centres.
+  const double overlap = A.bounding_radius + B.bounding_radius - (A.centre - B.centre).norm();
+  s.distance = calls > supportBudget ? -std::max(overlap, A.radius + B.radius) : -(A.radius + B.radius);
   const Vec3 c = A.centre - B.centre;
   s.normal = c.squaredNorm() > 0.0 ? Vec3(c.normalized()) : Vec3::UnitZ();
   s.point_a = A.centre;
@@ -372,7 +398,6 @@ Separation penetration(const PlacedShape& A, const PlacedShape& B) noexcept {
   return s;
 }
 
-}  // namespace
 
 PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) noexcept {
   return placeShape(shape, base_T_owner, shape.bounding_centre(), shape.bounding_radius());

@@ -22,9 +22,14 @@ namespace isc {
 /// worst case explicit, and on reaching it the current (over-estimated) distance is used.
 inline constexpr int kGjkMaxIterations = 32;
 /// ccd_t::max_iterations for libccd's MPR. libccd 2.0 applies it to the penetration
-/// phase (findPenetr); its portal discovery and refinement loops have no counter but
-/// terminate for convex support maps. This path runs only once the shapes' cores overlap.
+/// phase (findPenetr) only; its portal discovery and refinement loops have no counter.
 inline constexpr unsigned long kMprMaxIterations = 64;
+/// Support evaluations one penetration query may make (both shapes together). Each
+/// iteration of every MPR loop makes two; past the budget the support map answers the
+/// origin, which ends each loop at its next test (convex_distance.cpp), so a query costs
+/// at most this many evaluations plus a few tests. It does not bind on random overlapping
+/// boxes and hulls (tested: same answers as without a budget).
+inline constexpr int kMprSupportBudget = 2 * (static_cast<int>(kMprMaxIterations) + 32);
 
 /// A shape placed in the gripper arm's base frame for one evaluation. No default member
 /// initialisers: the cost keeps a table of kMaxCollisionShapes of these on the stack per
@@ -79,6 +84,11 @@ struct GjkWarmStart {
 
 /// `warm` (optional) is read to start GJK and updated with its final simplex.
 Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm = nullptr) noexcept;
+
+/// The overlapping cores' case of separation (libccd's MPR), exposed for tests of its
+/// bound: a query that spends `supportBudget` ends with the fallback (the bounding spheres'
+/// overlap as depth, along the centres' direction), finite whatever the geometry.
+Separation penetration(const PlacedShape& a, const PlacedShape& b, int supportBudget = kMprSupportBudget) noexcept;
 
 /// Closest points of segments p1–q1 and p2–q2 (m): the closed form used for capsules
 /// (Ericson, Real-Time Collision Detection, 5.1.9).

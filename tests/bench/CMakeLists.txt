@@ -5,8 +5,6 @@ foreach(list IN LISTS lists)
   include("${list}")
 endforeach()
 target_link_libraries(isc_bench PRIVATE isc::control isc_test_support benchmark::benchmark_main isc_warnings)
-# Built like the deployed executables (cmake/IscLto.cmake), so it measures their code.
-isc_lto_executable(isc_bench)
 
 if(ISC_WITH_KDL)
   find_package(orocos_kdl QUIET)

@@ -246,6 +246,36 @@ TEST(ConvexDistance, BoxPenetrationDepthAndDirectionFromLibccd) {
   EXPECT_NEAR(s.normal.x(), 1.0, 1e-6);
 }
 
+TEST(ConvexDistance, PenetrationQueriesStayWithinTheirSupportBudget) {
+  // GIVEN random overlapping boxes and hulls (cores sunk into each other)
+  std::mt19937_64 rng(308);
+  int overlapping = 0;
+  for (int n = 0; n < 500; ++n) {
+    Pose Ta, Tb;
+    Ta.R = randomRotation(rng);
+    Tb.R = randomRotation(rng);
+    Tb.p = randomVec(rng, -0.05, 0.05);
+    Vec3 pts[8];
+    for (Vec3& x : pts) x = randomVec(rng, -0.08, 0.08);
+    const CollisionShape A = CollisionShape::box(O::kWorld, 0, Ta, randomVec(rng, 0.03, 0.1));
+    const CollisionShape B = n % 2 ? CollisionShape::hull(O::kWorld, 0, Tb, pts, 8)
+                                   : CollisionShape::box(O::kWorld, 0, Tb, randomVec(rng, 0.03, 0.1));
+    const PlacedShape pa = placeShape(A, Pose{}), pb = placeShape(B, Pose{});
+    const Separation bounded = penetration(pa, pb);
+    const Separation unbounded = penetration(pa, pb, 1 << 30);
+    // THEN the default budget never binds (same answer as without one) ...
+    EXPECT_EQ(bounded.distance, unbounded.distance) << n;
+    EXPECT_EQ(bounded.normal, unbounded.normal) << n;
+    // ... and a query starved of support evaluations still ends, finite and overlapping
+    const Separation starved = penetration(pa, pb, 3);
+    EXPECT_TRUE(std::isfinite(starved.distance) && starved.normal.allFinite()) << n;
+    EXPECT_LT(starved.distance, 0.0) << n;
+    EXPECT_NEAR(starved.normal.norm(), 1.0, 1e-12) << n;
+    overlapping += bounded.distance < 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(overlapping, 400);
+}
+
 TEST(CollisionCost, StartUpPairsOnlyShapesThatCanCollide) {
   CollisionScene scene;
   for (int link = 0; link <= 7; ++link) {
