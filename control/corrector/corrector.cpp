@@ -6,7 +6,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "control/robot/manipulability.hpp"
 #include "control/robot/reach.hpp"
 #include "control/robot/viper_ik.hpp"
 #include "control/robot/wrist_jacobian.hpp"
