@@ -88,76 +88,67 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
   }
 }
 
+namespace detail {
+
+[[gnu::always_inline]] inline double absOf(double v) noexcept { return std::fabs(v); }
+[[gnu::always_inline]] inline double copySign(double r, double y) noexcept { return std::copysign(r, y); }
+
+#if defined(__AVX__)
+// Four lanes in GCC's vector extension (AVX registers).
+using Double4 = double __attribute__((vector_size(32)));
+using Mask4 = long long __attribute__((vector_size(32)));
+
+[[gnu::always_inline]] inline Double4 absOf(Double4 v) noexcept {
+  const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
+  return reinterpret_cast<Double4>(reinterpret_cast<Mask4>(v) & ~signBit);
+}
+[[gnu::always_inline]] inline Double4 copySign(Double4 r, Double4 y) noexcept {
+  const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
+  return reinterpret_cast<Double4>((reinterpret_cast<Mask4>(r) & ~signBit) | (reinterpret_cast<Mask4>(y) & signBit));
+}
+
+#endif
+
+/// The atan2 kernel, once for both forms: T is double, or four lanes (Double4 above),
+/// where comparisons give lane masks and ?: selects per lane. `T{} + v` broadcasts v.
+template <typename T>
+[[gnu::always_inline]] inline T atan2Kernel(T y, T x) noexcept {
+  const T ax = absOf(x);
+  const T ay = absOf(y);
+  const T big = ax > ay ? ax : ay;
+  const T small = ax > ay ? ay : ax;
+  // No division under a condition: small = 0 whenever big = 0; a NaN stays a NaN.
+  const T a = small / (big == 0.0 ? T{} + 1.0 : big);
+  // atan(a) = atan(c) + atan((a - c) / (1 + c a)) with c in {0, 1/2, 1} chosen so that
+  // the reduced argument stays within [-0.29, 0.44], where the kernel is accurate.
+  const auto useOne = a >= 0.6875;
+  const auto useHalf = a >= 0.4375;
+  const T c = useOne ? T{} + 1.0 : (useHalf ? T{} + 0.5 : T{});
+  const T hi = useOne ? T{} + kAtanOneHi : (useHalf ? T{} + kAtanHalfHi : T{});
+  const T lo = useOne ? T{} + kAtanOneLo : (useHalf ? T{} + kAtanHalfLo : T{});
+  const T t = (a - c) / (1.0 + c * a);
+  const T z = t * t;
+  const T w = z * z;
+  // Odd and even halves of the kernel's polynomial in z, as fdlibm splits them.
+  const T s1 = z * (kT0 + w * (kT2 + w * (kT4 + w * (kT6 + w * (kT8 + w * kT10)))));
+  const T s2 = w * (kT1 + w * (kT3 + w * (kT5 + w * (kT7 + w * kT9))));
+  T r = hi - ((t * (s1 + s2) - lo) - t);
+  r = ay > ax ? kPio2Hi2 - (r - kPio2Lo2) : r;
+  r = x < 0.0 ? kPiHi - (r - kPiLo) : r;
+  return copySign(r, y);
+}
+
+}  // namespace detail
+
 /// atan2(y, x) in [-pi, pi], inline, without a libm call: the closed-form IK takes six per
 /// solve along 64 samples a tick, and glibc's atan2 is a call with data-dependent paths
 /// (~20 ns each here). Within 2 ulp of libm for finite arguments (tested); atan2(±0, ±0)
 /// is ±0 whatever the sign of x's zero; a NaN gives NaN, and infinities are not given
 /// libm's limits (the IK checks its inputs before). The batched form below is the one
-/// for hot paths: it has no data-dependent branch at all.
-[[gnu::always_inline]] inline double fastAtan2(double y, double x) noexcept {
-  using namespace detail;
-  const double ax = std::fabs(x);
-  const double ay = std::fabs(y);
-  const double big = ax > ay ? ax : ay;
-  const double small = ax > ay ? ay : ax;
-  const double a = small / (big == 0.0 ? 1.0 : big);  // in [0, 1] (small = 0 when big = 0), or NaN
-  // atan(a) = atan(c) + atan((a - c) / (1 + c a)) with c in {0, 1/2, 1} chosen so that
-  // the reduced argument stays within [-0.29, 0.44], where the kernel is accurate.
-  const bool useOne = a >= 0.6875;
-  const bool useHalf = a >= 0.4375;
-  const double c = useOne ? 1.0 : (useHalf ? 0.5 : 0.0);
-  const double hi = useOne ? kAtanOneHi : (useHalf ? kAtanHalfHi : 0.0);
-  const double lo = useOne ? kAtanOneLo : (useHalf ? kAtanHalfLo : 0.0);
-  const double t = (a - c) / (1.0 + c * a);
-  const double z = t * t;
-  const double w = z * z;
-  // Odd and even halves of the kernel's polynomial in z, as fdlibm splits them.
-  const double s1 = z * (kT0 + w * (kT2 + w * (kT4 + w * (kT6 + w * (kT8 + w * kT10)))));
-  const double s2 = w * (kT1 + w * (kT3 + w * (kT5 + w * (kT7 + w * kT9))));
-  double r = hi - ((t * (s1 + s2) - lo) - t);
-  r = ay > ax ? kPio2Hi2 - (r - kPio2Lo2) : r;
-  r = x < 0.0 ? kPiHi - (r - kPiLo) : r;
-  return std::copysign(r, y);
-}
+/// for hot paths: with AVX it has no data-dependent branch at all (as scalar code the
+/// kernel's selects become branches, mispredicted on arbitrary angles).
+[[gnu::always_inline]] inline double fastAtan2(double y, double x) noexcept { return detail::atan2Kernel(y, x); }
 
-#if defined(__AVX__)
-namespace detail {
-
-// The same, four lanes in GCC's vector extension (AVX registers): comparisons give lane
-// masks and ?: selects per lane, so nothing branches on data. Scalar code above compiles
-// its selects to branches, mispredicted about half the time on the IK's arbitrary angles.
-using Double4 = double __attribute__((vector_size(32)));
-using Mask4 = long long __attribute__((vector_size(32)));
-
-[[gnu::always_inline]] inline Double4 splat(double v) noexcept { return Double4{v, v, v, v}; }
-
-[[gnu::always_inline]] inline Double4 atan2x4(Double4 y, Double4 x) noexcept {
-  const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
-  const Double4 ax = reinterpret_cast<Double4>(reinterpret_cast<Mask4>(x) & ~signBit);
-  const Double4 ay = reinterpret_cast<Double4>(reinterpret_cast<Mask4>(y) & ~signBit);
-  const Mask4 xBigger = ax > ay;
-  const Double4 big = xBigger ? ax : ay;
-  const Double4 small = xBigger ? ay : ax;
-  const Double4 a = small / (big == 0.0 ? splat(1.0) : big);
-  const Mask4 useOne = a >= 0.6875;
-  const Mask4 useHalf = a >= 0.4375;
-  const Double4 c = useOne ? splat(1.0) : (useHalf ? splat(0.5) : splat(0.0));
-  const Double4 hi = useOne ? splat(kAtanOneHi) : (useHalf ? splat(kAtanHalfHi) : splat(0.0));
-  const Double4 lo = useOne ? splat(kAtanOneLo) : (useHalf ? splat(kAtanHalfLo) : splat(0.0));
-  const Double4 t = (a - c) / (1.0 + c * a);
-  const Double4 z = t * t;
-  const Double4 w = z * z;
-  const Double4 s1 = z * (kT0 + w * (kT2 + w * (kT4 + w * (kT6 + w * (kT8 + w * kT10)))));
-  const Double4 s2 = w * (kT1 + w * (kT3 + w * (kT5 + w * (kT7 + w * kT9))));
-  Double4 r = hi - ((t * (s1 + s2) - lo) - t);
-  r = ay > ax ? kPio2Hi2 - (r - kPio2Lo2) : r;
-  r = x < 0.0 ? kPiHi - (r - kPiLo) : r;
-  // copysign(r, y)
-  return reinterpret_cast<Double4>((reinterpret_cast<Mask4>(r) & ~signBit) | (reinterpret_cast<Mask4>(y) & signBit));
-}
-
-}  // namespace detail
-#endif
 
 /// atan2 of n pairs at once (the IK's six angles of one branch are independent once its
 /// sines and cosines are known): four lanes at a time with AVX, else the scalar form.
@@ -172,7 +163,7 @@ inline void fastAtan2(const double* __restrict y, const double* __restrict x, do
       yv[k] = y[i + k];
       xv[k] = x[i + k];
     }
-    const Double4 r = detail::atan2x4(yv, xv);
+    const Double4 r = detail::atan2Kernel(yv, xv);
     for (int k = 0; k < 4 && i + k < N; ++k) out[i + k] = r[k];
   }
 #else

@@ -1,4 +1,5 @@
 #pragma once
+#include <random>
 #include <string>
 #include <vector>
 
@@ -15,5 +16,12 @@ std::vector<std::vector<double>> readCsv(const std::string& path, std::vector<st
 /// The Viper S850 model with the parameters of config/robot/viper850.toml, built
 /// without the config loader so control tests depend on control alone.
 ViperModel viper850();
+
+/// Joints drawn uniformly within the hard limits.
+inline JointVector randomWithinLimits(const JointLimits& lim, std::mt19937_64& rng) {
+  JointVector q;
+  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
+  return q;
+}
 
 }  // namespace isc::test

@@ -12,13 +12,9 @@
 namespace isc {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using test::randomWithinLimits;
 
-JointVector randomWithinLimits(const JointLimits& lim, std::mt19937_64& rng) {
-  JointVector q;
-  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
-  return q;
-}
+constexpr double kPi = std::numbers::pi;
 
 /// Angular velocity vector of dR/dq: vee(dR R^T).
 Vec3 vee(const Mat3& W) { return Vec3(W(2, 1) - W(1, 2), W(0, 2) - W(2, 0), W(1, 0) - W(0, 1)) * 0.5; }

@@ -14,16 +14,12 @@
 namespace isc {
 namespace {
 
+using test::randomWithinLimits;
+
 constexpr double kPi = std::numbers::pi;
 
 double poseError(const Pose& a, const Pose& b) {
   return std::max((a.p - b.p).cwiseAbs().maxCoeff(), (a.R - b.R).cwiseAbs().maxCoeff());
-}
-
-JointVector randomWithinLimits(const JointLimits& lim, std::mt19937_64& rng) {
-  JointVector q;
-  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
-  return q;
 }
 
 /// Distance of q from the three singular sets (wrist, elbow, shoulder), each in its own unit.

@@ -11,11 +11,7 @@
 namespace isc {
 namespace {
 
-JointVector randomWithinLimits(const JointLimits& lim, std::mt19937_64& rng) {
-  JointVector q;
-  for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(lim.lower[i], lim.upper[i])(rng);
-  return q;
-}
+using test::randomWithinLimits;
 
 Mat3 skew(const Vec3& v) {
   Mat3 S;
