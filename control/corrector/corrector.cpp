@@ -116,6 +116,15 @@ void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose&
   snapshot_ = trajectory;
   baseToObject_ = baseToObject;
   anchoredSamples(uNow, p_.samples, grid_);
+  if (gridBasisCount_ != trajectory.controlPointCount()) {
+    SampleGrid all;
+    anchoredSamples(0.0, p_.samples, all);  // u_now = 0: every grid point, k = s
+    for (int k = 0; k < all.count; ++k) {
+      gridBasis_[static_cast<std::size_t>(k)] =
+          basisValues(trajectory.position().knots(), all.u[static_cast<std::size_t>(k)]);
+    }
+    gridBasisCount_ = trajectory.controlPointCount();
+  }
   building_ = CorrectionResult{};
   building_.uStart = grid_.u[0];
   building_.firstMovable = trajectory.span(uNow) + 1;
@@ -129,7 +138,13 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
   const int end = next_ + count < grid_.count ? next_ + count : grid_.count;
   TrajectorySample sample;
   for (int s = next_; s < end; ++s) {
-    snapshot_.sample(grid_.u[static_cast<std::size_t>(s)], sample);
+    const double u = grid_.u[static_cast<std::size_t>(s)];
+    const int gridPoint = grid_.gridIndex[static_cast<std::size_t>(s)];
+    if (gridPoint >= 0) {
+      snapshot_.sample(u, gridBasis_[static_cast<std::size_t>(gridPoint)], sample);
+    } else {
+      snapshot_.sample(u, sample);
+    }
     Vec6 g;
     CostBreakdown terms;
     bool outside = false;
@@ -142,13 +157,14 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
     if (H == 0.0) continue;
     // Into the object frame, where the control points live.
     const Vec3 gp = Rt * g.head<3>();
-    const Vec3 gth = Rt * g.tail<3>();
+    std::array<Vec3, kActivePoints> gth;
+    sample.orientationSensitivity.transposeTimes(Rt * g.tail<3>(), gth);
     for (int k = 0; k < kActivePoints; ++k) {
       const int i = sample.firstIndex + k;
       if (i < building_.firstMovable) continue;
       ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
       t.linear -= p_.gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * gp;
-      t.angular -= p_.gain * w * (sample.orientationJacobian[static_cast<std::size_t>(k)].transpose() * gth);
+      t.angular -= p_.gain * w * gth[static_cast<std::size_t>(k)];
     }
   }
   next_ = end;

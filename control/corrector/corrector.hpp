@@ -112,6 +112,11 @@ class Corrector {
   CorrectionResult building_;
   CorrectionResult result_;
   CollisionWarmStart warm_;  ///< from the previous sample (or pass): only saves GJK iterations
+  /// The basis at every point k/(S-1) of the fixed grid (anchoredSamples), for
+  /// gridBasisCount_ control points: those u never change, so a pass only evaluates the
+  /// basis at u_now. Refilled when the trajectory's control-point count changes.
+  std::array<SplineBasis, kMaxSamples> gridBasis_{};
+  int gridBasisCount_ = 0;
 };
 
 }  // namespace isc

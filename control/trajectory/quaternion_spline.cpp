@@ -87,7 +87,7 @@ Vec3 QuaternionSpline::angularVelocity(const SplineBasis& c) const noexcept {
 }
 
 void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
-                                std::array<Mat3, kActivePoints>& jacobian) const noexcept {
+                                OrientationSensitivity& out) const noexcept {
   const auto first = static_cast<std::size_t>(c.firstIndex());
   // The three exp factors are independent; computing them first lets their square roots and
   // divisions overlap instead of queueing behind the chain of products below, and their sin/cos
@@ -105,44 +105,54 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
   std::array<double, kFactors> cosHalf{};
   fastSinCos<kFactors>(half.data(), sinHalf.data(), cosHalf.data());
 
-  std::array<Quat, kActivePoints> A;
-  std::array<double, kActivePoints> alpha{};
-  std::array<double, kActivePoints> beta{};
+  Quat P = p_[first];
+  out.frame[1] = Quat::Identity();  // P_0 = q_0: no frame change
   for (std::size_t k = 1; k < kActivePoints; ++k) {
     const std::size_t m = first + k;
     const double b = c.value[k];
+    Quat A;
     double ja = 0.0;
     double jb = 0.0;
-    so3ExpAndLeftJacobianCoefficients(v[k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]}, A[k], ja, jb);
+    so3ExpAndLeftJacobianCoefficients(v[k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]}, A, ja, jb);
     // Jl(bω) = I + (ja b) S + (jb b²) S², Jl(ω)⁻¹ = I - ½ S + d S², S = [ω]x, S³ = -|ω|² S.
     const double a1 = ja * b;
     const double b1 = jb * b * b;
     const double a2 = -0.5;
     const double b2 = inverseJacobianCoefficient_[m];
     const double t2 = omegaSquaredNorm_[m];
-    alpha[k] = b * (a1 + a2 - t2 * (a1 * b2 + a2 * b1));
-    beta[k] = b * (b1 + b2 + a1 * a2 - t2 * b1 * b2);
-  }
-  Quat P = p_[first];
-  jacobian[0].setIdentity();
-  for (std::size_t k = 1; k < kActivePoints; ++k) {
-    const std::size_t m = first + k;
-    const double b = c.value[k];
-    const Mat3 X = so3SkewPolynomial(omegaWorld_[m], alpha[k], beta[k]);  // b (I + α S + β S²) + (1 - b) I
-    Mat3 G;
-    if (k == 1) {
-      G = X - (1.0 - b) * Mat3::Identity();  // P_0 = q_0: no frame change
-    } else {
-      const Mat3 C = (P * p_[m - 1].conjugate()).toRotationMatrix();
-      G.noalias() = C * X - (1.0 - b) * C;
-    }
-    // ∂η/∂δθ_{j-3+k-1} gets +G_{k-1} - G_k, ∂η/∂δθ_{j-3+k} starts at +G_k.
-    jacobian[k - 1] -= G;
-    jacobian[k] = G;
-    P = P * A[k];
+    out.weight[k] = b;
+    out.alpha[k] = b * (a1 + a2 - t2 * (a1 * b2 + a2 * b1));
+    out.beta[k] = b * (b1 + b2 + a1 * a2 - t2 * b1 * b2);
+    out.axis[k] = omegaWorld_[m];
+    if (k > 1) out.frame[k] = P * p_[m - 1].conjugate();
+    P = P * A;
   }
   q = P.normalized();
   R = q.toRotationMatrix();
+}
+
+void OrientationSensitivity::transposeTimes(const Vec3& g, std::array<Vec3, kActivePoints>& out) const noexcept {
+  // G_kᵀ g = (B̃ I − α S + β S²) C_kᵀ g, S = [ω^w]x antisymmetric; ∂η/∂δθ_{j-3} = I − G_1,
+  // ∂η/∂δθ_{j-3+k} = G_k − G_{k+1}, ∂η/∂δθ_j = G_3.
+  out[0] = g;
+  for (std::size_t k = 1; k < kActivePoints; ++k) {
+    const Vec3 h = k == 1 ? g : Vec3(frame[k].conjugate() * g);
+    const Vec3 sh = axis[k].cross(h);
+    const Vec3 Gh = weight[k] * h - alpha[k] * sh + beta[k] * axis[k].cross(sh);
+    out[k - 1] -= Gh;
+    out[k] = Gh;
+  }
+}
+
+Mat3 OrientationSensitivity::block(int k) const noexcept {
+  const auto G = [this](std::size_t i) -> Mat3 {
+    const Mat3 X = so3SkewPolynomial(axis[i], alpha[i], beta[i]) - (1.0 - weight[i]) * Mat3::Identity();
+    return i == 1 ? X : Mat3(frame[i].toRotationMatrix() * X);
+  };
+  const auto i = static_cast<std::size_t>(k);
+  if (i == 0) return Mat3::Identity() - G(1);
+  if (i + 1 < kActivePoints) return G(i) - G(i + 1);
+  return G(i);
 }
 
 }  // namespace isc

@@ -16,10 +16,12 @@
 // P_k = q_0 Π_{l<=k} exp(B̃_l ω_l) (so P_3 = η):
 //   G_k = B̃_k R(P_{k-1}) Jl(B̃_k ω_k) Jl(ω_k)⁻¹ R(q_{k-1})ᵀ
 //   ∂η/∂δθ_{j-3} = I - G_1,  ∂η/∂δθ_{j-3+k} = G_k - G_{k+1},  ∂η/∂δθ_j = G_3.
-// They sum to I: rotating every p_i by δ rotates η by δ. Evaluated as
-//   G_k = B̃_k R(P_{k-1} q_{k-1}⁻¹) (I + α [ω_k^w]x + β [ω_k^w]x²),  ω_k^w = R(q_{k-1}) ω_k,
-// because Jl(B̃ω) Jl(ω)⁻¹ is itself a polynomial in [ω]x (scalars α, β) and P_0 = q_0: two 3×3
-// products per sample instead of six.
+// They sum to I: rotating every p_i by δ rotates η by δ. Since Jl(B̃ω) Jl(ω)⁻¹ is itself a
+// polynomial in [ω]x (scalars α, β) and P_0 = q_0,
+//   G_k = C_k (B̃_k I + α_k [ω_k^w]x + β_k [ω_k^w]x²),  ω_k^w = R(q_{k-1}) ω_k,  C_k = R(P_{k-1} q_{k-1}⁻¹),
+// and that is how a sample keeps them (OrientationSensitivity): the corrector only needs
+// (∂η/∂δθ_i)ᵀ g for one g per sample, two cross products per factor, so the 3×3 blocks are
+// never formed on its path.
 //
 // Consecutive control quaternions are kept in one hemisphere (p_{m-1}·p_m >= 0) by flipping
 // signs on every set; ω_m does not depend on signs (log takes the w >= 0 representative), so this
@@ -32,6 +34,21 @@
 #include "control/trajectory/bspline_basis.hpp"
 
 namespace isc {
+
+/// ∂η/∂δθ_{j-3+k}, k = 0..3, at one u, in the factored form above (world frame).
+struct OrientationSensitivity {
+  std::array<Quat, kActivePoints> frame;         ///< C_k (index 0 unused, C_1 = identity)
+  std::array<Vec3, kActivePoints> axis;          ///< ω_k^w (rad; index 0 unused)
+  std::array<double, kActivePoints> weight{};    ///< B̃_k(u)
+  std::array<double, kActivePoints> alpha{};     ///< α_k
+  std::array<double, kActivePoints> beta{};      ///< β_k
+
+  /// (∂η/∂δθ_{j-3+k})ᵀ g, k = 0..3: a gradient g w.r.t. the orientation (world frame)
+  /// carried to the active control points.
+  void transposeTimes(const Vec3& g, std::array<Vec3, kActivePoints>& out) const noexcept;
+  /// The block ∂η/∂δθ_{j-3+k} itself, k in [0, 3] (tests, diagnostics).
+  Mat3 block(int k) const noexcept;
+};
 
 class QuaternionSpline {
  public:
@@ -61,10 +78,9 @@ class QuaternionSpline {
   /// velocity needs its first derivatives (from basisDerivatives()).
   Quat orientation(const SplineBasis& cumulative) const noexcept;
   Vec3 angularVelocity(const SplineBasis& cumulative) const noexcept;
-  /// η(u) (unit), R(η(u)) = oR_g(u) and the four blocks ∂η/∂δθ_{j-3+k}, k = 0..3 (world frame,
-  /// see above): what the corrector needs at each sample.
-  void evaluate(const SplineBasis& cumulative, Quat& q, Mat3& R,
-                std::array<Mat3, kActivePoints>& controlPointJacobian) const noexcept;
+  /// η(u) (unit), R(η(u)) = oR_g(u) and ∂η/∂δθ_{j-3+k}, k = 0..3 (world frame, see above):
+  /// what the corrector needs at each sample.
+  void evaluate(const SplineBasis& cumulative, Quat& q, Mat3& R, OrientationSensitivity& sensitivity) const noexcept;
 
  private:
   void refreshRelative(int m) noexcept;

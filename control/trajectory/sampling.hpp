@@ -12,6 +12,9 @@ struct SampleGrid {
   int count = 0;  ///< S, in [2, kMaxSamples]
   std::array<double, kMaxSamples> u{};
   std::array<double, kMaxSamples> weight{};
+  /// anchoredSamples: k when u_s is the fixed grid point k/(S-1) (u[s] is then bit for bit
+  /// the same double for every u_now), -1 for u_now itself. uniformSamples: -1.
+  std::array<int, kMaxSamples> gridIndex{};
 };
 
 /// S evenly spaced samples over [u_now, 1] (both ends included) with trapezoid weights: the

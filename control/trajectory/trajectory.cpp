@@ -12,8 +12,11 @@ bool Trajectory::setControlPoints(std::span<const Vec3> x, std::span<const Quat>
 }
 
 void Trajectory::sample(double u, TrajectorySample& out) const noexcept {
-  const SplineBasis basis = basisValues(position_.knots(), u);
-  orientation_.evaluate(cumulativeBasis(basis), out.orientation, out.pose.R, out.orientationJacobian);
+  sample(u, basisValues(position_.knots(), u), out);
+}
+
+void Trajectory::sample(double u, const SplineBasis& basis, TrajectorySample& out) const noexcept {
+  orientation_.evaluate(cumulativeBasis(basis), out.orientation, out.pose.R, out.orientationSensitivity);
   out.u = !(u > 0.0) ? 0.0 : (u < 1.0 ? u : 1.0);  // as basisValues clamps it, NaN included
   out.pose.p = position_.position(basis);
   out.span = basis.span;

@@ -26,7 +26,7 @@ struct TrajectorySample {
   /// B_{j-3+k}(u): ∂γ/∂x_{j-3+k} = B_{j-3+k}(u) I₃ (dimensionless).
   std::array<double, kActivePoints> positionWeight{};
   /// ∂η/∂δθ_{j-3+k} (world/object frame, left perturbations; see quaternion_spline.hpp).
-  std::array<Mat3, kActivePoints> orientationJacobian{};
+  OrientationSensitivity orientationSensitivity;
 };
 
 class Trajectory {
@@ -41,6 +41,10 @@ class Trajectory {
 
   /// Fills every field of out at u (clamped to [0, 1]). Constant time, no allocation.
   void sample(double u, TrajectorySample& out) const noexcept;
+  /// The same with the basis at u given (basisValues(position().knots(), u), which it must
+  /// be): a caller sampling the same u again and again (the corrector's fixed grid)
+  /// tabulates it once per control-point count.
+  void sample(double u, const SplineBasis& basis, TrajectorySample& out) const noexcept;
   /// oT_g(u) only.
   Pose pose(double u) const noexcept;
   /// Span j of u: control points i > j do not act on the pose at u (Sect. III-B).

@@ -107,8 +107,18 @@ TEST(QuaternionSpline, ControlPointJacobiansMatchCentralDifferences) {
     if (trial % 5 == 2) u = s.knots().knot(3 + trial % (count - 2));
     Quat q;
     Mat3 R;
+    OrientationSensitivity sensitivity;
+    s.evaluate(cumulativeBasis(basisValues(s.knots(), u)), q, R, sensitivity);
     std::array<Mat3, kActivePoints> jacobian;
-    s.evaluate(cumulativeBasis(basisValues(s.knots(), u)), q, R, jacobian);
+    for (int k = 0; k < kActivePoints; ++k) jacobian[static_cast<std::size_t>(k)] = sensitivity.block(k);
+    // The corrector's product (∂η/∂δθ)ᵀ g, formed without the blocks, is the blocks' transpose.
+    const Vec3 g(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+    std::array<Vec3, kActivePoints> projected;
+    sensitivity.transposeTimes(g, projected);
+    for (int k = 0; k < kActivePoints; ++k) {
+      const Vec3 expected = jacobian[static_cast<std::size_t>(k)].transpose() * g;
+      EXPECT_LT((projected[static_cast<std::size_t>(k)] - expected).norm(), 1e-14 * (1.0 + g.norm())) << "k=" << k;
+    }
     EXPECT_LT(rotationDistance(q, s.orientation(u)), 1e-15);
     EXPECT_TRUE(R.isApprox(q.toRotationMatrix(), 1e-15));
     const int first = s.knots().findSpan(u) - 3;

@@ -119,6 +119,48 @@ TEST(TrajectorySampling, AnchoredSamplesStayOnAFixedGridAndIntegrateTheRemainder
   EXPECT_EQ(a.u[5], b.u[5]);
 }
 
+// The corrector tabulates the basis at the grid points of anchoredSamples(0, S): that is only
+// right if every later grid names, by gridIndex, a point that is the same double.
+TEST(TrajectorySampling, AnchoredGridIndexNamesTheSameDoubleForEveryUNow) {
+  std::mt19937_64 rng(56);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const int S = std::uniform_int_distribution<int>(2, kMaxSamples)(rng);
+    SampleGrid all;
+    ASSERT_TRUE(anchoredSamples(0.0, S, all));
+    ASSERT_EQ(all.count, S);
+    for (int k = 0; k < S; ++k) EXPECT_EQ(all.gridIndex[static_cast<std::size_t>(k)], k);
+    const double uNow = trial < 3 ? 0.5 * trial : unit(rng);
+    SampleGrid g;
+    ASSERT_TRUE(anchoredSamples(uNow, S, g));
+    for (std::size_t s = 0; s < static_cast<std::size_t>(g.count); ++s) {
+      const int k = g.gridIndex[s];
+      if (k < 0) {
+        EXPECT_EQ(s, 0u);
+        continue;
+      }
+      ASSERT_LT(k, S);
+      EXPECT_EQ(g.u[s], all.u[static_cast<std::size_t>(k)]) << "S=" << S << " s=" << s;
+    }
+  }
+}
+
+TEST(Trajectory, SampleWithAGivenBasisIsTheSampleBitForBit) {
+  std::mt19937_64 rng(57);
+  const Trajectory t = test::randomTrajectory(rng, 9);
+  for (const double u : {0.0, 0.123, 0.5, 0.999, 1.0}) {
+    TrajectorySample a;
+    TrajectorySample b;
+    t.sample(u, a);
+    t.sample(u, basisValues(t.position().knots(), u), b);
+    EXPECT_EQ(a.pose.p, b.pose.p);
+    EXPECT_EQ(a.pose.R, b.pose.R);
+    EXPECT_EQ(a.orientation.coeffs(), b.orientation.coeffs());
+    EXPECT_EQ(a.positionWeight, b.positionWeight);
+    EXPECT_EQ(a.firstIndex, b.firstIndex);
+  }
+}
+
 TEST(TrajectorySampling, RejectsSampleCountsOutsideTheCapacity) {
   SampleGrid g;
   EXPECT_FALSE(uniformSamples(0.0, 1, g));
