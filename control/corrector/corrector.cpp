@@ -62,15 +62,16 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
   const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);
   JointVector q;
+  JointTrig trig;
   // The solution continued from the previous sample: its branch, unless near a singular
   // set (the arm follows a path on one branch; see solveIkOnBranch).
-  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, q);
+  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, q, trig);
   bool outside = reach.excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
     // That branch leaves the joint limits here: the same branch ignoring the limits (one
     // straight-line solve), and the joint-limit penalty, which keeps growing past the
     // limit, pushes the path back.
-    status = solveIkOnBranch(relaxed_, reach.flange, seed, q);
+    status = solveIkOnBranch(relaxed_, reach.flange, seed, q, trig);
     outside = true;
   }
   if (unreachable) *unreachable = outside;
@@ -82,7 +83,7 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   seed = q;
 
   LinkFrames frames;
-  linkFrames(relaxed_, q, frames);
+  linkFrames(relaxed_, trig, frames);
   const WristCentreJacobian J = wristCentreJacobian(frames);  // for H_S and the solve below
   const CostBreakdown h = cost_.evaluate(frames, J, q, cameraFrames, warm);
   if (terms) *terms = h;

@@ -214,25 +214,29 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
 /// keeps the reference's q4 or q1) applies.
 IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw, double rho,
                      const JointVector& reference, const IkTolerances& tol, double shoulderSign, double elbowSign,
-                     double wristSign, JointVector& q) noexcept {
+                     double wristSign, JointVector& q, JointTrig& trig) noexcept {
   if (rho < tol.shoulder) return IkStatus::kUnreachable;
   const double a1 = model.dh(0).a;
   const double d1 = model.dh(0).d;
   const double a2 = model.dh(1).a;
   const double L = model.forearmLength();
   const double sa1 = model.sinAlpha(0);
-  const double c1 = shoulderSign * pw.x() / rho;
-  const double s1 = shoulderSign * pw.y() / rho;
+  // Reciprocals instead of divisions on the chain from the wrist centre to the angles (it
+  // is latency-bound); the geometric one does not depend on the pose at all.
+  const double inverseTwoA2L = 1.0 / (2.0 * a2 * L);
+  const double inverseRho = shoulderSign / rho;
+  const double c1 = pw.x() * inverseRho;
+  const double s1 = pw.y() * inverseRho;
   const double X = c1 * pw.x() + s1 * pw.y() - a1;
   const double Y = sa1 * (pw.z() - d1);
   const double r2 = X * X + Y * Y;
-  double D = (r2 - a2 * a2 - L * L) / (2.0 * a2 * L);
+  double D = (r2 - a2 * a2 - L * L) * inverseTwoA2L;
   if (std::fabs(D) > 1.0 + tol.elbow) return IkStatus::kUnreachable;
   D = D > 1.0 ? 1.0 : (D < -1.0 ? -1.0 : D);  // not fmin/fmax: libm calls here
   const double sd = elbowSign * std::sqrt(1.0 - D * D);
-  const double r = std::sqrt(r2);
-  const double ca = X / r, sa = Y / r;
-  const double cg = (a2 + L * D) / r, sg = L * sd / r;
+  const double inverseR = 1.0 / std::sqrt(r2);
+  const double ca = X * inverseR, sa = Y * inverseR;
+  const double cg = (a2 + L * D) * inverseR, sg = L * sd * inverseR;
   const double c2 = ca * cg + sa * sg;
   const double s2 = sa * cg - ca * sg;
   const double cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
@@ -244,7 +248,8 @@ IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw
   if (s5abs < tol.wrist) return IkStatus::kUnreachable;
   // The flipped wrist (theta4 + pi, -theta5, theta6 + pi) is the same atan2 with its
   // sines and cosines negated; see solve() for why theta6 comes from 5_R_6.
-  const double c4 = -wristSign * M(0, 2) / s5abs, s4 = -wristSign * M(1, 2) / s5abs;
+  const double inverseS5 = -wristSign / s5abs;
+  const double c4 = M(0, 2) * inverseS5, s4 = M(1, 2) * inverseS5;
   const double c5 = M(2, 2), s5 = wristSign * s5abs;
   const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
   const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
@@ -256,6 +261,9 @@ IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw
   for (int i = 0; i < 6; ++i) {
     if (!jointValue(model, reference, i, theta[i], q[i])) return IkStatus::kNoSolutionWithinLimits;
   }
+  // Every pair is a unit vector already (M is a rotation), θ3 = δ − β included: (cdb, sdb).
+  trig.s = {s1, s2, sdb, s4, s5, r10};
+  trig.c = {c1, c2, cdb, c4, c5, r00};
   return IkStatus::kOk;
 }
 
@@ -291,10 +299,19 @@ IkStatus solveIkNearest(const ViperModel& model, const Pose& flange, const Joint
 
 namespace {
 
+/// The general solve, for the paths of continueBranch that need it; its sines and cosines
+/// are not at hand there, so they are evaluated from the answer.
+IkStatus nearestWithTrig(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                         JointTrig& trig, const IkTolerances& tol) noexcept {
+  const IkStatus status = solveIkNearest(model, flange, seed, out, tol);
+  if (status == IkStatus::kOk) trig = jointTrig(model, out);
+  return status;
+}
+
 /// The seed's branch; `searched` tells whether the answer already comes from the full
 /// search (near a singular set, or this shoulder out of reach), so that no caller repeats it.
 IkStatus continueBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
-                        const IkTolerances& tol, bool& searched) noexcept {
+                        JointTrig& trig, const IkTolerances& tol, bool& searched) noexcept {
   searched = false;
   if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
   constexpr double kNearSingular = 0.1;
@@ -310,13 +327,13 @@ IkStatus continueBranch(const ViperModel& model, const Pose& flange, const Joint
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
   if (std::fabs(sinDelta) < kNearSingular || std::fabs(sinTheta5) < kNearSingular || rho < kNearSingular) {
     searched = true;
-    return solveIkNearest(model, flange, seed, out, tol);
+    return nearestWithTrig(model, flange, seed, out, trig, tol);
   }
   // The seed's shoulder: theta1 within 90° of facing the wrist centre, or turned by pi.
   const double shoulderSign = cosines[2] * pw.x() + sines[2] * pw.y() > 0.0 ? 1.0 : -1.0;
   JointVector q;
   const IkStatus status = solveBranch(model, flange, pw, rho, seed, tol, shoulderSign, sinDelta >= 0.0 ? 1.0 : -1.0,
-                                      sinTheta5 >= 0.0 ? 1.0 : -1.0, q);
+                                      sinTheta5 >= 0.0 ? 1.0 : -1.0, q, trig);
   if (status == IkStatus::kOk) {
     out = q;
     return status;
@@ -324,7 +341,7 @@ IkStatus continueBranch(const ViperModel& model, const Pose& flange, const Joint
   if (status == IkStatus::kUnreachable) {
     // Out of this shoulder's reach, or on a singular set: the other branches decide.
     searched = true;
-    return solveIkNearest(model, flange, seed, out, tol);
+    return nearestWithTrig(model, flange, seed, out, trig, tol);
   }
   return status;
 }
@@ -333,14 +350,21 @@ IkStatus continueBranch(const ViperModel& model, const Pose& flange, const Joint
 
 IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                          const IkTolerances& tol) noexcept {
+  JointTrig trig;
+  return solveIkOnBranch(model, flange, seed, out, trig, tol);
+}
+
+IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                         JointTrig& trig, const IkTolerances& tol) noexcept {
   bool searched = false;
-  return continueBranch(model, flange, seed, out, tol, searched);
+  return continueBranch(model, flange, seed, out, trig, tol, searched);
 }
 
 IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                           const IkTolerances& tol) noexcept {
   bool searched = false;
-  const IkStatus status = continueBranch(model, flange, seed, out, tol, searched);
+  JointTrig trig;
+  const IkStatus status = continueBranch(model, flange, seed, out, trig, tol, searched);
   // The seed's branch leaves the limits: another branch may still be within them.
   if (status == IkStatus::kNoSolutionWithinLimits && !searched) return solveIkNearest(model, flange, seed, out, tol);
   return status;

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "control/math/types.hpp"
+#include "control/robot/viper_kinematics.hpp"
 #include "control/robot/viper_model.hpp"
 
 namespace isc {
@@ -57,5 +58,9 @@ IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const Joi
 /// reach, it still searches every branch.
 IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                          const IkTolerances& tol = {}) noexcept;
+/// The same, and on kOk the sines and cosines of the solution's DH angles (what
+/// linkFrames needs next): on the seed's branch they come out of the closed form itself.
+IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
+                         JointTrig& trig, const IkTolerances& tol = {}) noexcept;
 
 }  // namespace isc

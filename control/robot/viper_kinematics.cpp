@@ -5,19 +5,8 @@
 namespace isc {
 namespace {
 
-/// sin/cos of every joint's DH angle, all six in one SIMD batch.
-struct JointTrig {
-  double s[6];
-  double c[6];
-  SinCos operator[](int i) const noexcept { return {s[i], c[i]}; }
-};
-
-inline JointTrig jointTrig(const ViperModel& model, const JointVector& q) noexcept {
-  double theta[6];
-  for (int i = 0; i < 6; ++i) theta[i] = q[i] + model.dh(i).theta_offset;
-  JointTrig t;
-  fastSinCos<6>(theta, t.s, t.c);
-  return t;
+SinCos at(const JointTrig& t, int i) noexcept {
+  return {t.s[static_cast<std::size_t>(i)], t.c[static_cast<std::size_t>(i)]};
 }
 
 // Standard DH step applied column-wise: R' = R Rz(theta) Rx(alpha), p' = p + R (a c, a s, d).
@@ -48,25 +37,34 @@ template <typename Visit>
 inline void chain(const ViperModel& model, const JointTrig& t, Mat3& R, Vec3& p, Visit&& visit) noexcept {
   // Joint 1 from the base frame, written out: no product with the identity.
   const DhRow& r1 = model.dh(0);
-  R << t.c[0], 0.0, -t.s[0],  //
-      t.s[0], 0.0, t.c[0],    //
+  const SinCos t1 = at(t, 0);
+  R << t1.c, 0.0, -t1.s,  //
+      t1.s, 0.0, t1.c,    //
       0.0, -1.0, 0.0;
-  p << r1.a * t.c[0], r1.a * t.s[0], r1.d;
+  p << r1.a * t1.c, r1.a * t1.s, r1.d;
   visit(0);
-  dhStep<0>(model.dh(1), t[1], R, p);
+  dhStep<0>(model.dh(1), at(t, 1), R, p);
   visit(1);
-  dhStep<-1>(model.dh(2), t[2], R, p);
+  dhStep<-1>(model.dh(2), at(t, 2), R, p);
   visit(2);
-  dhStep<1>(model.dh(3), t[3], R, p);
+  dhStep<1>(model.dh(3), at(t, 3), R, p);
   visit(3);
-  dhStep<-1>(model.dh(4), t[4], R, p);
+  dhStep<-1>(model.dh(4), at(t, 4), R, p);
   visit(4);
-  dhStep<0>(model.dh(5), t[5], R, p);
+  dhStep<0>(model.dh(5), at(t, 5), R, p);
   visit(5);
 }
 
 
 }  // namespace
+
+JointTrig jointTrig(const ViperModel& model, const JointVector& q) noexcept {
+  double theta[6];
+  for (int i = 0; i < 6; ++i) theta[i] = q[i] + model.dh(i).theta_offset;
+  JointTrig t;
+  fastSinCos<6>(theta, t.s.data(), t.c.data());
+  return t;
+}
 
 Pose flangePose(const ViperModel& model, const JointVector& q) noexcept {
   Pose T;
@@ -76,8 +74,12 @@ Pose flangePose(const ViperModel& model, const JointVector& q) noexcept {
 }
 
 void linkFrames(const ViperModel& model, const JointVector& q, LinkFrames& out) noexcept {
+  linkFrames(model, jointTrig(model, q), out);
+}
+
+void linkFrames(const ViperModel& model, const JointTrig& trig, LinkFrames& out) noexcept {
   Pose T;
-  chain(model, jointTrig(model, q), T.R, T.p, [&](int i) { out.frame[static_cast<std::size_t>(i)] = T; });
+  chain(model, trig, T.R, T.p, [&](int i) { out.frame[static_cast<std::size_t>(i)] = T; });
   T.p += model.flangeOffset() * T.R.col(2);
   out.frame[6] = T;
 }

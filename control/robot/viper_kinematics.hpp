@@ -20,11 +20,24 @@ struct LinkFrames {
   Vec3 jointAxis(int k) const noexcept { return k == 0 ? Vec3::UnitZ() : Vec3(frame[k - 1].R.col(2)); }
 };
 
+/// sin and cos of the six DH angles θ_i = q_i + offset_i, what FK is made of. The closed-form
+/// IK finds them algebraically on its way to q, so an FK right after an IK can take them
+/// from there instead of evaluating them again.
+struct JointTrig {
+  std::array<double, 6> s{};
+  std::array<double, 6> c{};
+};
+
+/// All six in one SIMD batch.
+JointTrig jointTrig(const ViperModel& model, const JointVector& q) noexcept;
+
 /// 0_T_flange (m).
 Pose flangePose(const ViperModel& model, const JointVector& q) noexcept;
 
 /// Every link frame and the flange.
 void linkFrames(const ViperModel& model, const JointVector& q, LinkFrames& out) noexcept;
+/// The same from the joints' sines and cosines (jointTrig, or an IK's).
+void linkFrames(const ViperModel& model, const JointTrig& trig, LinkFrames& out) noexcept;
 
 /// Geometric Jacobian of the flange in the base frame, rows (vx, vy, vz, wx, wy, wz):
 /// the flange origin's linear velocity (m/s) and the angular velocity (rad/s) per joint rate.

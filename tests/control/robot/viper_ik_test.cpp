@@ -251,6 +251,37 @@ TEST_F(ViperIk, DoesNotAllocate) {
 }
 
 
+// The corrector builds its link frames from the sines and cosines the on-branch IK found on
+// the way (no second trigonometric batch): they must be those of the solution it returns,
+// on the straight-line branch and on the search paths near singular sets alike.
+TEST_F(ViperIk, OnBranchSinesAndCosinesAreThoseOfTheSolution) {
+  std::mt19937_64 rng(26);
+  int nearSingular = 0;
+  for (int n = 0; n < 2000; ++n) {
+    JointVector q = randomWithinLimits(model.limits(), rng);
+    if (n % 4 == 0) q[4] = std::uniform_real_distribution<double>(-0.05, 0.05)(rng);  // near the wrist set
+    if (n % 4 == 1) q[2] = -model.dh(2).theta_offset - model.forearmAngle() + 0.02;   // near the elbow set
+    const Pose T = flangePose(model, q);
+    const JointVector seed = q + JointVector::Constant(0.02);
+    JointVector out;
+    JointTrig trig;
+    trig.s.fill(7.0);
+    if (solveIkOnBranch(model, T, seed, out, trig) != IkStatus::kOk) continue;
+    const JointTrig expected = jointTrig(model, out);
+    for (std::size_t i = 0; i < 6; ++i) {
+      EXPECT_NEAR(trig.s[i], expected.s[i], 1e-12) << "joint " << i << " n=" << n;
+      EXPECT_NEAR(trig.c[i], expected.c[i], 1e-12) << "joint " << i << " n=" << n;
+    }
+    LinkFrames fromTrig, fromQ;
+    linkFrames(model, trig, fromTrig);
+    linkFrames(model, out, fromQ);
+    for (std::size_t k = 0; k < 7; ++k) EXPECT_LE(poseError(fromTrig.frame[k], fromQ.frame[k]), 1e-12) << k;
+    EXPECT_LE(poseError(fromTrig.flange(), T), 1e-9);
+    nearSingular += singularDistance(model, out).wrist < 0.1 || singularDistance(model, out).elbow < 0.1 ? 1 : 0;
+  }
+  EXPECT_GT(nearSingular, 100);  // the search paths were exercised too
+}
+
 TEST_F(ViperIk, OnBranchAgreesWithContinuedWithinLimitsAndNeverJumpsBranch) {
   // A model whose wrist roll q4 is limited to ±1.6 rad: the flipped wrist (q4 ± pi) of a
   // pose with |q4| < 1 is then beyond the limits while q itself is within them.
