@@ -92,10 +92,15 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   // 3×3 solves, wrist_jacobian.hpp): exact where the arm is far from singular (μ = 0
   // outside the band), bounded near it.
   const double w = std::abs(J.detA * J.detB);
-  const double fade = w < p_.dampingBand ? 1.0 - (w / p_.dampingBand) * (w / p_.dampingBand) : 0.0;
-  // A floor keeps the blocks' normal matrices positive definite at an exact singularity.
-  const double mu2 = std::max(p_.damping * p_.damping * fade, 1e-12);
-  const Vec6 x = dampedTransposeSolve(J, h.gradient, mu2);
+  Vec6 x;
+  if (w < p_.dampingBand) {
+    const double fade = 1.0 - (w / p_.dampingBand) * (w / p_.dampingBand);
+    // A floor keeps the blocks' normal matrices positive definite at an exact singularity.
+    const double mu2 = std::max(p_.damping * p_.damping * fade, 1e-12);
+    x = dampedTransposeSolve(J, h.gradient, mu2);
+  } else {
+    x = transposeSolve(J, h.gradient);  // μ = 0 here: the damped solve's limit, by Cramer
+  }
   // The wrench (force f, torque m) at the wrist centre, moved to the gripper point: the
   // force is the same, the torque gains (p_w − p_g) × f.
   gradient.head<3>() = x.head<3>();

@@ -29,7 +29,7 @@ inline constexpr double kSeriesAngle = 0.1;
 inline double sinc(double x, double s) noexcept {
   if (x < 1e-4) {
     const double x2 = x * x;
-    return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0);
+    return 1.0 - x2 * (1.0 / 6.0) * (1.0 - x2 * (1.0 / 20.0));
   }
   return s / x;
 }
@@ -38,7 +38,7 @@ inline double sinc(double x, double s) noexcept {
 inline double cubicCoefficient(double x, double s) noexcept {
   if (x < kSeriesAngle) {
     const double x2 = x * x;
-    return 1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0 - x2 / 362880.0));
+    return 1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 * (1.0 / 5040.0 - x2 * (1.0 / 362880.0)));
   }
   return (x - s) / (x * x * x);
 }
@@ -84,7 +84,7 @@ inline Vec3 so3Log(const Quat& q) noexcept {
   if (s < 1e-6) {
     // 2 atan(s/w)/s = (2/w)(1 - (s/w)^2/3 + ...), w ≈ 1 here.
     const double r = s / w;
-    return (2.0 / w) * (1.0 - r * r / 3.0) * u;
+    return (2.0 / w) * (1.0 - r * r * (1.0 / 3.0)) * u;
   }
   return (2.0 * std::atan2(s, w) / s) * u;
 }
@@ -109,7 +109,7 @@ inline Mat3 so3RightJacobian(const Vec3& v) noexcept {
 inline double so3LeftJacobianInverseCoefficient(double theta) noexcept {
   if (theta < so3detail::kSeriesAngle) {
     const double t2 = theta * theta;
-    return 1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 * (1.0 / 30240.0 + t2 / 1209600.0));
+    return 1.0 / 12.0 + t2 * (1.0 / 720.0 + t2 * (1.0 / 30240.0 + t2 * (1.0 / 1209600.0)));
   }
   // (1 - (θ/2) cot(θ/2)) / θ^2; cot(θ/2) is finite for θ <= pi, where log lands.
   const SinCos h = fastSinCos(0.5 * theta);
@@ -136,8 +136,10 @@ inline void so3ExpAndLeftJacobianCoefficients(const Vec3& v, double theta, const
   if (theta < so3detail::kSeriesAngle) {
     const double t2 = theta * theta;
     const double h2 = 0.25 * t2;
-    sincHalf = 1.0 - h2 / 6.0 * (1.0 - h2 / 20.0 * (1.0 - h2 / 42.0));
-    b = 1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 / 362880.0));
+    // Multiplications by the reciprocals (folded at compile time): divisions by the
+    // constants would stay divisions, four in a row on this path.
+    sincHalf = 1.0 - h2 * (1.0 / 6.0) * (1.0 - h2 * (1.0 / 20.0) * (1.0 - h2 * (1.0 / 42.0)));
+    b = 1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 * (1.0 / 362880.0)));
   } else {
     // One division for both coefficients: this runs three times per trajectory sample.
     const double inv = 1.0 / theta;
@@ -146,6 +148,21 @@ inline void so3ExpAndLeftJacobianCoefficients(const Vec3& v, double theta, const
   }
   const double k = 0.5 * sincHalf;
   q = Quat(h.c, k * v.x(), k * v.y(), k * v.z());
+  a = 0.5 * sincHalf * sincHalf;
+}
+
+/// The same for θ < kSeriesAngle from θ² = |v|² alone: cos(θ/2) by its series too, so no
+/// square root and no sin/cos evaluation — the spline's factors are usually this small
+/// (a fraction of the rotation between neighbouring control points), and those two were
+/// most of the latency of a trajectory sample. Truncation < 1e-16 relative (next terms
+/// (θ/2)⁸/8! of sinc(θ/2) and (θ/2)¹⁰/10! of the cosine).
+inline void so3ExpAndLeftJacobianCoefficientsSmall(const Vec3& v, double t2, Quat& q, double& a, double& b) noexcept {
+  const double h2 = 0.25 * t2;
+  const double sincHalf = 1.0 - h2 * (1.0 / 6.0) * (1.0 - h2 * (1.0 / 20.0) * (1.0 - h2 * (1.0 / 42.0)));
+  const double cosHalf = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0 - h2 * (1.0 / 40320.0))));
+  b = 1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 * (1.0 / 362880.0)));
+  const double k = 0.5 * sincHalf;
+  q = Quat(cosHalf, k * v.x(), k * v.y(), k * v.z());
   a = 0.5 * sincHalf * sincHalf;
 }
 

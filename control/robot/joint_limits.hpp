@@ -36,6 +36,11 @@ struct JointLimits {
     if (found) angle = best;
     return found;
   }
+  /// The same for all six joints at once, branch-free (the IK's straight-line path runs it
+  /// 64 times a corrector pass, where the per-joint compares were a quarter of its time).
+  /// For angles within (-3pi, 3pi), where {a, a - 2pi, a + 2pi} with a the representative in
+  /// [-pi, pi] are all the values within any limits (ViperModel keeps them inside ±3pi).
+  bool wrapNearest(const JointVector& reference, JointVector& angle) const noexcept;
 };
 
 }  // namespace isc

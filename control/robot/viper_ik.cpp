@@ -258,9 +258,10 @@ IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw
   double theta[6];
   fastAtan2<6>(ys, xs, theta);
   theta[2] -= model.forearmAngle();  // theta3 = delta - beta
-  for (int i = 0; i < 6; ++i) {
-    if (!jointValue(model, reference, i, theta[i], q[i])) return IkStatus::kNoSolutionWithinLimits;
-  }
+  JointVector angle;
+  for (int i = 0; i < 6; ++i) angle[i] = theta[i] - model.dh(i).theta_offset;
+  if (!model.limits().wrapNearest(reference, angle)) return IkStatus::kNoSolutionWithinLimits;
+  q = angle;
   // Every pair is a unit vector already (M is a rotation), θ3 = δ − β included: (cdb, sdb).
   trig.s = {s1, s2, sdb, s4, s5, r10};
   trig.c = {c1, c2, cdb, c4, c5, r00};

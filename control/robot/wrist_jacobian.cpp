@@ -22,6 +22,12 @@ Vec3 dampedSolve(const Mat3& M, const Vec3& h, double mu2) noexcept {
                            c02 * b.x() + c12 * b.y() + c22 * b.z());
 }
 
+/// Mᵀ x = h for M with determinant det (Cramer).
+Vec3 inverseTransposeTimes(const Mat3& M, double det, const Vec3& h) noexcept {
+  const Vec3 a = M.col(0), b = M.col(1), c = M.col(2);
+  return (h.x() * b.cross(c) + h.y() * c.cross(a) + h.z() * a.cross(b)) / det;
+}
+
 }  // namespace
 
 WristCentreJacobian wristCentreJacobian(const LinkFrames& frames) noexcept {
@@ -45,6 +51,17 @@ Vec6 dampedTransposeSolve(const WristCentreJacobian& J, const JointVector& g, do
   Vec6 x;
   x.tail<3>() = dampedSolve(J.B, g.tail<3>(), mu2);
   x.head<3>() = dampedSolve(J.A, g.head<3>() - J.C.transpose() * x.tail<3>(), mu2);
+  return x;
+}
+
+}  // namespace isc
+
+namespace isc {
+
+Vec6 transposeSolve(const WristCentreJacobian& J, const JointVector& g) noexcept {
+  Vec6 x;
+  x.tail<3>() = inverseTransposeTimes(J.B, J.detB, g.tail<3>());
+  x.head<3>() = inverseTransposeTimes(J.A, J.detA, g.head<3>() - J.C.transpose() * x.tail<3>());
   return x;
 }
 

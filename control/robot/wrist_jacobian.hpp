@@ -34,4 +34,9 @@ WristCentreJacobian wristCentreJacobian(const LinkFrames& frames) noexcept;
 /// wrist centre (force, torque), base frame. mu2 > 0.
 Vec6 dampedTransposeSolve(const WristCentreJacobian& J, const JointVector& g, double mu2) noexcept;
 
+/// The undamped J_w⁻ᵀ g by Cramer's rule on each block (Mᵀ x = h has x = (h_0 b×c +
+/// h_1 c×a + h_2 a×b) / det M for M = [a b c]), reusing detA and detB: what the damped solve
+/// gives for μ = 0, at half its cost. Only where both determinants are away from zero.
+Vec6 transposeSolve(const WristCentreJacobian& J, const JointVector& g) noexcept;
+
 }  // namespace isc

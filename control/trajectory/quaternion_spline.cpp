@@ -94,29 +94,42 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
   // pairs go through the batched (SIMD) kernel in one call.
   constexpr int kFactors = kActivePoints - 1;
   std::array<Vec3, kActivePoints> v;
-  std::array<double, kActivePoints> theta{};
-  std::array<double, kFactors> half{};
+  std::array<double, kActivePoints> vv{};  // |v_k|²
+  bool small = true;
   for (std::size_t k = 1; k < kActivePoints; ++k) {
     v[k] = c.value[k] * omega_[first + k];
-    theta[k] = v[k].norm();
-    half[k - 1] = 0.5 * theta[k];
+    vv[k] = v[k].squaredNorm();
+    small = small && vv[k] < so3detail::kSeriesAngle * so3detail::kSeriesAngle;
   }
-  std::array<double, kFactors> sinHalf{};
-  std::array<double, kFactors> cosHalf{};
-  fastSinCos<kFactors>(half.data(), sinHalf.data(), cosHalf.data());
+  std::array<Quat, kActivePoints> A;
+  std::array<double, kActivePoints> ja{};
+  std::array<double, kActivePoints> jb{};
+  if (small) {
+    // The usual case: every factor by its series, from |v|² (so3ExpAndLeftJacobianCoefficientsSmall).
+    for (std::size_t k = 1; k < kActivePoints; ++k) so3ExpAndLeftJacobianCoefficientsSmall(v[k], vv[k], A[k], ja[k], jb[k]);
+  } else {
+    std::array<double, kActivePoints> theta{};
+    std::array<double, kFactors> half{};
+    for (std::size_t k = 1; k < kActivePoints; ++k) {
+      theta[k] = std::sqrt(vv[k]);
+      half[k - 1] = 0.5 * theta[k];
+    }
+    std::array<double, kFactors> sinHalf{};
+    std::array<double, kFactors> cosHalf{};
+    fastSinCos<kFactors>(half.data(), sinHalf.data(), cosHalf.data());
+    for (std::size_t k = 1; k < kActivePoints; ++k) {
+      so3ExpAndLeftJacobianCoefficients(v[k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]}, A[k], ja[k], jb[k]);
+    }
+  }
 
   Quat P = p_[first];
   out.frame[1] = Quat::Identity();  // P_0 = q_0: no frame change
   for (std::size_t k = 1; k < kActivePoints; ++k) {
     const std::size_t m = first + k;
     const double b = c.value[k];
-    Quat A;
-    double ja = 0.0;
-    double jb = 0.0;
-    so3ExpAndLeftJacobianCoefficients(v[k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]}, A, ja, jb);
     // Jl(bω) = I + (ja b) S + (jb b²) S², Jl(ω)⁻¹ = I - ½ S + d S², S = [ω]x, S³ = -|ω|² S.
-    const double a1 = ja * b;
-    const double b1 = jb * b * b;
+    const double a1 = ja[k] * b;
+    const double b1 = jb[k] * b * b;
     const double a2 = -0.5;
     const double b2 = inverseJacobianCoefficient_[m];
     const double t2 = omegaSquaredNorm_[m];
@@ -125,7 +138,7 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
     out.beta[k] = b * (b1 + b2 + a1 * a2 - t2 * b1 * b2);
     out.axis[k] = omegaWorld_[m];
     if (k > 1) out.frame[k] = P * p_[m - 1].conjugate();
-    P = P * A;
+    P = P * A[k];
   }
   q = P.normalized();
   R = q.toRotationMatrix();

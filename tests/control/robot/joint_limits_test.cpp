@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+#include <random>
 
 namespace isc {
 namespace {
@@ -40,6 +42,53 @@ TEST(JointLimits, WrapNearestPicksTheInRangeShiftClosestToTheReference) {
   a = 3.0;  // 3, 3 - 2pi, 3 + 2pi: none within [-1, 2]
   EXPECT_FALSE(l.wrapNearest(0, 0.0, a));
   EXPECT_EQ(a, 3.0);
+}
+
+// Every joint at once (the IK's path) must choose what the per-joint rule chooses: the value
+// congruent mod 2pi within the limits nearest the reference, or report that none is.
+TEST(JointLimits, WrapNearestOfAllJointsAgreesWithTheJointByJointRule) {
+  constexpr double kPi = std::numbers::pi;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> wide(-3.0 * kPi + 1e-9, 3.0 * kPi - 1e-9);
+  int none = 0;
+  int shifted = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    JointLimits l;
+    JointVector angle;
+    JointVector reference;
+    for (int i = 0; i < 6; ++i) {
+      const double a = wide(rng), b = wide(rng);
+      l.lower[i] = std::min(a, b);
+      l.upper[i] = std::max(a, b);
+      // Angles as the IK makes them: within ±2pi (atan2 minus a DH offset).
+      angle[i] = std::uniform_real_distribution<double>(-2.0 * kPi, 2.0 * kPi)(rng);
+      reference[i] = wide(rng);
+    }
+    if (trial % 10 == 0) angle[trial % 6] = kPi;  // the boundary of the representative
+    bool expectedFound = true;
+    JointVector expected = angle;
+    for (int i = 0; i < 6; ++i) {
+      double a = std::remainder(angle[i], 2.0 * kPi);
+      if (l.wrapNearest(i, reference[i], a)) {
+        expected[i] = a;
+      } else {
+        expectedFound = false;
+      }
+    }
+    JointVector all = angle;
+    const bool found = l.wrapNearest(reference, all);
+    ASSERT_EQ(found, expectedFound) << "trial " << trial;
+    if (!found) {
+      EXPECT_EQ(all, angle);  // untouched
+      ++none;
+      continue;
+    }
+    EXPECT_LT((all - expected).cwiseAbs().maxCoeff(), 1e-12) << "trial " << trial;
+    EXPECT_TRUE(l.contains(all));
+    shifted += (all - angle).cwiseAbs().maxCoeff() > 1.0 ? 1 : 0;
+  }
+  EXPECT_GT(none, 1000);
+  EXPECT_GT(shifted, 1000);
 }
 
 }  // namespace

@@ -67,6 +67,8 @@ TEST_F(WristJacobianTest, UndampedSolveIsTheInverseTransposeAwayFromSingularitie
     const Vec6 x = dampedTransposeSolve(J, g, 1e-20);
     const Vec6 reference = movedToWristCentre(frames).transpose().fullPivLu().solve(g);
     EXPECT_LT((x - reference).norm(), 1e-9 * (1.0 + reference.norm()));
+    // Cramer's rule, the corrector's path outside the damping band, is the same solve.
+    EXPECT_LT((transposeSolve(J, g) - reference).norm(), 1e-9 * (1.0 + reference.norm()));
     ++checked;
   }
   EXPECT_GT(checked, 1000);

@@ -96,6 +96,38 @@ TEST(So3, JacobiansMatchCentralDifferences) {
   }
 }
 
+// The spline's small-angle path (no square root, no sin/cos) against libm's closed forms
+// and the general path, across the whole range where it is used.
+TEST(So3, SmallAngleExpAndJacobianCoefficientsMatchTheClosedForms) {
+  std::mt19937_64 rng(12);
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec3 v = trial == 0 ? Vec3::Zero() : randomRotationVector(rng, so3detail::kSeriesAngle);
+    const double theta = v.norm();
+    Quat q;
+    double a = 0.0;
+    double b = 0.0;
+    so3ExpAndLeftJacobianCoefficientsSmall(v, v.squaredNorm(), q, a, b);
+    const Eigen::AngleAxisd reference(theta, theta > 0.0 ? Vec3(v / theta) : Vec3::UnitX());
+    EXPECT_LT((q.toRotationMatrix() - reference.toRotationMatrix()).norm(), 2e-16);
+    EXPECT_NEAR(q.norm(), 1.0, 2e-16);
+    EXPECT_NEAR(q.w(), std::cos(0.5 * theta), 2e-16);
+    Quat qg;
+    double ag = 0.0;
+    double bg = 0.0;
+    so3ExpAndLeftJacobianCoefficients(v, qg, ag, bg);
+    EXPECT_LT((q.coeffs() - qg.coeffs()).norm(), 2e-16);
+    EXPECT_NEAR(a, ag, 2e-16);
+    EXPECT_NEAR(b, bg, 2e-16);
+    if (theta > 0.02) {
+      // (1 − cos θ)/θ² as 2 sin²(θ/2)/θ² (no cancellation); (θ − sin θ)/θ³ from libm loses
+      // ~eps/θ² to cancellation, hence the range and the tolerance.
+      const double s = std::sin(0.5 * theta);
+      EXPECT_NEAR(a, 2.0 * s * s / (theta * theta), 1e-15);
+      EXPECT_NEAR(b, (theta - std::sin(theta)) / (theta * theta * theta), 2e-12);
+    }
+  }
+}
+
 TEST(So3, LeftJacobianInverseIsFiniteAtPi) {
   const Mat3 J = so3LeftJacobianInverse(kPi * Vec3::UnitX());
   EXPECT_TRUE(J.allFinite());
