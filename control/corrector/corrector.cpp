@@ -55,7 +55,7 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
 
 double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
                              Vec6& gradient, CostBreakdown* terms, bool* unreachable,
-                             CollisionWarmStart* warm) const noexcept {
+                             CollisionWarmStart* warm, const PlacedObstacles* obstacles) const noexcept {
   gradient.setZero();
   const Pose target = baseToGripper * gripperToFlange_;
   // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
@@ -84,7 +84,8 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   LinkFrames frames;
   linkFrames(relaxed_, q, frames);
   const WristCentreJacobian J = wristCentreJacobian(frames);  // for H_S and the solve below
-  const CostBreakdown h = cost_.evaluate(frames, J, q, cameraFrames, warm);
+  const CostBreakdown h = obstacles != nullptr ? cost_.evaluate(frames, J, q, *obstacles, warm)
+                                               : cost_.evaluate(frames, J, q, cameraFrames, warm);
   if (terms) *terms = h;
 
   // The damped J^-T ∇H, solved at the wrist centre where J is block-triangular (two
@@ -128,12 +129,15 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
   const Mat3 Rt = baseToObject_.R.transpose();
   const int end = next_ + count < grid_.count ? next_ + count : grid_.count;
   TrajectorySample sample;
+  // The camera arm is held fixed for the step: its shapes are placed once, not per sample.
+  PlacedObstacles obstacles;
+  cost_.collisionCost().placeObstacles(cameraFrames, obstacles);
   for (int s = next_; s < end; ++s) {
     snapshot_.sample(grid_.u[static_cast<std::size_t>(s)], sample);
     Vec6 g;
     CostBreakdown terms;
     bool outside = false;
-    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_);
+    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_, &obstacles);
     const double w = grid_.weight[static_cast<std::size_t>(s)];
     building_.integratedCost += w * H;
     building_.maxCost = H > building_.maxCost ? H : building_.maxCost;

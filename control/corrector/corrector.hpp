@@ -86,10 +86,11 @@ class Corrector {
 
   /// The cost of one sample pose (what the integral adds up), for tests: H and the gradient
   /// w.r.t. the gripper pose twist (base frame, rows p then θ). seed is updated to q(u).
-  /// warm: H_C's GJK warm starts, carried from sample to sample.
+  /// warm: H_C's GJK warm starts, carried from sample to sample. obstacles: the camera
+  /// arm's shapes already placed from cameraFrames (used instead of them when given).
   double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames, Vec6& gradient,
                     CostBreakdown* terms = nullptr, bool* unreachable = nullptr,
-                    CollisionWarmStart* warm = nullptr) const noexcept;
+                    CollisionWarmStart* warm = nullptr, const PlacedObstacles* obstacles = nullptr) const noexcept;
 
  private:
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;

@@ -78,27 +78,83 @@ CollisionCost::CollisionCost(const CollisionScene& scene, const CollisionCostPar
                                 " shape pairs can collide, more than kMaxCollisionPairs (32)");
   }
   pair_count_ = eligible;
+  planPairs();
+}
+
+void CollisionCost::planPairs() {
+  // Each shape in a pair gets one slot in the table of what carries it.
+  std::array<int, kMaxCollisionShapes> slot;
+  slot.fill(-1);
+  const auto slotOf = [&](int shape) {
+    auto& s = slot[static_cast<std::size_t>(shape)];
+    if (s < 0) {
+      const CollisionShape& c = shapes_[static_cast<std::size_t>(shape)];
+      Slots& t = movesWithQ(c) ? moving_ : c.owner == ShapeOwner::kCameraArm ? camera_ : static_;
+      s = t.count++;
+      t.shape[static_cast<std::size_t>(s)] = static_cast<std::uint8_t>(shape);
+    }
+    return static_cast<std::uint8_t>(s);
+  };
+  for (int k = 0; k < pair_count_; ++k) {
+    const ShapePair& pr = pairs_[static_cast<std::size_t>(k)];
+    const CollisionShape& a = shapes_[static_cast<std::size_t>(pr.a)];
+    const CollisionShape& b = shapes_[static_cast<std::size_t>(pr.b)];
+    PairPlan& plan = plan_[static_cast<std::size_t>(k)];
+    plan.separation = separationFunction(a.kind, b.kind);
+    const double reach =
+        p_.d_safe + bounding_radius_[static_cast<std::size_t>(pr.a)] + bounding_radius_[static_cast<std::size_t>(pr.b)];
+    plan.skip_distance2 = reach * reach;
+    plan.a_slot = slotOf(pr.a);
+    plan.b_slot = slotOf(pr.b);
+    plan.b_table = movesWithQ(b) ? Table::kMoving : b.owner == ShapeOwner::kCameraArm ? Table::kCamera : Table::kStatic;
+    plan.a_joints = static_cast<std::uint8_t>(movingJoints(a.link));
+    plan.b_joints = movesWithQ(b) ? static_cast<std::uint8_t>(movingJoints(b.link)) : 0;
+  }
+  // World shapes and the gripper arm's base never move: placed once, here.
+  for (int s = 0; s < static_.count; ++s) {
+    const int i = static_.shape[static_cast<std::size_t>(s)];
+    placeShapeInto(placed_static_[static_cast<std::size_t>(s)], shapes_[static_cast<std::size_t>(i)], Pose{},
+                   bounding_centre_[static_cast<std::size_t>(i)], bounding_radius_[static_cast<std::size_t>(i)]);
+  }
+}
+
+void CollisionCost::placeObstacles(const LinkFrames& camera, PlacedObstacles& out) const noexcept {
+  for (int s = 0; s < camera_.count; ++s) {
+    const auto i = static_cast<std::size_t>(camera_.shape[static_cast<std::size_t>(s)]);
+    placeShapeInto(out.camera[static_cast<std::size_t>(s)], shapes_[i], p_.base_T_camera_base * linkPose(camera, shapes_[i].link),
+                   bounding_centre_[i], bounding_radius_[i]);
+  }
+}
+
+void CollisionCost::placeMoving(const LinkFrames& gripper,
+                                std::array<PlacedShape, kMaxCollisionShapes>& out) const noexcept {
+  for (int s = 0; s < moving_.count; ++s) {
+    const auto i = static_cast<std::size_t>(moving_.shape[static_cast<std::size_t>(s)]);
+    placeShapeInto(out[static_cast<std::size_t>(s)], shapes_[i], linkPose(gripper, shapes_[i].link), bounding_centre_[i],
+                   bounding_radius_[i]);
+  }
 }
 
 CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& camera,
                                   std::array<Separation, kMaxCollisionPairs>* separations,
                                   CollisionWarmStart* warm) const noexcept {
+  if (pair_count_ == 0) return CostValue{};
+  PlacedObstacles obstacles;
+  placeObstacles(camera, obstacles);
+  return evaluate(gripper, obstacles, separations, warm);
+}
+
+CostValue CollisionCost::evaluate(const LinkFrames& gripper, const PlacedObstacles& obstacles,
+                                  std::array<Separation, kMaxCollisionPairs>* separations,
+                                  CollisionWarmStart* warm) const noexcept {
   CostValue c;
   if (pair_count_ == 0) return c;
-  std::array<PlacedShape, kMaxCollisionShapes> placed;
-  for (int i = 0; i < shape_count_; ++i) {
-    const CollisionShape& s = shapes_[static_cast<std::size_t>(i)];
-    Pose owner{};
-    if (s.owner == ShapeOwner::kGripperArm) {
-      owner = linkPose(gripper, s.link);
-    } else if (s.owner == ShapeOwner::kCameraArm) {
-      owner = p_.base_T_camera_base * linkPose(camera, s.link);
-    }
-    placed[static_cast<std::size_t>(i)] =
-        placeShape(s, owner, bounding_centre_[static_cast<std::size_t>(i)], bounding_radius_[static_cast<std::size_t>(i)]);
-  }
-  // Per moving body (index = how many joints move it, 1..6): the total force of the
-  // gradient on its witness points and that force's moment about the base origin.
+  std::array<PlacedShape, kMaxCollisionShapes> moving;
+  placeMoving(gripper, moving);
+  const std::array<const PlacedShape*, 3> table = {moving.data(), obstacles.camera.data(), placed_static_.data()};
+  // Per moving body (index = how many joints move it, 1..6; 0 collects the forces on
+  // shapes q does not move, which no joint sees): the total force of the gradient on its
+  // witness points and that force's moment about the base origin.
   std::array<Vec3, 7> force;
   std::array<Vec3, 7> moment;
   for (std::size_t m = 0; m < force.size(); ++m) {
@@ -107,22 +163,23 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
   }
   bool active = false;
   for (int k = 0; k < pair_count_; ++k) {
-    const ShapePair& pr = pairs_[static_cast<std::size_t>(k)];
-    const PlacedShape& pa = placed[static_cast<std::size_t>(pr.a)];
-    const PlacedShape& pb = placed[static_cast<std::size_t>(pr.b)];
+    const PairPlan& plan = plan_[static_cast<std::size_t>(k)];
+    const PlacedShape& pa = moving[plan.a_slot];
+    const PlacedShape& pb = table[static_cast<std::size_t>(plan.b_table)][plan.b_slot];
     // Bounding spheres d_safe or more apart: no cost, and no distance query (most pairs,
-    // most of the time). The worst case, every pair near, is what the benchmark measures.
-    const double bound = (pa.centre - pb.centre).norm() - pa.bounding_radius - pb.bounding_radius;
-    if (bound >= p_.d_safe) {
+    // most of the time). Compared squared, so the common case needs no sqrt. The worst
+    // case, every pair near, is what the benchmark measures.
+    const double centres2 = (pa.centre - pb.centre).squaredNorm();
+    if (centres2 >= plan.skip_distance2) {
       if (separations != nullptr) {
         Separation far;
-        far.distance = bound;
+        far.distance = std::sqrt(centres2) - pa.bounding_radius - pb.bounding_radius;
         far.exact = false;
         (*separations)[static_cast<std::size_t>(k)] = far;
       }
       continue;
     }
-    const Separation sep = separation(pa, pb, warm != nullptr ? &warm->pair[static_cast<std::size_t>(k)] : nullptr);
+    const Separation sep = plan.separation(pa, pb, warm != nullptr ? &warm->pair[static_cast<std::size_t>(k)] : nullptr);
     if (separations != nullptr) (*separations)[static_cast<std::size_t>(k)] = sep;
     if (!(sep.distance < p_.d_safe)) continue;
     const double e = p_.d_safe - sep.distance;
@@ -130,15 +187,10 @@ CostValue CollisionCost::evaluate(const LinkFrames& gripper, const LinkFrames& c
     active = true;
     // ∂H/∂d = −2 k_C e: a force along n̂ on a's witness point (and its opposite on b's).
     const Vec3 F = (-2.0 * p_.k_C * e) * sep.normal;
-    const auto ma = static_cast<std::size_t>(movingJoints(shapes_[static_cast<std::size_t>(pr.a)].link));
-    force[ma] += F;
-    moment[ma] += sep.point_a.cross(F);
-    const CollisionShape& sb = shapes_[static_cast<std::size_t>(pr.b)];
-    if (movesWithQ(sb)) {
-      const auto mb = static_cast<std::size_t>(movingJoints(sb.link));
-      force[mb] -= F;
-      moment[mb] -= sep.point_b.cross(F);
-    }
+    force[plan.a_joints] += F;
+    moment[plan.a_joints] += sep.point_a.cross(F);
+    force[plan.b_joints] -= F;
+    moment[plan.b_joints] -= sep.point_b.cross(F);
   }
   // J_pᵀF summed over every witness point, without one Jacobian per point: a force F at p
   // gives joint k (if it moves p) z_k · ((p − o_k) × F) = z_k · (p × F) + (o_k × z_k) · F,

@@ -2,6 +2,7 @@
 // H_C, the collision term added to eq. (18) (named in the paper's conclusions):
 // a quadratic penalty on the signed distance of every shape pair that can collide.
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include "control/costs/collision_shape.hpp"
@@ -24,6 +25,14 @@ struct ShapePair {
 /// a sequence of nearby configurations (the corrector, sample after sample).
 struct CollisionWarmStart {
   std::array<GjkWarmStart, kMaxCollisionPairs> pair{};
+};
+
+/// The camera arm's shapes placed in the gripper arm's base frame for one set of camera
+/// frames (CollisionCost::placeObstacles): the corrector holds the camera arm fixed for
+/// all the samples of a step, so they are placed once per step, not once per sample.
+/// Indexed by CollisionCost's own numbering of the camera shapes that are in a pair.
+struct PlacedObstacles {
+  std::array<PlacedShape, kMaxCollisionShapes> camera;
 };
 
 /// The geometry, fixed at start-up.
@@ -77,6 +86,14 @@ class CollisionCost {
   CostValue evaluate(const LinkFrames& gripper, const LinkFrames& camera,
                      std::array<Separation, kMaxCollisionPairs>* separations = nullptr,
                      CollisionWarmStart* warm = nullptr) const noexcept;
+  /// The same with the camera arm's shapes already placed (placeObstacles): the same
+  /// result bit for bit as evaluate(gripper, camera, ...) with the camera frames they
+  /// were placed from.
+  CostValue evaluate(const LinkFrames& gripper, const PlacedObstacles& obstacles,
+                     std::array<Separation, kMaxCollisionPairs>* separations = nullptr,
+                     CollisionWarmStart* warm = nullptr) const noexcept;
+  /// Places the camera arm's shapes (those in a pair) for `camera`, its frames in its own base.
+  void placeObstacles(const LinkFrames& camera, PlacedObstacles& out) const noexcept;
 
   int pairCount() const noexcept { return pair_count_; }
   const ShapePair& pair(int i) const noexcept { return pairs_[static_cast<std::size_t>(i)]; }
@@ -89,9 +106,35 @@ class CollisionCost {
   std::array<Vec3, kMaxCollisionShapes> bounding_centre_{};  ///< shape frame (m)
   std::array<double, kMaxCollisionShapes> bounding_radius_{};  ///< m
   int shape_count_ = 0;
+  /// Which table holds a pair's second shape.
+  enum class Table : std::uint8_t { kMoving, kCamera, kStatic };
+  /// What evaluate needs of a pair, resolved at start-up.
+  struct PairPlan {
+    SeparationFunction separation;  ///< compiled for the pair's shape kinds
+    double skip_distance2;          ///< (d_safe + both bounding radii)²: centres this far apart, no query
+    std::uint8_t a_slot;            ///< a's slot in the moving table
+    Table b_table;
+    std::uint8_t b_slot;
+    std::uint8_t a_joints;          ///< joints that move a (1..6)
+    std::uint8_t b_joints;          ///< joints that move b; 0 when q does not move it
+  };
+  /// A table of shapes that evaluate places: the shape index of each slot.
+  struct Slots {
+    std::array<std::uint8_t, kMaxCollisionShapes> shape{};
+    int count = 0;
+  };
+
+  void planPairs();
+  void placeMoving(const LinkFrames& gripper, std::array<PlacedShape, kMaxCollisionShapes>& out) const noexcept;
+
   std::array<ShapePair, kMaxCollisionPairs> pairs_{};
   int pair_count_ = 0;
   CollisionCostParameters p_;
+  std::array<PairPlan, kMaxCollisionPairs> plan_{};
+  Slots moving_;   ///< gripper-arm shapes on links 1..7 that are in a pair: placed per evaluation
+  Slots camera_;   ///< camera-arm shapes in a pair: placed per placeObstacles
+  Slots static_;   ///< world shapes and the gripper arm's base in a pair: placed at start-up
+  std::array<PlacedShape, kMaxCollisionShapes> placed_static_{};
 };
 
 }  // namespace isc

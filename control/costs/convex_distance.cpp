@@ -15,67 +15,70 @@ constexpr double kCoreContact = 1e-9;
 /// ~kGjkRelative/2 of the truth, relative.
 constexpr double kGjkRelative = 1e-13;
 
-bool isSegmentCore(ShapeKind k) noexcept { return k == ShapeKind::kSphere || k == ShapeKind::kCapsule; }
+constexpr bool isSegmentCore(ShapeKind k) noexcept { return k == ShapeKind::kSphere || k == ShapeKind::kCapsule; }
 
 /// Support point of the core (without the sweep radius) in direction d (base frame),
 /// and the id of the vertex it is (GjkWarmStart): the end (0 = a, 1 = b) of a segment,
 /// the corner of a box (bit i set = +half extent along axis i), the index in a hull.
+template <ShapeKind K>
 Vec3 coreSupport(const PlacedShape& s, const Vec3& d, std::uint8_t& id) noexcept {
-  switch (s.kind) {
-    case ShapeKind::kSphere:
-      id = 0;
-      return s.p;
-    case ShapeKind::kCapsule: {
-      const bool toB = d.dot(s.b - s.a) >= 0.0;
-      id = toB ? 1 : 0;
-      return toB ? s.b : s.a;
-    }
-    case ShapeKind::kBox: {
-      const bool px = d.dot(s.axis[0]) >= 0.0, py = d.dot(s.axis[1]) >= 0.0, pz = d.dot(s.axis[2]) >= 0.0;
-      id = static_cast<std::uint8_t>((px ? 1 : 0) | (py ? 2 : 0) | (pz ? 4 : 0));
-      return s.vertex[id];
-    }
-    case ShapeKind::kConvexHull: {
-      const auto& v = s.vertex;
-      std::size_t best = 0;
-      double best_dot = v[0].dot(d);
-      for (std::size_t i = 1; i < static_cast<std::size_t>(s.vertex_count); ++i) {
-        const double dd = v[i].dot(d);
-        if (dd > best_dot) {
-          best_dot = dd;
-          best = i;
-        }
+  if constexpr (K == ShapeKind::kSphere) {
+    id = 0;
+    return s.p;
+  } else if constexpr (K == ShapeKind::kCapsule) {
+    const bool toB = d.dot(s.b - s.a) >= 0.0;
+    id = toB ? 1 : 0;
+    return toB ? s.b : s.a;
+  } else if constexpr (K == ShapeKind::kBox) {
+    const bool px = d.dot(s.axis[0]) >= 0.0, py = d.dot(s.axis[1]) >= 0.0, pz = d.dot(s.axis[2]) >= 0.0;
+    id = static_cast<std::uint8_t>((px ? 1 : 0) | (py ? 2 : 0) | (pz ? 4 : 0));
+    return s.vertex[id];
+  } else {
+    const auto& v = s.vertex;
+    std::size_t best = 0;
+    double best_dot = v[0].dot(d);
+    for (std::size_t i = 1; i < static_cast<std::size_t>(s.vertex_count); ++i) {
+      const double dd = v[i].dot(d);
+      if (dd > best_dot) {
+        best_dot = dd;
+        best = i;
       }
-      id = static_cast<std::uint8_t>(best);
-      return v[best];
     }
+    id = static_cast<std::uint8_t>(best);
+    return v[best];
   }
-  id = 0;
-  return s.p;
 }
 
 Vec3 coreSupport(const PlacedShape& s, const Vec3& d) noexcept {
   std::uint8_t id = 0;
-  return coreSupport(s, d, id);
+  switch (s.kind) {
+    case ShapeKind::kSphere:
+      return coreSupport<ShapeKind::kSphere>(s, d, id);
+    case ShapeKind::kCapsule:
+      return coreSupport<ShapeKind::kCapsule>(s, d, id);
+    case ShapeKind::kBox:
+      return coreSupport<ShapeKind::kBox>(s, d, id);
+    case ShapeKind::kConvexHull:
+      return coreSupport<ShapeKind::kConvexHull>(s, d, id);
+  }
+  return s.p;
 }
 
 /// The core vertex with a given id at the shape's current placement; false for an id
 /// the shape does not have (a warm start from another pair's table is never trusted).
+template <ShapeKind K>
 bool coreVertex(const PlacedShape& s, std::uint8_t id, Vec3& out) noexcept {
-  switch (s.kind) {
-    case ShapeKind::kSphere:
-      out = s.p;
-      return id == 0;
-    case ShapeKind::kCapsule:
-      out = id == 1 ? s.b : s.a;
-      return id <= 1;
-    case ShapeKind::kBox:
-    case ShapeKind::kConvexHull:
-      if (id >= s.vertex_count) return false;
-      out = s.vertex[id];
-      return true;
+  if constexpr (K == ShapeKind::kSphere) {
+    out = s.p;
+    return id == 0;
+  } else if constexpr (K == ShapeKind::kCapsule) {
+    out = id == 1 ? s.b : s.a;
+    return id <= 1;
+  } else {
+    if (id >= s.vertex_count) return false;
+    out = s.vertex[id];
+    return true;
   }
-  return false;
 }
 
 struct Simplex {
@@ -215,13 +218,14 @@ struct CoreDistance {
 /// reduces it to its closest feature: consecutive samples along a trajectory move the
 /// shapes little, so that feature is usually the answer and GJK only has to confirm it.
 /// False (start cold) when there is nothing usable.
+template <ShapeKind KA, ShapeKind KB>
 bool warmSimplex(const PlacedShape& A, const PlacedShape& B, const GjkWarmStart& warm, Simplex& s,
                  Vec3& v) noexcept {
   s.n = 0;
   for (int i = 0; i < warm.count && i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const auto slot = static_cast<std::size_t>(s.n);
-    if (!coreVertex(A, warm.a[k], s.a[slot]) || !coreVertex(B, warm.b[k], s.b[slot])) return false;
+    if (!coreVertex<KA>(A, warm.a[k], s.a[slot]) || !coreVertex<KB>(B, warm.b[k], s.b[slot])) return false;
     s.w[slot] = s.a[slot] - s.b[slot];
     bool duplicate = false;
     for (std::size_t j = 0; j < slot; ++j) duplicate = duplicate || (s.w[j] - s.w[slot]).squaredNorm() == 0.0;
@@ -238,14 +242,15 @@ bool warmSimplex(const PlacedShape& A, const PlacedShape& B, const GjkWarmStart&
   return true;
 }
 
+template <ShapeKind KA, ShapeKind KB>
 CoreDistance gjk(const PlacedShape& A, const PlacedShape& B, GjkWarmStart* warm) noexcept {
   Simplex s;
   Vec3 v;
-  if (warm == nullptr || warm->count == 0 || !warmSimplex(A, B, *warm, s, v)) {
+  if (warm == nullptr || warm->count == 0 || !warmSimplex<KA, KB>(A, B, *warm, s, v)) {
     Vec3 d = A.centre - B.centre;
     if (d.squaredNorm() == 0.0) d = Vec3::UnitX();
-    s.a[0] = coreSupport(A, -d, s.ida[0]);
-    s.b[0] = coreSupport(B, d, s.idb[0]);
+    s.a[0] = coreSupport<KA>(A, -d, s.ida[0]);
+    s.b[0] = coreSupport<KB>(B, d, s.idb[0]);
     s.w[0] = s.a[0] - s.b[0];
     s.lambda[0] = 1.0;
     s.n = 1;
@@ -261,8 +266,8 @@ CoreDistance gjk(const PlacedShape& A, const PlacedShape& B, GjkWarmStart* warm)
     if (vv <= kCoreContact * kCoreContact && !apart) return out;
     std::uint8_t ia = 0;
     std::uint8_t ib = 0;
-    const Vec3 wa = coreSupport(A, -v, ia);
-    const Vec3 wb = coreSupport(B, v, ib);
+    const Vec3 wa = coreSupport<KA>(A, -v, ia);
+    const Vec3 wb = coreSupport<KB>(B, v, ib);
     const Vec3 w = wa - wb;
     const double vw = v.dot(w);
     apart = apart || (vw > 0.0 && vw * vw > kCoreContact * kCoreContact * vv);
@@ -405,13 +410,17 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) no
 
 PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, const Vec3& bounding_centre,
                        double bounding_radius) noexcept {
-  const Pose T = base_T_owner * shape.placement;
   PlacedShape s;
+  placeShapeInto(s, shape, base_T_owner, bounding_centre, bounding_radius);
+  return s;
+}
+
+void placeShapeInto(PlacedShape& s, const CollisionShape& shape, const Pose& base_T_owner,
+                    const Vec3& bounding_centre, double bounding_radius) noexcept {
+  const Pose T = base_T_owner * shape.placement;
   s.kind = shape.kind;
-  s.R = T.R;
   s.p = T.p;
   s.radius = shape.radius;
-  s.shape = &shape;
   s.centre = T * bounding_centre;
   s.bounding_radius = bounding_radius;
   if (shape.kind == ShapeKind::kCapsule) {
@@ -434,7 +443,6 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, co
     }
     s.vertex_count = shape.vertex_count;
   }
-  return s;
 }
 
 void closestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, Vec3& c1,
@@ -470,21 +478,60 @@ void closestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2, con
   c2 = p2 + t * d2;
 }
 
-Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm) noexcept {
+namespace {
+
+template <ShapeKind KA, ShapeKind KB>
+Separation separationOf(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm) noexcept {
   Vec3 ca;
   Vec3 cb;
   double dist = 0.0;
-  if (isSegmentCore(a.kind) && isSegmentCore(b.kind)) {
+  if constexpr (isSegmentCore(KA) && isSegmentCore(KB)) {
+    (void)warm;
     closestPointsOfSegments(a.a, a.b, b.a, b.b, ca, cb);
     dist = (ca - cb).norm();
   } else {
-    const CoreDistance c = gjk(a, b, warm);
+    const CoreDistance c = gjk<KA, KB>(a, b, warm);
     ca = c.a;
     cb = c.b;
     dist = c.distance;
   }
   if (dist > kCoreContact) return fromCores(a, b, ca, cb, dist);
   return penetration(a, b);
+}
+
+template <ShapeKind KA>
+SeparationFunction separationAgainst(ShapeKind b) noexcept {
+  switch (b) {
+    case ShapeKind::kSphere:
+      return &separationOf<KA, ShapeKind::kSphere>;
+    case ShapeKind::kCapsule:
+      return &separationOf<KA, ShapeKind::kCapsule>;
+    case ShapeKind::kBox:
+      return &separationOf<KA, ShapeKind::kBox>;
+    case ShapeKind::kConvexHull:
+      return &separationOf<KA, ShapeKind::kConvexHull>;
+  }
+  return &separationOf<KA, ShapeKind::kSphere>;
+}
+
+}  // namespace
+
+SeparationFunction separationFunction(ShapeKind a, ShapeKind b) noexcept {
+  switch (a) {
+    case ShapeKind::kSphere:
+      return separationAgainst<ShapeKind::kSphere>(b);
+    case ShapeKind::kCapsule:
+      return separationAgainst<ShapeKind::kCapsule>(b);
+    case ShapeKind::kBox:
+      return separationAgainst<ShapeKind::kBox>(b);
+    case ShapeKind::kConvexHull:
+      return separationAgainst<ShapeKind::kConvexHull>(b);
+  }
+  return separationAgainst<ShapeKind::kSphere>(b);
+}
+
+Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm) noexcept {
+  return separationFunction(a.kind, b.kind)(a, b, warm);
 }
 
 }  // namespace isc

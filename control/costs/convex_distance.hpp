@@ -31,19 +31,18 @@ inline constexpr unsigned long kMprMaxIterations = 64;
 /// boxes and hulls (tested: same answers as without a budget).
 inline constexpr int kMprSupportBudget = 2 * (static_cast<int>(kMprMaxIterations) + 32);
 
-/// A shape placed in the gripper arm's base frame for one evaluation. No default member
-/// initialisers: the cost keeps a table of kMaxCollisionShapes of these on the stack per
-/// evaluation, and placeShape sets every field.
+/// A shape placed in the gripper arm's base frame. No default member initialisers: the
+/// cost keeps tables of these (kMaxCollisionShapes per evaluation, one per obstacle) and
+/// placeShapeInto sets every field. Self-contained (no pointer into the CollisionShape),
+/// so a placed static shape can be kept with a copied cost.
 struct PlacedShape {
   ShapeKind kind;
-  Mat3 R;                ///< base_R_shape
   Vec3 p;                ///< base_p_shape (m)
   double radius;         ///< m
   Vec3 a;                ///< segment core end points in the base frame (m); a = b = p otherwise
   Vec3 b;
   Vec3 centre;           ///< centre of the bounding sphere, inside the shape (m); MPR's interior point
   double bounding_radius;  ///< the shape lies within this distance of `centre` (m)
-  const CollisionShape* shape;  ///< box extents, hull vertices (shape frame)
   /// Box: the half-extent axes R h_i (base frame), what the support function tests.
   std::array<Vec3, 3> axis;
   /// The core's vertices in the base frame, indexed by the ids GJK uses (box corner bits,
@@ -56,6 +55,9 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) no
 /// The same with the shape's bounding sphere (shape frame) computed once at start-up.
 PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, const Vec3& bounding_centre,
                        double bounding_radius) noexcept;
+/// The same written in place: a table entry is filled where it lives, not copied into it.
+void placeShapeInto(PlacedShape& out, const CollisionShape& shape, const Pose& base_T_owner,
+                    const Vec3& bounding_centre, double bounding_radius) noexcept;
 
 /// d(a, b) and its geometry. Convention: `normal` is the unit vector from b toward a,
 /// i.e. the direction in which translating a increases d; point_a/point_b are the
@@ -84,6 +86,12 @@ struct GjkWarmStart {
 
 /// `warm` (optional) is read to start GJK and updated with its final simplex.
 Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm = nullptr) noexcept;
+
+/// separation() compiled for one pair of shape kinds: support maps and vertex lookups
+/// without a switch on the kind in every call. What separation() itself dispatches to,
+/// so both give the same result bit for bit.
+using SeparationFunction = Separation (*)(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm) noexcept;
+SeparationFunction separationFunction(ShapeKind a, ShapeKind b) noexcept;
 
 /// The overlapping cores' case of separation (libccd's MPR), exposed for tests of its
 /// bound: a query that spends `supportBudget` ends with the fallback (the bounding spheres'

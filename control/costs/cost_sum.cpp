@@ -42,9 +42,19 @@ CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const JointVec
 CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const WristCentreJacobian& wrist,
                                        const JointVector& q, const LinkFrames& camera,
                                        CollisionWarmStart* warm) const noexcept {
+  return sum(q, wrist, collision_.evaluate(gripper, camera, nullptr, warm));
+}
+
+CostBreakdown ConstraintCost::evaluate(const LinkFrames& gripper, const WristCentreJacobian& wrist,
+                                       const JointVector& q, const PlacedObstacles& obstacles,
+                                       CollisionWarmStart* warm) const noexcept {
+  return sum(q, wrist, collision_.evaluate(gripper, obstacles, nullptr, warm));
+}
+
+CostBreakdown ConstraintCost::sum(const JointVector& q, const WristCentreJacobian& wrist,
+                                  const CostValue& c) const noexcept {
   const CostValue jl = joint_limit_.evaluate(q);
   const CostValue s = singularity_.evaluate(wrist);
-  const CostValue c = collision_.evaluate(gripper, camera, nullptr, warm);
   CostBreakdown b;
   b.H_JL = jl.H;
   b.H_S = s.H;

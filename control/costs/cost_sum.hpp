@@ -43,12 +43,19 @@ class ConstraintCost {
   /// The same with the gripper frames' wrist-centre Jacobian already computed.
   CostBreakdown evaluate(const LinkFrames& gripper, const WristCentreJacobian& wrist, const JointVector& q,
                          const LinkFrames& camera, CollisionWarmStart* warm = nullptr) const noexcept;
+  /// The same with the camera arm's shapes placed once for a run of evaluations with the
+  /// same camera frames (CollisionCost::placeObstacles); same result bit for bit.
+  CostBreakdown evaluate(const LinkFrames& gripper, const WristCentreJacobian& wrist, const JointVector& q,
+                         const PlacedObstacles& obstacles, CollisionWarmStart* warm = nullptr) const noexcept;
 
   const JointLimitCost& jointLimitCost() const noexcept { return joint_limit_; }
   const SingularityCost& singularityCost() const noexcept { return singularity_; }
   const CollisionCost& collisionCost() const noexcept { return collision_; }
 
  private:
+  /// H_JL and H_S at q added to an H_C already evaluated.
+  CostBreakdown sum(const JointVector& q, const WristCentreJacobian& wrist, const CostValue& collision) const noexcept;
+
   ViperModel model_;
   JointLimitCost joint_limit_;
   SingularityCost singularity_;

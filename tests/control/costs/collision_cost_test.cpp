@@ -466,6 +466,77 @@ TEST_F(CollisionGradientTest, SmallStepAgainstTheGradientLowersTheCostWhenApart)
   EXPECT_GT(descents, 200);
 }
 
+// Every pair recomputed from scratch: both shapes placed from the link frames by
+// placeShape and measured by the generic separation(), cold. What the cost's start-up
+// tables (static shapes placed once, obstacles once per step, per-pair kind dispatch,
+// squared bounding-sphere skip) must reproduce.
+struct ReferencePair {
+  Separation sep;
+  double bound;  // bounding-sphere lower bound (m)
+};
+
+ReferencePair referencePair(const CollisionCost& cost, int k, const LinkFrames& gripper, const LinkFrames& camera) {
+  const auto place = [&](int i) {
+    const CollisionShape& s = cost.shape(i);
+    Pose owner{};
+    const auto link = [](const LinkFrames& f, int l) { return l == 0 ? Pose{} : f.frame[static_cast<std::size_t>(l - 1)]; };
+    if (s.owner == O::kGripperArm) owner = link(gripper, s.link);
+    if (s.owner == O::kCameraArm) owner = cost.parameters().base_T_camera_base * link(camera, s.link);
+    return placeShape(s, owner);
+  };
+  const PlacedShape a = place(cost.pair(k).a), b = place(cost.pair(k).b);
+  return {separation(a, b), (a.centre - b.centre).norm() - a.bounding_radius - b.bounding_radius};
+}
+
+TEST_F(CollisionGradientTest, PlacedObstaclesAndStartUpTablesReproduceAPairByPairEvaluation) {
+  // GIVEN random gripper and camera configurations, some pairs near, some far
+  std::mt19937_64 rng(309);
+  const JointLimits& l = model.limits();
+  const auto randomQ = [&] {
+    JointVector q;
+    for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(0.7 * l.lower[i], 0.7 * l.upper[i])(rng);
+    return q;
+  };
+  int exact = 0, far = 0;
+  for (int n = 0; n < 500; ++n) {
+    LinkFrames g, cam;
+    linkFrames(model, randomQ(), g);
+    linkFrames(model, randomQ(), cam);
+    std::array<Separation, kMaxCollisionPairs> per_call, placed;
+    const CostValue c1 = cost.evaluate(g, cam, &per_call);
+    PlacedObstacles obstacles;
+    cost.placeObstacles(cam, obstacles);
+    const CostValue c2 = cost.evaluate(g, obstacles, &placed);
+    // THEN obstacles placed once give the per-call result bit for bit
+    EXPECT_EQ(c1.H, c2.H) << n;
+    EXPECT_EQ(c1.gradient, c2.gradient) << n;
+    // AND every pair matches its from-scratch evaluation: the same distance where exact,
+    // the same lower bound (to rounding) where skipped, and a skip only when d_safe apart
+    double H = 0.0;
+    for (int k = 0; k < cost.pairCount(); ++k) {
+      const Separation& s = placed[static_cast<std::size_t>(k)];
+      EXPECT_EQ(s.distance, per_call[static_cast<std::size_t>(k)].distance) << n << " " << k;
+      const ReferencePair ref = referencePair(cost, k, g, cam);
+      if (s.exact) {
+        EXPECT_EQ(s.distance, ref.sep.distance) << n << " " << k;
+        EXPECT_EQ(s.normal, ref.sep.normal) << n << " " << k;
+        EXPECT_LT(ref.bound, cost.parameters().d_safe + 1e-12) << n << " " << k;
+        if (s.distance < cost.parameters().d_safe) {
+          H += cost.parameters().k_C * (cost.parameters().d_safe - s.distance) * (cost.parameters().d_safe - s.distance);
+        }
+        ++exact;
+      } else {
+        EXPECT_NEAR(s.distance, ref.bound, 1e-12) << n << " " << k;
+        EXPECT_GE(ref.bound, cost.parameters().d_safe - 1e-12) << n << " " << k;
+        ++far;
+      }
+    }
+    EXPECT_NEAR(c2.H, H, 1e-12 * (1.0 + H)) << n;
+  }
+  EXPECT_GT(exact, 1000);
+  EXPECT_GT(far, 1000);
+}
+
 TEST_F(CollisionGradientTest, EvaluateDoesNotAllocateEvenInPenetration) {
   // Reaching down into the table: the gripper's box/hull sunk in it (libccd MPR) while other
   // polytope pairs are apart (GJK).

@@ -24,6 +24,29 @@ class ConstraintCostTest : public ::testing::Test {
   }();
 };
 
+TEST_F(ConstraintCostTest, ObstaclesPlacedOnceGiveThePerSampleResultBitForBit) {
+  // GIVEN a run of samples with the camera arm held fixed (as in one corrector step),
+  // each with its own warm starts carried along
+  std::mt19937_64 rng(402);
+  std::normal_distribution<double> step(0.0, 0.02);
+  PlacedObstacles obstacles;
+  cost.collisionCost().placeObstacles(camera, obstacles);
+  CollisionWarmStart warm_a, warm_b;
+  JointVector q = (JointVector() << 0.1, -0.5, 2.4, 0.3, 0.9, 0.2).finished();
+  for (int n = 0; n < 500; ++n) {
+    for (int i = 0; i < 6; ++i) q[i] += step(rng);
+    LinkFrames f;
+    linkFrames(model, q, f);
+    const WristCentreJacobian J = wristCentreJacobian(f);
+    const CostBreakdown a = cost.evaluate(f, J, q, camera, &warm_a);
+    const CostBreakdown b = cost.evaluate(f, J, q, obstacles, &warm_b);
+    // THEN every term and the gradient are identical
+    EXPECT_EQ(a.H, b.H) << n;
+    EXPECT_EQ(a.H_C, b.H_C) << n;
+    EXPECT_EQ(a.gradient, b.gradient) << n;
+  }
+}
+
 TEST_F(ConstraintCostTest, SumOfTheTermsOfEq18PlusCollision) {
   std::mt19937_64 rng(401);
   const JointLimits& l = model.limits();
