@@ -351,7 +351,8 @@ void ccdCentre(const void* obj, ccd_vec3_t* out) { toCcd(static_cast<const MprSh
 Separation fromCores(const PlacedShape& A, const PlacedShape& B, const Vec3& ca, const Vec3& cb,
                      double core_distance) noexcept {
   Separation s;
-  s.normal = (ca - cb) / core_distance;
+  // One reciprocal for the three components: a division is as slow as the sqrt before it.
+  s.normal = (ca - cb) * (1.0 / core_distance);
   s.distance = core_distance - A.radius - B.radius;
   s.point_a = ca - A.radius * s.normal;
   s.point_b = cb + B.radius * s.normal;
@@ -419,7 +420,9 @@ void placeShapeInto(PlacedShape& s, const CollisionShape& shape, const Pose& bas
                     const Vec3& bounding_centre, double bounding_radius) noexcept {
   const Pose T = base_T_owner * shape.placement;
   s.kind = shape.kind;
+  s.R = T.R;
   s.p = T.p;
+  s.half_extents = shape.kind == ShapeKind::kBox ? shape.half_extents : Vec3::Zero();
   s.radius = shape.radius;
   s.centre = T * bounding_centre;
   s.bounding_radius = bounding_radius;
@@ -443,6 +446,55 @@ void placeShapeInto(PlacedShape& s, const CollisionShape& shape, const Pose& bas
     }
     s.vertex_count = shape.vertex_count;
   }
+}
+
+namespace {
+
+/// Half the derivative of the squared distance from x0 + t d to the box [−h, h] (box frame).
+double distanceSlope(const Vec3& x0, const Vec3& d, const Vec3& h, double t) noexcept {
+  const Vec3 x = x0 + t * d;
+  const Vec3 excess = x - x.cwiseMax(-h).cwiseMin(h);
+  return excess.dot(d);
+}
+
+}  // namespace
+
+void closestPointsOfSegmentAndBox(const Vec3& p, const Vec3& q, const PlacedShape& box, Vec3& on_segment,
+                                  Vec3& on_box) noexcept {
+  const Vec3& h = box.half_extents;
+  const Vec3 x0 = box.R.transpose() * (p - box.p);
+  const Vec3 d = box.R.transpose() * (q - p);
+  double t = 0.0;
+  const double g0 = distanceSlope(x0, d, h, 0.0);
+  const double g1 = distanceSlope(x0, d, h, 1.0);
+  if (g0 >= 0.0) {
+    t = 0.0;
+  } else if (g1 <= 0.0) {
+    t = 1.0;
+  } else {
+    // The slope is < 0 at lo and > 0 at hi with no face crossing in between.
+    double lo = 0.0, g_lo = g0, hi = 1.0, g_hi = g1;
+    for (int i = 0; i < 3; ++i) {
+      if (d[i] == 0.0) continue;
+      const double inv = 1.0 / d[i];
+      for (const double face : {-h[i], h[i]}) {
+        const double b = (face - x0[i]) * inv;
+        if (!(b > lo && b < hi)) continue;
+        const double g = distanceSlope(x0, d, h, b);
+        if (g <= 0.0) {
+          lo = b;
+          g_lo = g;
+        } else {
+          hi = b;
+          g_hi = g;
+        }
+      }
+    }
+    t = std::clamp(lo - g_lo * (hi - lo) / (g_hi - g_lo), lo, hi);
+  }
+  const Vec3 x = x0 + t * d;
+  on_segment = p + t * (q - p);
+  on_box = box.p + box.R * x.cwiseMax(-h).cwiseMin(h);
 }
 
 void closestPointsOfSegments(const Vec3& p1, const Vec3& q1, const Vec3& p2, const Vec3& q2, Vec3& c1,
@@ -488,6 +540,14 @@ Separation separationOf(const PlacedShape& a, const PlacedShape& b, GjkWarmStart
   if constexpr (isSegmentCore(KA) && isSegmentCore(KB)) {
     (void)warm;
     closestPointsOfSegments(a.a, a.b, b.a, b.b, ca, cb);
+    dist = (ca - cb).norm();
+  } else if constexpr (isSegmentCore(KA) && KB == ShapeKind::kBox) {
+    (void)warm;
+    closestPointsOfSegmentAndBox(a.a, a.b, b, ca, cb);
+    dist = (ca - cb).norm();
+  } else if constexpr (KA == ShapeKind::kBox && isSegmentCore(KB)) {
+    (void)warm;
+    closestPointsOfSegmentAndBox(b.a, b.b, a, cb, ca);
     dist = (ca - cb).norm();
   } else {
     const CoreDistance c = gjk<KA, KB>(a, b, warm);

@@ -37,6 +37,7 @@ inline constexpr int kMprSupportBudget = 2 * (static_cast<int>(kMprMaxIterations
 /// so a placed static shape can be kept with a copied cost.
 struct PlacedShape {
   ShapeKind kind;
+  Mat3 R;                ///< base_R_shape
   Vec3 p;                ///< base_p_shape (m)
   double radius;         ///< m
   Vec3 a;                ///< segment core end points in the base frame (m); a = b = p otherwise
@@ -45,6 +46,7 @@ struct PlacedShape {
   double bounding_radius;  ///< the shape lies within this distance of `centre` (m)
   /// Box: the half-extent axes R h_i (base frame), what the support function tests.
   std::array<Vec3, 3> axis;
+  Vec3 half_extents;     ///< box (m); zero otherwise
   /// The core's vertices in the base frame, indexed by the ids GJK uses (box corner bits,
   /// hull index): placed once per evaluation, so support and warm-start lookups are loads.
   std::array<Vec3, kMaxHullVertices> vertex;
@@ -97,6 +99,15 @@ SeparationFunction separationFunction(ShapeKind a, ShapeKind b) noexcept;
 /// bound: a query that spends `supportBudget` ends with the fallback (the bounding spheres'
 /// overlap as depth, along the centres' direction), finite whatever the geometry.
 Separation penetration(const PlacedShape& a, const PlacedShape& b, int supportBudget = kMprSupportBudget) noexcept;
+
+/// Closest points of segment p–q and a placed box's core (m): the closed form used for
+/// capsule–box and sphere–box pairs. The squared distance from the segment's point at t
+/// to the box is convex, C¹ and quadratic between the ≤ 6 values of t where the point
+/// crosses a face plane, so its derivative, monotone, changes sign between two adjacent
+/// such values and is linear there: the minimiser is that line's root. On a segment
+/// parallel to a face any closest pair is taken.
+void closestPointsOfSegmentAndBox(const Vec3& p, const Vec3& q, const PlacedShape& box, Vec3& on_segment,
+                                  Vec3& on_box) noexcept;
 
 /// Closest points of segments p1–q1 and p2–q2 (m): the closed form used for capsules
 /// (Ericson, Real-Time Collision Detection, 5.1.9).

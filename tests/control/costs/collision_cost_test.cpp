@@ -234,6 +234,86 @@ TEST(ConvexDistance, AForeignOrStaleWarmStartOnlyCostsIterations) {
   EXPECT_GE(stale.count, 1);
 }
 
+// Independent of the production closed form: the squared distance from the segment's
+// point at s to the box is convex in s, so a long ternary search pins it down.
+double segmentBoxDistanceByTernarySearch(const Vec3& p, const Vec3& q, const Pose& T, const Vec3& h) {
+  const auto at = [&](double s) {
+    const Vec3 local = T.R.transpose() * (p + s * (q - p) - T.p);
+    return (local - local.cwiseMax(-h).cwiseMin(h)).norm();
+  };
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    (at(m1) < at(m2) ? hi : lo) = at(m1) < at(m2) ? m2 : m1;
+  }
+  return std::min({at(0.5 * (lo + hi)), at(0.0), at(1.0)});
+}
+
+TEST(ConvexDistance, CapsuleBoxClosedFormMatchesGjkAndABruteForceSearch) {
+  // GIVEN capsules and boxes at random poses, some segments parallel to a face or an edge
+  // of the box, some touching it, some crossing it, some degenerate (a point)
+  std::mt19937_64 rng(310);
+  int apart = 0, parallel = 0, overlapping = 0;
+  for (int n = 0; n < 6000; ++n) {
+    Pose T;
+    T.R = randomRotation(rng);
+    T.p = randomVec(rng, -0.1, 0.1);
+    const Vec3 h = randomVec(rng, 0.01, 0.12);
+    Vec3 p = randomVec(rng, -0.3, 0.3), q = randomVec(rng, -0.3, 0.3);
+    const int kind = n % 4;
+    if (kind == 1) {  // parallel to a face: both ends at the same height above it
+      const int axis = static_cast<int>(rng() % 3);
+      Vec3 lp = T.R.transpose() * (p - T.p), lq = T.R.transpose() * (q - T.p);
+      lq[axis] = lp[axis] = (rng() % 2 ? 1.0 : -1.0) * (h[axis] + std::uniform_real_distribution<double>(0.0, 0.1)(rng));
+      p = T * lp;
+      q = T * lq;
+      ++parallel;
+    } else if (kind == 2) {  // parallel to an edge
+      const int axis = static_cast<int>(rng() % 3);
+      Vec3 lp = T.R.transpose() * (p - T.p);
+      Vec3 lq = lp;
+      lq[axis] += std::uniform_real_distribution<double>(-0.3, 0.3)(rng);
+      p = T * lp;
+      q = T * lq;
+    } else if (kind == 3 && n % 8 == 3) {
+      q = p;  // a point: sphere–box
+    }
+    const double r = std::uniform_real_distribution<double>(0.01, 0.05)(rng);
+    const CollisionShape cap = CollisionShape::capsule(O::kGripperArm, 3, p, q, r);
+    const CollisionShape box = CollisionShape::box(O::kWorld, 0, T, h);
+    const PlacedShape pc = placeShape(cap, Pose{}), pb = placeShape(box, Pose{});
+    // The same capsule as a 2-vertex hull goes through GJK.
+    const Vec3 ends[2] = {p, q};
+    CollisionShape hull = CollisionShape::hull(O::kGripperArm, 3, Pose{}, ends, 2);
+    hull.radius = r;
+    const PlacedShape ph = placeShape(hull, Pose{});
+    const Separation s = separation(pc, pb);
+    const Separation swapped = separation(pb, pc);
+    const double expected = segmentBoxDistanceByTernarySearch(p, q, T, h) - r;
+    if (expected > 1e-6) {
+      // THEN the distance is the brute force's and GJK's, the witnesses lie on the
+      // surfaces that far apart along the normal, and swapping the pair mirrors it
+      EXPECT_NEAR(s.distance, expected, 1e-9) << n;
+      EXPECT_NEAR(s.distance, separation(ph, pb).distance, 1e-9) << n;
+      EXPECT_NEAR((s.point_a - s.point_b).norm(), s.distance, 1e-9) << n;
+      EXPECT_NEAR((s.point_a - s.point_b).dot(s.normal), s.distance, 1e-9) << n;
+      const Vec3 local = T.R.transpose() * (s.point_b - T.p);
+      EXPECT_LE((local.cwiseAbs() - h).maxCoeff(), 1e-9) << n;
+      EXPECT_NEAR(swapped.distance, s.distance, 1e-15) << n;
+      EXPECT_NEAR((swapped.normal + s.normal).norm(), 0.0, 1e-12) << n;
+      ++apart;
+    } else if (expected + r == 0.0) {
+      // AND crossing cores are overlapping (MPR), as through GJK
+      EXPECT_LT(s.distance, 0.0) << n;
+      EXPECT_LT(separation(ph, pb).distance, 0.0) << n;
+      ++overlapping;
+    }
+  }
+  EXPECT_GT(apart, 3000);
+  EXPECT_GT(parallel, 1000);
+  EXPECT_GT(overlapping, 100);
+}
+
 TEST(ConvexDistance, BoxPenetrationDepthAndDirectionFromLibccd) {
   // GIVEN two axis-aligned boxes overlapping 0.02 m along x (less than along y, z)
   const CollisionShape a = CollisionShape::box(O::kGripperArm, 7, Pose{}, Vec3(0.1, 0.1, 0.1));
