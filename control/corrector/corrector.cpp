@@ -130,14 +130,13 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
   const int end = next_ + count < grid_.count ? next_ + count : grid_.count;
   TrajectorySample sample;
   // The camera arm is held fixed for the step: its shapes are placed once, not per sample.
-  PlacedObstacles obstacles;
-  cost_.collisionCost().placeObstacles(cameraFrames, obstacles);
+  cost_.collisionCost().placeObstacles(cameraFrames, obstacles_);
   for (int s = next_; s < end; ++s) {
     snapshot_.sample(grid_.u[static_cast<std::size_t>(s)], sample);
     Vec6 g;
     CostBreakdown terms;
     bool outside = false;
-    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_, &obstacles);
+    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_, &obstacles_);
     const double w = grid_.weight[static_cast<std::size_t>(s)];
     building_.integratedCost += w * H;
     building_.maxCost = H > building_.maxCost ? H : building_.maxCost;

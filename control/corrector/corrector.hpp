@@ -113,6 +113,7 @@ class Corrector {
   CorrectionResult building_;
   CorrectionResult result_;
   CollisionWarmStart warm_;  ///< from the previous sample (or pass): only saves GJK iterations
+  PlacedObstacles obstacles_{};  ///< the camera arm's shapes for the current step (a member: ~20 KiB off the stack)
 };
 
 }  // namespace isc
