@@ -31,9 +31,10 @@ inline constexpr unsigned long kMprMaxIterations = 64;
 /// boxes and hulls (tested: same answers as without a budget).
 inline constexpr int kMprSupportBudget = 2 * (static_cast<int>(kMprMaxIterations) + 32);
 
-/// A shape placed in the gripper arm's base frame for one evaluation. No default member
-/// initialisers: the cost keeps a table of kMaxCollisionShapes of these on the stack per
-/// evaluation, and placeShape sets every field.
+/// A shape placed in the gripper arm's base frame. No default member initialisers: the
+/// cost keeps tables of these (kMaxCollisionShapes per evaluation, one per obstacle) and
+/// placeShapeInto sets every field. Self-contained (no pointer into the CollisionShape),
+/// so a placed static shape can be kept with a copied cost.
 struct PlacedShape {
   ShapeKind kind;
   Mat3 R;                ///< base_R_shape
@@ -43,9 +44,9 @@ struct PlacedShape {
   Vec3 b;
   Vec3 centre;           ///< centre of the bounding sphere, inside the shape (m); MPR's interior point
   double bounding_radius;  ///< the shape lies within this distance of `centre` (m)
-  const CollisionShape* shape;  ///< box extents, hull vertices (shape frame)
   /// Box: the half-extent axes R h_i (base frame), what the support function tests.
   std::array<Vec3, 3> axis;
+  Vec3 half_extents;     ///< box (m); zero otherwise
   /// The core's vertices in the base frame, indexed by the ids GJK uses (box corner bits,
   /// hull index): placed once per evaluation, so support and warm-start lookups are loads.
   std::array<Vec3, kMaxHullVertices> vertex;
@@ -56,6 +57,9 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner) no
 /// The same with the shape's bounding sphere (shape frame) computed once at start-up.
 PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, const Vec3& bounding_centre,
                        double bounding_radius) noexcept;
+/// The same written in place: a table entry is filled where it lives, not copied into it.
+void placeShapeInto(PlacedShape& out, const CollisionShape& shape, const Pose& base_T_owner,
+                    const Vec3& bounding_centre, double bounding_radius) noexcept;
 
 /// d(a, b) and its geometry. Convention: `normal` is the unit vector from b toward a,
 /// i.e. the direction in which translating a increases d; point_a/point_b are the
@@ -85,10 +89,25 @@ struct GjkWarmStart {
 /// `warm` (optional) is read to start GJK and updated with its final simplex.
 Separation separation(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm = nullptr) noexcept;
 
+/// separation() compiled for one pair of shape kinds: support maps and vertex lookups
+/// without a switch on the kind in every call. What separation() itself dispatches to,
+/// so both give the same result bit for bit.
+using SeparationFunction = Separation (*)(const PlacedShape& a, const PlacedShape& b, GjkWarmStart* warm) noexcept;
+SeparationFunction separationFunction(ShapeKind a, ShapeKind b) noexcept;
+
 /// The overlapping cores' case of separation (libccd's MPR), exposed for tests of its
 /// bound: a query that spends `supportBudget` ends with the fallback (the bounding spheres'
 /// overlap as depth, along the centres' direction), finite whatever the geometry.
 Separation penetration(const PlacedShape& a, const PlacedShape& b, int supportBudget = kMprSupportBudget) noexcept;
+
+/// Closest points of segment p–q and a placed box's core (m): the closed form used for
+/// capsule–box and sphere–box pairs. The squared distance from the segment's point at t
+/// to the box is convex, C¹ and quadratic between the ≤ 6 values of t where the point
+/// crosses a face plane, so its derivative, monotone, changes sign between two adjacent
+/// such values and is linear there: the minimiser is that line's root. On a segment
+/// parallel to a face any closest pair is taken.
+void closestPointsOfSegmentAndBox(const Vec3& p, const Vec3& q, const PlacedShape& box, Vec3& on_segment,
+                                  Vec3& on_box) noexcept;
 
 /// Closest points of segments p1–q1 and p2–q2 (m): the closed form used for capsules
 /// (Ericson, Real-Time Collision Detection, 5.1.9).

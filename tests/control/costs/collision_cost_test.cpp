@@ -234,6 +234,86 @@ TEST(ConvexDistance, AForeignOrStaleWarmStartOnlyCostsIterations) {
   EXPECT_GE(stale.count, 1);
 }
 
+// Independent of the production closed form: the squared distance from the segment's
+// point at s to the box is convex in s, so a long ternary search pins it down.
+double segmentBoxDistanceByTernarySearch(const Vec3& p, const Vec3& q, const Pose& T, const Vec3& h) {
+  const auto at = [&](double s) {
+    const Vec3 local = T.R.transpose() * (p + s * (q - p) - T.p);
+    return (local - local.cwiseMax(-h).cwiseMin(h)).norm();
+  };
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200; ++i) {
+    const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+    (at(m1) < at(m2) ? hi : lo) = at(m1) < at(m2) ? m2 : m1;
+  }
+  return std::min({at(0.5 * (lo + hi)), at(0.0), at(1.0)});
+}
+
+TEST(ConvexDistance, CapsuleBoxClosedFormMatchesGjkAndABruteForceSearch) {
+  // GIVEN capsules and boxes at random poses, some segments parallel to a face or an edge
+  // of the box, some touching it, some crossing it, some degenerate (a point)
+  std::mt19937_64 rng(310);
+  int apart = 0, parallel = 0, overlapping = 0;
+  for (int n = 0; n < 6000; ++n) {
+    Pose T;
+    T.R = randomRotation(rng);
+    T.p = randomVec(rng, -0.1, 0.1);
+    const Vec3 h = randomVec(rng, 0.01, 0.12);
+    Vec3 p = randomVec(rng, -0.3, 0.3), q = randomVec(rng, -0.3, 0.3);
+    const int kind = n % 4;
+    if (kind == 1) {  // parallel to a face: both ends at the same height above it
+      const int axis = static_cast<int>(rng() % 3);
+      Vec3 lp = T.R.transpose() * (p - T.p), lq = T.R.transpose() * (q - T.p);
+      lq[axis] = lp[axis] = (rng() % 2 ? 1.0 : -1.0) * (h[axis] + std::uniform_real_distribution<double>(0.0, 0.1)(rng));
+      p = T * lp;
+      q = T * lq;
+      ++parallel;
+    } else if (kind == 2) {  // parallel to an edge
+      const int axis = static_cast<int>(rng() % 3);
+      Vec3 lp = T.R.transpose() * (p - T.p);
+      Vec3 lq = lp;
+      lq[axis] += std::uniform_real_distribution<double>(-0.3, 0.3)(rng);
+      p = T * lp;
+      q = T * lq;
+    } else if (kind == 3 && n % 8 == 3) {
+      q = p;  // a point: sphere–box
+    }
+    const double r = std::uniform_real_distribution<double>(0.01, 0.05)(rng);
+    const CollisionShape cap = CollisionShape::capsule(O::kGripperArm, 3, p, q, r);
+    const CollisionShape box = CollisionShape::box(O::kWorld, 0, T, h);
+    const PlacedShape pc = placeShape(cap, Pose{}), pb = placeShape(box, Pose{});
+    // The same capsule as a 2-vertex hull goes through GJK.
+    const Vec3 ends[2] = {p, q};
+    CollisionShape hull = CollisionShape::hull(O::kGripperArm, 3, Pose{}, ends, 2);
+    hull.radius = r;
+    const PlacedShape ph = placeShape(hull, Pose{});
+    const Separation s = separation(pc, pb);
+    const Separation swapped = separation(pb, pc);
+    const double expected = segmentBoxDistanceByTernarySearch(p, q, T, h) - r;
+    if (expected > 1e-6) {
+      // THEN the distance is the brute force's and GJK's, the witnesses lie on the
+      // surfaces that far apart along the normal, and swapping the pair mirrors it
+      EXPECT_NEAR(s.distance, expected, 1e-9) << n;
+      EXPECT_NEAR(s.distance, separation(ph, pb).distance, 1e-9) << n;
+      EXPECT_NEAR((s.point_a - s.point_b).norm(), s.distance, 1e-9) << n;
+      EXPECT_NEAR((s.point_a - s.point_b).dot(s.normal), s.distance, 1e-9) << n;
+      const Vec3 local = T.R.transpose() * (s.point_b - T.p);
+      EXPECT_LE((local.cwiseAbs() - h).maxCoeff(), 1e-9) << n;
+      EXPECT_NEAR(swapped.distance, s.distance, 1e-15) << n;
+      EXPECT_NEAR((swapped.normal + s.normal).norm(), 0.0, 1e-12) << n;
+      ++apart;
+    } else if (expected + r == 0.0) {
+      // AND crossing cores are overlapping (MPR), as through GJK
+      EXPECT_LT(s.distance, 0.0) << n;
+      EXPECT_LT(separation(ph, pb).distance, 0.0) << n;
+      ++overlapping;
+    }
+  }
+  EXPECT_GT(apart, 3000);
+  EXPECT_GT(parallel, 1000);
+  EXPECT_GT(overlapping, 100);
+}
+
 TEST(ConvexDistance, BoxPenetrationDepthAndDirectionFromLibccd) {
   // GIVEN two axis-aligned boxes overlapping 0.02 m along x (less than along y, z)
   const CollisionShape a = CollisionShape::box(O::kGripperArm, 7, Pose{}, Vec3(0.1, 0.1, 0.1));
@@ -464,6 +544,77 @@ TEST_F(CollisionGradientTest, SmallStepAgainstTheGradientLowersTheCostWhenApart)
     ++descents;
   }
   EXPECT_GT(descents, 200);
+}
+
+// Every pair recomputed from scratch: both shapes placed from the link frames by
+// placeShape and measured by the generic separation(), cold. What the cost's start-up
+// tables (static shapes placed once, obstacles once per step, per-pair kind dispatch,
+// squared bounding-sphere skip) must reproduce.
+struct ReferencePair {
+  Separation sep;
+  double bound;  // bounding-sphere lower bound (m)
+};
+
+ReferencePair referencePair(const CollisionCost& cost, int k, const LinkFrames& gripper, const LinkFrames& camera) {
+  const auto place = [&](int i) {
+    const CollisionShape& s = cost.shape(i);
+    Pose owner{};
+    const auto link = [](const LinkFrames& f, int l) { return l == 0 ? Pose{} : f.frame[static_cast<std::size_t>(l - 1)]; };
+    if (s.owner == O::kGripperArm) owner = link(gripper, s.link);
+    if (s.owner == O::kCameraArm) owner = cost.parameters().base_T_camera_base * link(camera, s.link);
+    return placeShape(s, owner);
+  };
+  const PlacedShape a = place(cost.pair(k).a), b = place(cost.pair(k).b);
+  return {separation(a, b), (a.centre - b.centre).norm() - a.bounding_radius - b.bounding_radius};
+}
+
+TEST_F(CollisionGradientTest, PlacedObstaclesAndStartUpTablesReproduceAPairByPairEvaluation) {
+  // GIVEN random gripper and camera configurations, some pairs near, some far
+  std::mt19937_64 rng(309);
+  const JointLimits& l = model.limits();
+  const auto randomQ = [&] {
+    JointVector q;
+    for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(0.7 * l.lower[i], 0.7 * l.upper[i])(rng);
+    return q;
+  };
+  int exact = 0, far = 0;
+  for (int n = 0; n < 500; ++n) {
+    LinkFrames g, cam;
+    linkFrames(model, randomQ(), g);
+    linkFrames(model, randomQ(), cam);
+    std::array<Separation, kMaxCollisionPairs> per_call, placed;
+    const CostValue c1 = cost.evaluate(g, cam, &per_call);
+    PlacedObstacles obstacles;
+    cost.placeObstacles(cam, obstacles);
+    const CostValue c2 = cost.evaluate(g, obstacles, &placed);
+    // THEN obstacles placed once give the per-call result bit for bit
+    EXPECT_EQ(c1.H, c2.H) << n;
+    EXPECT_EQ(c1.gradient, c2.gradient) << n;
+    // AND every pair matches its from-scratch evaluation: the same distance where exact,
+    // the same lower bound (to rounding) where skipped, and a skip only when d_safe apart
+    double H = 0.0;
+    for (int k = 0; k < cost.pairCount(); ++k) {
+      const Separation& s = placed[static_cast<std::size_t>(k)];
+      EXPECT_EQ(s.distance, per_call[static_cast<std::size_t>(k)].distance) << n << " " << k;
+      const ReferencePair ref = referencePair(cost, k, g, cam);
+      if (s.exact) {
+        EXPECT_EQ(s.distance, ref.sep.distance) << n << " " << k;
+        EXPECT_EQ(s.normal, ref.sep.normal) << n << " " << k;
+        EXPECT_LT(ref.bound, cost.parameters().d_safe + 1e-12) << n << " " << k;
+        if (s.distance < cost.parameters().d_safe) {
+          H += cost.parameters().k_C * (cost.parameters().d_safe - s.distance) * (cost.parameters().d_safe - s.distance);
+        }
+        ++exact;
+      } else {
+        EXPECT_NEAR(s.distance, ref.bound, 1e-12) << n << " " << k;
+        EXPECT_GE(ref.bound, cost.parameters().d_safe - 1e-12) << n << " " << k;
+        ++far;
+      }
+    }
+    EXPECT_NEAR(c2.H, H, 1e-12 * (1.0 + H)) << n;
+  }
+  EXPECT_GT(exact, 1000);
+  EXPECT_GT(far, 1000);
 }
 
 TEST_F(CollisionGradientTest, EvaluateDoesNotAllocateEvenInPenetration) {
