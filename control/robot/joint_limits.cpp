@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "control/math/fast_trig.hpp"
+
 namespace isc {
 
 bool JointLimits::contains(const JointVector& q) const noexcept {
@@ -20,26 +22,45 @@ JointVector JointLimits::clampSoft(const JointVector& q) const noexcept {
   return q.cwiseMax(lower + margin).cwiseMin(upper - margin);
 }
 
-bool JointLimits::wrapNearest(const JointVector& reference, JointVector& angle) const noexcept {
-  using Array6 = Eigen::Array<double, 6, 1>;
+namespace {
+
+/// The value congruent to x mod 2pi within [lo, hi] nearest ref, NaN when there is none;
+/// for |x| < 3pi and limits inside ±3pi, where x + 2pi k, k = -2..2, are all such values.
+/// T is double or four lanes (detail::Double4): comparisons are lane masks, ?: selects.
+template <typename T>
+[[gnu::always_inline]] inline T nearestCongruent(T x, T ref, T lo, T hi) noexcept {
   constexpr double kTwoPi = 6.283185307179586476925;
-  const Array6 x = angle.array();
-  // Any integer near x / 2pi will do: the three candidates around it cover the range.
-  const Array6 a = x - kTwoPi * (x * (1.0 / kTwoPi)).rint();
-  const Array6 lo = lower.array();
-  const Array6 hi = upper.array();
-  const Array6 ref = reference.array();
-  Array6 best = a;
-  Array6 bestDistance = Array6::Constant(std::numeric_limits<double>::infinity());
-  for (const double shift : {0.0, -kTwoPi, kTwoPi}) {
-    const Array6 candidate = a + shift;
-    const Array6 distance = (candidate - ref).abs();
-    const auto better = (candidate >= lo) && (candidate <= hi) && (distance < bestDistance);
-    best = better.select(candidate, best);
-    bestDistance = better.select(distance, bestDistance);
+  T best = T{} + std::numeric_limits<double>::quiet_NaN();
+  T bestDistance = T{} + std::numeric_limits<double>::infinity();
+  for (const double shift : {0.0, -kTwoPi, kTwoPi, -2.0 * kTwoPi, 2.0 * kTwoPi}) {
+    const T candidate = x + shift;
+    const T distance = detail::absOf(candidate - ref);
+    const auto better = (candidate >= lo) & (candidate <= hi) & (distance < bestDistance);
+    best = better ? candidate : best;
+    bestDistance = better ? distance : bestDistance;
   }
-  if (!(bestDistance < std::numeric_limits<double>::infinity()).all()) return false;
-  angle = best.matrix();
+  return best;
+}
+
+}  // namespace
+
+bool JointLimits::wrapNearest(const JointVector& reference, JointVector& angle) const noexcept {
+  JointVector best;
+#if defined(__AVX__)
+  using detail::Double4;
+  // Joints 0-3 in one register, 4-5 in another padded with a lane that always fits.
+  const Double4 first = nearestCongruent(Double4{angle[0], angle[1], angle[2], angle[3]},
+                                         Double4{reference[0], reference[1], reference[2], reference[3]},
+                                         Double4{lower[0], lower[1], lower[2], lower[3]},
+                                         Double4{upper[0], upper[1], upper[2], upper[3]});
+  const Double4 second = nearestCongruent(Double4{angle[4], angle[5], 0.0, 0.0}, Double4{reference[4], reference[5], 0.0, 0.0},
+                                          Double4{lower[4], lower[5], -1.0, -1.0}, Double4{upper[4], upper[5], 1.0, 1.0});
+  best << first[0], first[1], first[2], first[3], second[0], second[1];
+#else
+  for (int i = 0; i < 6; ++i) best[i] = nearestCongruent(angle[i], reference[i], lower[i], upper[i]);
+#endif
+  if (best.hasNaN()) return false;
+  angle = best;
   return true;
 }
 

@@ -36,10 +36,10 @@ struct JointLimits {
     if (found) angle = best;
     return found;
   }
-  /// The same for all six joints at once, branch-free (the IK's straight-line path runs it
-  /// 64 times a corrector pass, where the per-joint compares were a quarter of its time).
-  /// For angles within (-3pi, 3pi), where {a, a - 2pi, a + 2pi} with a the representative in
-  /// [-pi, pi] are all the values within any limits (ViperModel keeps them inside ±3pi).
+  /// The same for all six joints at once, branch-free in SIMD lanes (the IK's straight-line
+  /// path runs it 64 times a corrector pass, where the per-joint compares were a quarter of
+  /// its time). For angles within (-3pi, 3pi) and limits inside ±3pi (as ViperModel keeps
+  /// them): then angle + 2pi k, k = -2..2, are all the candidates.
   bool wrapNearest(const JointVector& reference, JointVector& angle) const noexcept;
 };
 
