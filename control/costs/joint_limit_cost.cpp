@@ -23,17 +23,12 @@ JointLimitCost::JointLimitCost(const JointLimits& limits, const JointLimitCostPa
 
 CostValue JointLimitCost::evaluate(const JointVector& q) const noexcept {
   CostValue c;
-  for (int i = 0; i < 6; ++i) {
-    double e = 0.0;  // signed penetration into the band (rad); its sign is the gradient's
-    if (q[i] >= upper_edge_[i]) {
-      e = q[i] - upper_edge_[i];
-    } else if (q[i] <= lower_edge_[i]) {
-      e = q[i] - lower_edge_[i];
-    }
-    c.H += e * e;
-    c.gradient[i] = 2.0 * p_.k_JL * e;
-  }
-  c.H *= p_.k_JL;
+  // Signed penetration into the band (rad), whose sign is the gradient's: at most one of
+  // the two terms is non-zero since lower_edge < upper_edge. Written as min/max rather than
+  // branches, which mispredict on a trajectory that crosses a band edge.
+  const JointVector e = (q - upper_edge_).cwiseMax(0.0) + (q - lower_edge_).cwiseMin(0.0);
+  c.H = p_.k_JL * e.squaredNorm();
+  c.gradient = (2.0 * p_.k_JL) * e;
   return c;
 }
 

@@ -11,13 +11,17 @@ ReachProjection projectIntoReach(const ViperModel& model, const Pose& flange, do
   const Vec3 pw = flange.p - model.flangeOffset() * z;
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
   // Shoulder point (joint 2's axis) of the shoulder configuration facing the wrist centre.
-  const Vec3 radial = rho > 1e-12 ? Vec3(pw.x() / rho, pw.y() / rho, 0.0) : Vec3::UnitX();
+  const double inverseRho = 1.0 / rho;
+  const Vec3 radial = rho > 1e-12 ? Vec3(pw.x() * inverseRho, pw.y() * inverseRho, 0.0) : Vec3::UnitX();
   const Vec3 shoulder = model.dh(0).a * radial + Vec3(0.0, 0.0, model.dh(0).d);
   const Vec3 arm = pw - shoulder;
-  const double r = arm.norm();
   const double outer = model.dh(1).a + model.forearmLength() - margin;
   const double inner = std::fabs(model.dh(1).a - model.forearmLength()) + margin;
-  if (r <= outer && r >= inner) return out;
+  // Inside (the usual case) is decided on r², without the square root.
+  const double r2 = arm.squaredNorm();
+  if (r2 <= outer * outer && r2 >= inner * inner) return out;
+  const double r = std::sqrt(r2);
+  if (r <= outer && r >= inner) return out;  // inside after all: r² rounded across the bound
   const Vec3 dir = r > 1e-12 ? Vec3(arm / r) : radial;
   const double target = r > outer ? outer : inner;
   out.excess = r > outer ? r - outer : inner - r;
