@@ -23,9 +23,11 @@ struct LinkFrames {
 /// sin and cos of the six DH angles θ_i = q_i + offset_i, what FK is made of. The closed-form
 /// IK finds them algebraically on its way to q, so an FK right after an IK can take them
 /// from there instead of evaluating them again.
+/// No initialisers: the corrector declares one per sample, and zeroing it (a `rep stos`)
+/// cost more than filling it.
 struct JointTrig {
-  std::array<double, 6> s{};
-  std::array<double, 6> c{};
+  std::array<double, 6> s;
+  std::array<double, 6> c;
 };
 
 /// All six in one SIMD batch.

@@ -140,7 +140,10 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
     if (k > 1) out.frame[k] = P * p_[m - 1].conjugate();
     P = P * A[k];
   }
-  q = P.normalized();
+  // P is a product of unit quaternions, |P|² = 1 + ε with ε ~ 1e-15: one Newton step for
+  // 1/|P|, (3 − |P|²)/2, is exact to O(ε²) — unit to rounding without the square root and
+  // division that ended this chain.
+  q.coeffs() = P.coeffs() * (1.5 - 0.5 * P.coeffs().squaredNorm());
   R = q.toRotationMatrix();
 }
 

@@ -120,6 +120,7 @@ TEST(QuaternionSpline, ControlPointJacobiansMatchCentralDifferences) {
       EXPECT_LT((projected[static_cast<std::size_t>(k)] - expected).norm(), 1e-14 * (1.0 + g.norm())) << "k=" << k;
     }
     EXPECT_LT(rotationDistance(q, s.orientation(u)), 1e-15);
+    EXPECT_NEAR(q.norm(), 1.0, 1e-15);  // unit without a division (one Newton step)
     EXPECT_TRUE(R.isApprox(q.toRotationMatrix(), 1e-15));
     const int first = s.knots().findSpan(u) - 3;
     Mat3 sum = Mat3::Zero();
