@@ -26,6 +26,9 @@ endif()
 # -std=c++20 (no GNU extensions) turns FMA contraction off; the kinematics kernels
 # are written for it. Results stay deterministic for a given binary.
 add_compile_options(-ffp-contract=fast)
+# No code reads errno after a math function; without this every sqrt carries a check and a
+# libm call for negative arguments on the hot paths (IK, spline, collision).
+add_compile_options(-fno-math-errno)
 
 include(cmake/IscWarnings.cmake)
 include(cmake/IscSanitizers.cmake)
