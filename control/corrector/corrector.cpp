@@ -55,7 +55,8 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
 
 double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
                              Vec6& gradient, CostBreakdown* terms, bool* unreachable,
-                             CollisionWarmStart* warm, const PlacedObstacles* obstacles) const noexcept {
+                             CollisionWarmStart* warm, const PlacedObstacles* obstacles,
+                             JointTrig* seedTrig) const noexcept {
   gradient.setZero();
   const Pose target = baseToGripper * gripperToFlange_;
   // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
@@ -65,13 +66,15 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   JointTrig trig;
   // The solution continued from the previous sample: its branch, unless near a singular
   // set (the arm follows a path on one branch; see solveIkOnBranch).
-  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, q, trig);
+  IkStatus status = seedTrig != nullptr ? solveIkOnBranch(model_, reach.flange, seed, *seedTrig, q, trig)
+                                        : solveIkOnBranch(model_, reach.flange, seed, q, trig);
   bool outside = reach.excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
     // That branch leaves the joint limits here: the same branch ignoring the limits (one
     // straight-line solve), and the joint-limit penalty, which keeps growing past the
     // limit, pushes the path back.
-    status = solveIkOnBranch(relaxed_, reach.flange, seed, q, trig);
+    status = seedTrig != nullptr ? solveIkOnBranch(relaxed_, reach.flange, seed, *seedTrig, q, trig)
+                                 : solveIkOnBranch(relaxed_, reach.flange, seed, q, trig);
     outside = true;
   }
   if (unreachable) *unreachable = outside;
@@ -81,6 +84,7 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
     return p_.reachWeight;
   }
   seed = q;
+  if (seedTrig != nullptr) *seedTrig = trig;
 
   LinkFrames frames;
   linkFrames(relaxed_, trig, frames);
@@ -136,6 +140,7 @@ void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose&
   building_.uStart = grid_.u[0];
   building_.firstMovable = trajectory.span(uNow) + 1;
   seed_ = q;
+  seedTrig_ = jointTrig(model_, q);
   next_ = 0;
   inPass_ = true;
 }
@@ -157,7 +162,8 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
     Vec6 g;
     CostBreakdown terms;
     bool outside = false;
-    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_, &obstacles_);
+    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_, &obstacles_,
+                                &seedTrig_);
     const double w = grid_.weight[static_cast<std::size_t>(s)];
     building_.integratedCost += w * H;
     building_.maxCost = H > building_.maxCost ? H : building_.maxCost;

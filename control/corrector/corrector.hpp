@@ -88,9 +88,12 @@ class Corrector {
   /// w.r.t. the gripper pose twist (base frame, rows p then θ). seed is updated to q(u).
   /// warm: H_C's GJK warm starts, carried from sample to sample. obstacles: the camera
   /// arm's shapes already placed from cameraFrames (used instead of them when given).
+  /// seedTrig (optional): on entry jointTrig(seed), updated with seed — spares the IK
+  /// evaluating it again.
   double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames, Vec6& gradient,
                     CostBreakdown* terms = nullptr, bool* unreachable = nullptr,
-                    CollisionWarmStart* warm = nullptr, const PlacedObstacles* obstacles = nullptr) const noexcept;
+                    CollisionWarmStart* warm = nullptr, const PlacedObstacles* obstacles = nullptr,
+                    JointTrig* seedTrig = nullptr) const noexcept;
 
  private:
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
@@ -110,6 +113,7 @@ class Corrector {
   int next_ = 0;
   bool inPass_ = false;
   JointVector seed_ = JointVector::Zero();
+  JointTrig seedTrig_{};  ///< jointTrig(seed_)
   CorrectionResult building_;
   CorrectionResult result_;
   CollisionWarmStart warm_;  ///< from the previous sample (or pass): only saves GJK iterations

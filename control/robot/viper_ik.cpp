@@ -309,21 +309,41 @@ IkStatus nearestWithTrig(const ViperModel& model, const Pose& flange, const Join
   return status;
 }
 
-/// The seed's branch; `searched` tells whether the answer already comes from the full
-/// search (near a singular set, or this shoulder out of reach), so that no caller repeats it.
-IkStatus continueBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
-                        JointTrig& trig, const IkTolerances& tol, bool& searched) noexcept {
-  searched = false;
-  if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
-  constexpr double kNearSingular = 0.1;
-  // The seed's branch from the signs of sin(delta), sin(theta5) and cos(theta1 - facing).
+/// What tells the seed's branch: sin(delta) (elbow), sin(theta5) (wrist) and the direction
+/// theta1 points in (shoulder).
+struct SeedBranch {
+  double sinDelta;
+  double sinTheta5;
+  double cosTheta1;
+  double sinTheta1;
+};
+
+SeedBranch seedBranch(const ViperModel& model, const JointVector& seed) noexcept {
   const double angles[3] = {seed[2] + model.dh(2).theta_offset + model.forearmAngle(),
                             seed[4] + model.dh(4).theta_offset, seed[0] + model.dh(0).theta_offset};
   double sines[3];
   double cosines[3];
   fastSinCos<3>(angles, sines, cosines);
-  const double sinDelta = sines[0];
-  const double sinTheta5 = sines[1];
+  return {sines[0], sines[1], cosines[2], sines[2]};
+}
+
+SeedBranch seedBranch(const ViperModel& model, const JointTrig& t) noexcept {
+  // delta = theta3 + beta
+  const double sinDelta = t.s[2] * model.cosForearmAngle() + t.c[2] * model.sinForearmAngle();
+  return {sinDelta, t.s[4], t.c[0], t.s[0]};
+}
+
+/// The seed's branch; `searched` tells whether the answer already comes from the full
+/// search (near a singular set, or this shoulder out of reach), so that no caller repeats it.
+IkStatus continueBranch(const ViperModel& model, const Pose& flange, const JointVector& seed,
+                        const SeedBranch& branch, JointVector& out, JointTrig& trig, const IkTolerances& tol,
+                        bool& searched) noexcept {
+  searched = false;
+  if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
+  constexpr double kNearSingular = 0.1;
+  // The seed's branch from the signs of sin(delta), sin(theta5) and cos(theta1 - facing).
+  const double sinDelta = branch.sinDelta;
+  const double sinTheta5 = branch.sinTheta5;
   const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
   if (std::fabs(sinDelta) < kNearSingular || std::fabs(sinTheta5) < kNearSingular || rho < kNearSingular) {
@@ -331,7 +351,7 @@ IkStatus continueBranch(const ViperModel& model, const Pose& flange, const Joint
     return nearestWithTrig(model, flange, seed, out, trig, tol);
   }
   // The seed's shoulder: theta1 within 90° of facing the wrist centre, or turned by pi.
-  const double shoulderSign = cosines[2] * pw.x() + sines[2] * pw.y() > 0.0 ? 1.0 : -1.0;
+  const double shoulderSign = branch.cosTheta1 * pw.x() + branch.sinTheta1 * pw.y() > 0.0 ? 1.0 : -1.0;
   JointVector q;
   const IkStatus status = solveBranch(model, flange, pw, rho, seed, tol, shoulderSign, sinDelta >= 0.0 ? 1.0 : -1.0,
                                       sinTheta5 >= 0.0 ? 1.0 : -1.0, q, trig);
@@ -358,14 +378,21 @@ IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const Join
 IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                          JointTrig& trig, const IkTolerances& tol) noexcept {
   bool searched = false;
-  return continueBranch(model, flange, seed, out, trig, tol, searched);
+  return continueBranch(model, flange, seed, seedBranch(model, seed), out, trig, tol, searched);
+}
+
+IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed,
+                         const JointTrig& seedTrig, JointVector& out, JointTrig& trig,
+                         const IkTolerances& tol) noexcept {
+  bool searched = false;
+  return continueBranch(model, flange, seed, seedBranch(model, seedTrig), out, trig, tol, searched);
 }
 
 IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                           const IkTolerances& tol) noexcept {
   bool searched = false;
   JointTrig trig;
-  const IkStatus status = continueBranch(model, flange, seed, out, trig, tol, searched);
+  const IkStatus status = continueBranch(model, flange, seed, seedBranch(model, seed), out, trig, tol, searched);
   // The seed's branch leaves the limits: another branch may still be within them.
   if (status == IkStatus::kNoSolutionWithinLimits && !searched) return solveIkNearest(model, flange, seed, out, tol);
   return status;

@@ -62,5 +62,10 @@ IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const Join
 /// linkFrames needs next): on the seed's branch they come out of the closed form itself.
 IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,
                          JointTrig& trig, const IkTolerances& tol = {}) noexcept;
+/// The same with the seed's sines and cosines given (jointTrig(model, seed), or `trig` of
+/// the previous solve along a path), which tell its branch without evaluating them again.
+IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed,
+                         const JointTrig& seedTrig, JointVector& out, JointTrig& trig,
+                         const IkTolerances& tol = {}) noexcept;
 
 }  // namespace isc

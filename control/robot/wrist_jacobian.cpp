@@ -22,8 +22,8 @@ Vec3 dampedSolve(const Mat3& M, const Vec3& h, double mu2) noexcept {
                            c02 * b.x() + c12 * b.y() + c22 * b.z());
 }
 
-/// Mᵀ x = h for M with determinant det (Cramer).
-Vec3 inverseTransposeTimes(const Mat3& M, double det, const Vec3& h) noexcept {
+/// Mᵀ x = h for M with determinant det (Cramer). Inlined: two calls per sample.
+[[gnu::always_inline]] inline Vec3 inverseTransposeTimes(const Mat3& M, double det, const Vec3& h) noexcept {
   const Vec3 a = M.col(0), b = M.col(1), c = M.col(2);
   return (h.x() * b.cross(c) + h.y() * c.cross(a) + h.z() * a.cross(b)) / det;
 }

@@ -266,7 +266,13 @@ TEST_F(ViperIk, OnBranchSinesAndCosinesAreThoseOfTheSolution) {
     JointVector out;
     JointTrig trig;
     trig.s.fill(7.0);
-    if (solveIkOnBranch(model, T, seed, out, trig) != IkStatus::kOk) continue;
+    const IkStatus status = solveIkOnBranch(model, T, seed, out, trig);
+    // The seed's branch told by its sines and cosines (the corrector's path) is the same.
+    JointVector outGivenSeedTrig = JointVector::Constant(9.0);
+    JointTrig unused;
+    ASSERT_EQ(solveIkOnBranch(model, T, seed, jointTrig(model, seed), outGivenSeedTrig, unused), status);
+    if (status != IkStatus::kOk) continue;
+    EXPECT_LT((outGivenSeedTrig - out).cwiseAbs().maxCoeff(), 1e-12) << "n=" << n;
     const JointTrig expected = jointTrig(model, out);
     for (std::size_t i = 0; i < 6; ++i) {
       EXPECT_NEAR(trig.s[i], expected.s[i], 1e-12) << "joint " << i << " n=" << n;
