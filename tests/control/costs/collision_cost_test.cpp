@@ -314,6 +314,34 @@ TEST(ConvexDistance, CapsuleBoxClosedFormMatchesGjkAndABruteForceSearch) {
   EXPECT_GT(overlapping, 100);
 }
 
+TEST(ConvexDistance, CapsuleBoxClosedFormWithExactlyAxisParallelSegments) {
+  // GIVEN an axis-aligned box and segments with one or two direction components exactly
+  // 0 (face crossings at ±inf, or 0/0 when an end lies on a face plane), ends on the
+  // planes, on edges and corners of the box's extension
+  const Vec3 h(0.04, 0.03, 0.05);
+  const PlacedShape pb = placeShape(CollisionShape::box(O::kWorld, 0, Pose{}, h), Pose{});
+  std::mt19937_64 rng(431);
+  int checked = 0;
+  for (int n = 0; n < 3000; ++n) {
+    Vec3 p = randomVec(rng, -0.15, 0.15);
+    for (int i = 0; i < 3; ++i) {
+      if (rng() % 3 == 0) p[i] = (rng() % 2 ? 1.0 : -1.0) * h[i];  // on a face plane
+    }
+    Vec3 q = p;
+    const int moving = 1 + static_cast<int>(rng() % 2);  // components of q − p that are nonzero
+    for (int m = 0; m < moving; ++m) q[static_cast<int>(rng() % 3)] += std::uniform_real_distribution<double>(-0.3, 0.3)(rng);
+    Vec3 on_segment, on_box;
+    closestPointsOfSegmentAndBox(p, q, pb, on_segment, on_box);
+    const double expected = segmentBoxDistanceByTernarySearch(p, q, Pose{}, h);
+    // THEN the distance is the brute force's, with finite witnesses on the box
+    ASSERT_TRUE(on_segment.allFinite() && on_box.allFinite()) << n;
+    EXPECT_NEAR((on_segment - on_box).norm(), expected, 1e-9) << n;
+    EXPECT_LE((on_box.cwiseAbs() - h).maxCoeff(), 1e-15) << n;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3000);
+}
+
 TEST(ConvexDistance, BoxPenetrationDepthAndDirectionFromLibccd) {
   // GIVEN two axis-aligned boxes overlapping 0.02 m along x (less than along y, z)
   const CollisionShape a = CollisionShape::box(O::kGripperArm, 7, Pose{}, Vec3(0.1, 0.1, 0.1));
