@@ -51,14 +51,21 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
       relaxed_(relaxedLimits(gripperArm)),
       cost_(cost),
       p_(checked(parameters)),
-      gripperToFlange_(parameters.flangeToGripper.inverse()) {}
+      gripperToFlange_(parameters.flangeToGripper.inverse()),
+      tcpIsOffset_(gripperToFlange_.R == Mat3::Identity()) {}
 
 double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
                              Vec6& gradient, CostBreakdown* terms, bool* unreachable,
                              CollisionWarmStart* warm, const PlacedObstacles* obstacles,
                              JointTrig* seedTrig) const noexcept {
   gradient.setZero();
-  const Pose target = baseToGripper * gripperToFlange_;
+  Pose target;
+  if (tcpIsOffset_) {
+    target.R = baseToGripper.R;
+    target.p = baseToGripper.R * gripperToFlange_.p + baseToGripper.p;  // as Pose::operator*
+  } else {
+    target = baseToGripper * gripperToFlange_;
+  }
   // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
   // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
   const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);

@@ -105,6 +105,9 @@ class Corrector {
   ConstraintCost cost_;
   CorrectorParameters p_;
   Pose gripperToFlange_;
+  /// gT_f is a pure offset (the usual TCP): the flange target is then one matrix-vector
+  /// product per sample instead of a pose product, with the same result bit for bit.
+  bool tcpIsOffset_ = false;
 
   // The pass in progress.
   Trajectory snapshot_;

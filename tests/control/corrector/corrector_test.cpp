@@ -74,6 +74,39 @@ TEST(Corrector, SampleCostGradientMatchesFiniteDifferencesOfThePoseCost) {
   EXPECT_GE(checked, 30);
 }
 
+// The flange target is bT_g · gT_f: a pure-offset TCP takes a shortcut (one matrix-vector
+// product), a rotated one the full pose product. Both must put the flange where it belongs:
+// the same flange target through either TCP gives the same cost.
+TEST(Corrector, RotatedAndOffsetToolFramesGiveTheSameCostForTheSameFlangeTarget) {
+  CorrectorCell offsetCell;
+  offsetCell.costParams.joint_limits.q_th = JointVector::Constant(1.2);
+  ASSERT_EQ(offsetCell.correctorParams.flangeToGripper.R, Mat3::Identity());
+  auto offset = offsetCell.corrector();
+  CorrectorCell rotatedCell = offsetCell;
+  rotatedCell.correctorParams.flangeToGripper.R = Eigen::AngleAxisd(0.7, Vec3(1.0, -2.0, 0.5).normalized()).toRotationMatrix();
+  rotatedCell.correctorParams.flangeToGripper.p = Vec3(0.02, -0.01, 0.12);
+  auto rotated = rotatedCell.corrector();
+  const Pose fTgOffset = offsetCell.correctorParams.flangeToGripper;
+  const Pose fTgRotated = rotatedCell.correctorParams.flangeToGripper;
+  std::mt19937_64 rng(52);
+  const Trajectory base = offsetCell.initial();
+  int compared = 0;
+  for (int n = 0; n < 100; ++n) {
+    const Trajectory t = test::randomlyReshaped(base, 1, 0.1, 0.3, rng);
+    const Pose gripperOffset = offsetCell.baseToObject * t.pose(std::uniform_real_distribution<double>(0.0, 1.0)(rng));
+    const Pose flange = gripperOffset * fTgOffset.inverse();
+    const Pose gripperRotated = flange * fTgRotated;
+    JointVector seedA = offsetCell.q0, seedB = offsetCell.q0;
+    Vec6 gA, gB;
+    const double Ha = offset->sampleCost(gripperOffset, seedA, offsetCell.cameraFrames, gA);
+    const double Hb = rotated->sampleCost(gripperRotated, seedB, offsetCell.cameraFrames, gB);
+    EXPECT_NEAR(Ha, Hb, 1e-9 * (1.0 + Ha)) << "n=" << n;
+    EXPECT_LT((seedA - seedB).cwiseAbs().maxCoeff(), 1e-9) << "n=" << n;
+    compared += Ha > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(compared, 50);
+}
+
 TEST(Corrector, AStepAlongTheCorrectionLowersTheIntegratedCost) {
   CorrectorCell cell;
   cell.costParams.joint_limits.q_th = JointVector::Constant(0.6);
