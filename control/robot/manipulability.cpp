@@ -21,18 +21,18 @@ Manipulability manipulability(const WristCentreJacobian& f) noexcept {
   // q2 and q3 only; joints 1–4 turn z4, z5, z6 rigidly (joint 4 about z4 itself) and
   // joint 6 spins z6 about itself, so det B depends on q5 only. Three derivatives remain.
   for (int k = 1; k < 3; ++k) {
-    const Vec3& zk = f.axis[static_cast<std::size_t>(k)];
+    const Vec3 zk = f.axis(k);
     Vec3 da[3];
     for (int i = 0; i < 3; ++i) {
       // k < i: a rigid rotation of a_i about joint k; k >= i: only the wrist centre moves.
-      da[i] = k < i ? Vec3(zk.cross(f.A.col(i))) : Vec3(f.axis[static_cast<std::size_t>(i)].cross(zk.cross(f.lever[static_cast<std::size_t>(k)])));
+      da[i] = k < i ? Vec3(zk.cross(f.A.col(i))) : Vec3(f.axis(i).cross(zk.cross(f.lever[static_cast<std::size_t>(k)])));
     }
     const double dDetA = da[0].dot(f.A.col(1).cross(f.A.col(2))) + f.A.col(0).dot(da[1].cross(f.A.col(2))) +
                          f.A.col(0).dot(f.A.col(1).cross(da[2]));
     m.gradient[k] = sign * dDetA * f.detB;
   }
   // Joint 5 turns z6 only: d z6 / d q5 = z5 x z6.
-  const double dDetB = f.axis[3].dot(f.axis[4].cross(f.axis[4].cross(f.axis[5])));
+  const double dDetB = f.B.col(0).dot(f.B.col(1).cross(f.B.col(1).cross(f.B.col(2))));
   m.gradient[4] = sign * f.detA * dDetB;
   return m;
 }

@@ -34,13 +34,13 @@ WristCentreJacobian wristCentreJacobian(const LinkFrames& frames) noexcept {
   WristCentreJacobian J;
   // Frames 4, 5 and 6 share their origin, the wrist centre.
   J.centre = frames.frame[3].p;
-  for (int k = 0; k < 6; ++k) J.axis[static_cast<std::size_t>(k)] = frames.jointAxis(k);
   for (int i = 0; i < 3; ++i) {
     const auto k = static_cast<std::size_t>(i);
+    const Vec3 z = frames.jointAxis(i);
     J.lever[k] = J.centre - frames.jointOrigin(i);
-    J.A.col(i) = J.axis[k].cross(J.lever[k]);
-    J.C.col(i) = J.axis[k];
-    J.B.col(i) = J.axis[k + 3];
+    J.A.col(i) = z.cross(J.lever[k]);
+    J.C.col(i) = z;
+    J.B.col(i) = frames.jointAxis(i + 3);
   }
   J.detA = J.A.col(0).dot(J.A.col(1).cross(J.A.col(2)));
   J.detB = J.B.col(0).dot(J.B.col(1).cross(J.B.col(2)));

@@ -16,13 +16,15 @@ namespace isc {
 
 struct WristCentreJacobian {
   Vec3 centre = Vec3::Zero();      ///< p_w, base frame (m)
-  std::array<Vec3, 6> axis{};      ///< z_0 … z_5, the joint axes
   std::array<Vec3, 3> lever{};     ///< p_w − o_i for joints 1–3 (m)
   Mat3 A = Mat3::Zero();           ///< columns z_i × lever_i (m/rad)
   Mat3 B = Mat3::Zero();           ///< columns z_3, z_4, z_5
   Mat3 C = Mat3::Zero();           ///< columns z_0, z_1, z_2
   double detA = 0.0;               ///< m³; zero at the shoulder and elbow singularities
   double detB = 0.0;               ///< sin θ5 up to sign; zero at the wrist singularity
+
+  /// z_k, the axis of joint k (0-based): the columns of C, then of B (not stored twice).
+  Vec3 axis(int k) const noexcept { return k < 3 ? Vec3(C.col(k)) : Vec3(B.col(k - 3)); }
 };
 
 WristCentreJacobian wristCentreJacobian(const LinkFrames& frames) noexcept;
