@@ -71,17 +71,16 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);
   JointVector q;
   JointTrig trig;
+  const JointTrig seedSines = seedTrig != nullptr ? *seedTrig : jointTrig(model_, seed);
   // The solution continued from the previous sample: its branch, unless near a singular
   // set (the arm follows a path on one branch; see solveIkOnBranch).
-  IkStatus status = seedTrig != nullptr ? solveIkOnBranch(model_, reach.flange, seed, *seedTrig, q, trig)
-                                        : solveIkOnBranch(model_, reach.flange, seed, q, trig);
+  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, seedSines, q, trig);
   bool outside = reach.excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
     // That branch leaves the joint limits here: the same branch ignoring the limits (one
     // straight-line solve), and the joint-limit penalty, which keeps growing past the
     // limit, pushes the path back.
-    status = seedTrig != nullptr ? solveIkOnBranch(relaxed_, reach.flange, seed, *seedTrig, q, trig)
-                                 : solveIkOnBranch(relaxed_, reach.flange, seed, q, trig);
+    status = solveIkOnBranch(relaxed_, reach.flange, seed, seedSines, q, trig);
     outside = true;
   }
   if (unreachable) *unreachable = outside;
