@@ -54,44 +54,33 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
       gripperToFlange_(parameters.flangeToGripper.inverse()),
       tcpIsOffset_(gripperToFlange_.R == Mat3::Identity()) {}
 
-double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
-                             Vec6& gradient, CostBreakdown* terms, bool* unreachable,
-                             CollisionWarmStart* warm, const PlacedObstacles* obstacles,
-                             JointTrig* seedTrig) const noexcept {
-  gradient.setZero();
+Pose Corrector::flangeTarget(const Pose& baseToGripper) const noexcept {
+  if (!tcpIsOffset_) return baseToGripper * gripperToFlange_;
   Pose target;
-  if (tcpIsOffset_) {
-    target.R = baseToGripper.R;
-    target.p = baseToGripper.R * gripperToFlange_.p + baseToGripper.p;  // as Pose::operator*
-  } else {
-    target = baseToGripper * gripperToFlange_;
-  }
-  // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
-  // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
-  const ReachProjection reach = projectIntoReach(model_, target, p_.reachMargin);
-  JointVector q;
-  JointTrig trig;
-  const JointTrig seedSines = seedTrig != nullptr ? *seedTrig : jointTrig(model_, seed);
+  target.R = baseToGripper.R;
+  target.p = baseToGripper.R * gripperToFlange_.p + baseToGripper.p;  // as Pose::operator*
+  return target;
+}
+
+IkStatus Corrector::solveSample(const ReachProjection& reach, const JointVector& seed, const JointTrig& seedTrig,
+                                JointVector& q, JointTrig& trig, bool& outside) const noexcept {
   // The solution continued from the previous sample: its branch, unless near a singular
   // set (the arm follows a path on one branch; see solveIkOnBranch).
-  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, seedSines, q, trig);
-  bool outside = reach.excess > 0.0;
+  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, seedTrig, q, trig);
+  outside = reach.excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
     // That branch leaves the joint limits here: the same branch ignoring the limits (one
     // straight-line solve), and the joint-limit penalty, which keeps growing past the
     // limit, pushes the path back.
-    status = solveIkOnBranch(relaxed_, reach.flange, seed, seedSines, q, trig);
+    status = solveIkOnBranch(relaxed_, reach.flange, seed, seedTrig, q, trig);
     outside = true;
   }
-  if (unreachable) *unreachable = outside;
-  if (status != IkStatus::kOk) {
-    // Only non-finite or degenerate input gets here: a defined cost, no push.
-    if (terms) *terms = CostBreakdown{};
-    return p_.reachWeight;
-  }
-  seed = q;
-  if (seedTrig != nullptr) *seedTrig = trig;
+  return status;
+}
 
+double Corrector::costAt(const Pose& baseToGripper, const ReachProjection& reach, const JointVector& q,
+                         const JointTrig& trig, const LinkFrames& cameraFrames, const PlacedObstacles* obstacles,
+                         CollisionWarmStart* warm, Vec6& gradient, CostBreakdown* terms) const noexcept {
   LinkFrames frames;
   linkFrames(relaxed_, trig, frames);
   const WristCentreJacobian J = wristCentreJacobian(frames);  // for H_S and the solve below
@@ -128,6 +117,30 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   return H;
 }
 
+double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
+                             Vec6& gradient, CostBreakdown* terms, bool* unreachable,
+                             CollisionWarmStart* warm, const PlacedObstacles* obstacles,
+                             JointTrig* seedTrig) const noexcept {
+  // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
+  // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
+  const ReachProjection reach = projectIntoReach(model_, flangeTarget(baseToGripper), p_.reachMargin);
+  JointVector q;
+  JointTrig trig;
+  bool outside = false;
+  const IkStatus status =
+      solveSample(reach, seed, seedTrig != nullptr ? *seedTrig : jointTrig(model_, seed), q, trig, outside);
+  if (unreachable) *unreachable = outside;
+  if (status != IkStatus::kOk) {
+    // Only non-finite or degenerate input gets here: a defined cost, no push.
+    gradient.setZero();
+    if (terms) *terms = CostBreakdown{};
+    return p_.reachWeight;
+  }
+  seed = q;
+  if (seedTrig != nullptr) *seedTrig = trig;
+  return costAt(baseToGripper, reach, q, trig, cameraFrames, obstacles, warm, gradient, terms);
+}
+
 void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
                           const JointVector& q) noexcept {
   snapshot_ = trajectory;
@@ -152,43 +165,98 @@ void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose&
 }
 
 void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
-  const Mat3 Rt = baseToObject_.R.transpose();
   const int end = next_ + count < grid_.count ? next_ + count : grid_.count;
-  TrajectorySample sample;
   // The camera arm is held fixed for the step: its shapes are placed once, not per sample.
   cost_.collisionCost().placeObstacles(cameraFrames, obstacles_);
-  for (int s = next_; s < end; ++s) {
-    const double u = grid_.u[static_cast<std::size_t>(s)];
-    const int gridPoint = grid_.gridIndex[static_cast<std::size_t>(s)];
-    if (gridPoint >= 0) {
-      snapshot_.sample(u, gridBasis_[static_cast<std::size_t>(gridPoint)], sample);
-    } else {
-      snapshot_.sample(u, sample);
+  // kIkChainLength samples at a time: their poses first, then their IK as one chain along
+  // the path (SIMD lanes, solveIkOnBranchChain), then their costs, in path order.
+  constexpr int kBlock = kIkChainLength;
+  for (int s = next_; s < end; s += kBlock) {
+    const int n = end - s < kBlock ? end - s : kBlock;
+    std::array<TrajectorySample, kBlock> sample;
+    std::array<Pose, kBlock> gripper;
+    std::array<ReachProjection, kBlock> reach;
+    std::array<Pose, kBlock> flange;
+    for (int k = 0; k < n; ++k) {
+      const auto K = static_cast<std::size_t>(k);
+      const auto S = static_cast<std::size_t>(s + k);
+      const int gridPoint = grid_.gridIndex[S];
+      if (gridPoint >= 0) {
+        snapshot_.sample(grid_.u[S], gridBasis_[static_cast<std::size_t>(gridPoint)], sample[K]);
+      } else {
+        snapshot_.sample(grid_.u[S], sample[K]);
+      }
+      gripper[K] = baseToObject_ * sample[K].pose;
+      // A pose out of reach is moved to the nearest reachable one (see sampleCost).
+      reach[K] = projectIntoReach(model_, flangeTarget(gripper[K]), p_.reachMargin);
+      flange[K] = reach[K].flange;
     }
-    Vec6 g;
-    CostBreakdown terms;
-    bool outside = false;
-    const double H = sampleCost(baseToObject_ * sample.pose, seed_, cameraFrames, g, &terms, &outside, &warm_, &obstacles_,
-                                &seedTrig_);
-    const double w = grid_.weight[static_cast<std::size_t>(s)];
-    building_.integratedCost += w * H;
-    building_.maxCost = H > building_.maxCost ? H : building_.maxCost;
-    building_.unreachableSamples += outside ? 1 : 0;
-    if (s == 0) building_.atStart = terms;
-    if (H == 0.0) continue;
-    // Into the object frame, where the control points live.
-    const Vec3 gp = Rt * g.head<3>();
-    std::array<Vec3, kActivePoints> gth;
-    sample.orientationSensitivity.transposeTimes(Rt * g.tail<3>(), gth);
-    for (int k = 0; k < kActivePoints; ++k) {
-      const int i = sample.firstIndex + k;
-      if (i < building_.firstMovable) continue;
-      ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
-      t.linear -= p_.gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * gp;
-      t.angular -= p_.gain * w * gth[static_cast<std::size_t>(k)];
+    std::array<JointVector, kBlock> q;
+    std::array<JointTrig, kBlock> trig;
+    std::array<bool, kBlock> solved{};
+    std::array<bool, kBlock> outside{};
+    for (int k = 0; k < n;) {
+      const auto K = static_cast<std::size_t>(k);
+      const auto rest = static_cast<std::size_t>(n - k);
+      const int chained = solveIkOnBranchChain(model_, std::span<const Pose>(&flange[K], rest), seed_, seedTrig_,
+                                               std::span<JointVector>(&q[K], rest), std::span<JointTrig>(&trig[K], rest));
+      for (int c = k; c < k + chained; ++c) {
+        const auto C = static_cast<std::size_t>(c);
+        solved[C] = true;
+        outside[C] = reach[C].excess > 0.0;
+      }
+      k += chained;
+      if (chained > 0) {
+        seed_ = q[static_cast<std::size_t>(k - 1)];
+        seedTrig_ = trig[static_cast<std::size_t>(k - 1)];
+      }
+      if (k == n) break;
+      // The pose the chain stopped at, one by one with sampleCost's fallbacks.
+      const auto J = static_cast<std::size_t>(k);
+      solved[J] = solveSample(reach[J], seed_, seedTrig_, q[J], trig[J], outside[J]) == IkStatus::kOk;
+      if (solved[J]) {
+        seed_ = q[J];
+        seedTrig_ = trig[J];
+      }
+      ++k;
     }
+    for (int k = 0; k < n; ++k) accumulate(s + k, sample[static_cast<std::size_t>(k)], gripper[static_cast<std::size_t>(k)],
+                                           reach[static_cast<std::size_t>(k)], solved[static_cast<std::size_t>(k)],
+                                           outside[static_cast<std::size_t>(k)], q[static_cast<std::size_t>(k)],
+                                           trig[static_cast<std::size_t>(k)], cameraFrames);
   }
   next_ = end;
+}
+
+void Corrector::accumulate(int s, const TrajectorySample& sample, const Pose& gripper, const ReachProjection& reach,
+                           bool solved, bool outside, const JointVector& q, const JointTrig& trig,
+                           const LinkFrames& cameraFrames) noexcept {
+  Vec6 g;
+  CostBreakdown terms;
+  double H = p_.reachWeight;  // an IK failure (non-finite or degenerate input only): defined cost, no push
+  if (solved) {
+    H = costAt(gripper, reach, q, trig, cameraFrames, &obstacles_, &warm_, g, &terms);
+  } else {
+    g.setZero();
+  }
+  const double w = grid_.weight[static_cast<std::size_t>(s)];
+  building_.integratedCost += w * H;
+  building_.maxCost = H > building_.maxCost ? H : building_.maxCost;
+  building_.unreachableSamples += outside ? 1 : 0;
+  if (s == 0) building_.atStart = terms;
+  if (H == 0.0) return;
+  // Into the object frame, where the control points live.
+  const Mat3 Rt = baseToObject_.R.transpose();
+  const Vec3 gp = Rt * g.head<3>();
+  std::array<Vec3, kActivePoints> gth;
+  sample.orientationSensitivity.transposeTimes(Rt * g.tail<3>(), gth);
+  for (int k = 0; k < kActivePoints; ++k) {
+    const int i = sample.firstIndex + k;
+    if (i < building_.firstMovable) continue;
+    ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
+    t.linear -= p_.gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * gp;
+    t.angular -= p_.gain * w * gth[static_cast<std::size_t>(k)];
+  }
 }
 
 void Corrector::finishPass() noexcept {

@@ -24,6 +24,8 @@
 
 #include "control/costs/cost_sum.hpp"
 #include "control/math/types.hpp"
+#include "control/robot/reach.hpp"
+#include "control/robot/viper_ik.hpp"
 #include "control/robot/viper_kinematics.hpp"
 #include "control/robot/viper_model.hpp"
 #include "control/trajectory/sampling.hpp"
@@ -99,6 +101,20 @@ class Corrector {
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
   void runSamples(int count, const LinkFrames& cameraFrames) noexcept;
   void finishPass() noexcept;
+  /// Sample s's cost added to the pass being built (its IK already solved, or not: solved).
+  void accumulate(int s, const TrajectorySample& sample, const Pose& gripper, const ReachProjection& reach, bool solved,
+                  bool outside, const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames) noexcept;
+
+  /// gT_f applied: the flange pose that puts the gripper at baseToGripper.
+  Pose flangeTarget(const Pose& baseToGripper) const noexcept;
+  /// The IK of a sample, on the seed's branch, else that branch beyond the limits (outside
+  /// then true, as when the pose was out of reach).
+  IkStatus solveSample(const ReachProjection& reach, const JointVector& seed, const JointTrig& seedTrig,
+                       JointVector& q, JointTrig& trig, bool& outside) const noexcept;
+  /// H and its pose gradient at a solved sample (the rest of sampleCost).
+  double costAt(const Pose& baseToGripper, const ReachProjection& reach, const JointVector& q, const JointTrig& trig,
+                const LinkFrames& cameraFrames, const PlacedObstacles* obstacles, CollisionWarmStart* warm,
+                Vec6& gradient, CostBreakdown* terms) const noexcept;
 
   ViperModel model_;
   ViperModel relaxed_;  ///< same geometry, limits ±3π: IK for poses beyond the limits

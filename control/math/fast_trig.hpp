@@ -92,6 +92,7 @@ namespace detail {
 
 [[gnu::always_inline]] inline double absOf(double v) noexcept { return std::fabs(v); }
 [[gnu::always_inline]] inline double copySign(double r, double y) noexcept { return std::copysign(r, y); }
+[[gnu::always_inline]] inline double sqrtOf(double v) noexcept { return std::sqrt(v); }
 
 #if defined(__AVX__)
 // Four lanes in GCC's vector extension (AVX registers).
@@ -106,6 +107,7 @@ using Mask4 = long long __attribute__((vector_size(32)));
   const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
   return reinterpret_cast<Double4>((reinterpret_cast<Mask4>(r) & ~signBit) | (reinterpret_cast<Mask4>(y) & signBit));
 }
+[[gnu::always_inline]] inline Double4 sqrtOf(Double4 v) noexcept { return __builtin_ia32_sqrtpd256(v); }
 
 #endif
 

@@ -24,6 +24,9 @@ namespace so3detail {
 // Below these angles (rad) the closed forms lose more than ~1e-12 relative to
 // cancellation and the truncated series (next term < 1e-16) take over.
 inline constexpr double kSeriesAngle = 0.1;
+// Below this angle (rad) the longer polynomials of so3ExpAndLeftJacobianCoefficientsSmall
+// are exact to rounding (first omitted terms < 1e-18 relative at θ = 1).
+inline constexpr double kPolynomialAngle = 1.0;
 
 /// sin(x)/x for x >= 0, given s = sin(x); exact enough at x -> 0 with the series.
 inline double sinc(double x, double s) noexcept {
@@ -151,16 +154,32 @@ inline void so3ExpAndLeftJacobianCoefficients(const Vec3& v, double theta, const
   a = 0.5 * sincHalf * sincHalf;
 }
 
-/// The same for θ < kSeriesAngle from θ² = |v|² alone: cos(θ/2) by its series too, so no
-/// square root and no sin/cos evaluation — the spline's factors are usually this small
-/// (a fraction of the rotation between neighbouring control points), and those two were
-/// most of the latency of a trajectory sample. Truncation < 1e-16 relative (next terms
-/// (θ/2)⁸/8! of sinc(θ/2) and (θ/2)¹⁰/10! of the cosine).
+/// The same for θ < kPolynomialAngle (1 rad) from θ² = |v|² alone: sinc(θ/2), cos(θ/2) and
+/// (θ − sin θ)/θ³ by their Taylor polynomials, so no square root and no sin/cos evaluation.
+/// The spline's factors are fractions of the rotation between neighbouring control points,
+/// so this is the path of practically every sample (those two were most of the latency of
+/// a trajectory sample). Truncation at θ = 1: first omitted terms (θ/2)¹⁶/17! of sinc(θ/2),
+/// (θ/2)¹⁶/16! of the cosine and θ¹⁸/21! of b, all < 1e-18 relative.
 inline void so3ExpAndLeftJacobianCoefficientsSmall(const Vec3& v, double t2, Quat& q, double& a, double& b) noexcept {
   const double h2 = 0.25 * t2;
-  const double sincHalf = 1.0 - h2 * (1.0 / 6.0) * (1.0 - h2 * (1.0 / 20.0) * (1.0 - h2 * (1.0 / 42.0)));
-  const double cosHalf = 1.0 - h2 * (0.5 - h2 * (1.0 / 24.0 - h2 * (1.0 / 720.0 - h2 * (1.0 / 40320.0))));
-  b = 1.0 / 6.0 - t2 * (1.0 / 120.0 - t2 * (1.0 / 5040.0 - t2 * (1.0 / 362880.0)));
+  // Horner in h2 (θ²) with the coefficients ±1/n! folded at compile time.
+  constexpr auto factorial = [](int n) {
+    double f = 1.0;
+    for (int i = 2; i <= n; ++i) f *= i;
+    return f;
+  };
+  constexpr double s1 = -1.0 / factorial(3), s2 = 1.0 / factorial(5), s3 = -1.0 / factorial(7),
+                   s4 = 1.0 / factorial(9), s5 = -1.0 / factorial(11), s6 = 1.0 / factorial(13),
+                   s7 = -1.0 / factorial(15);
+  constexpr double c1 = -1.0 / factorial(2), c2 = 1.0 / factorial(4), c3 = -1.0 / factorial(6),
+                   c4 = 1.0 / factorial(8), c5 = -1.0 / factorial(10), c6 = 1.0 / factorial(12),
+                   c7 = -1.0 / factorial(14);
+  constexpr double b0 = 1.0 / factorial(3), b1 = -1.0 / factorial(5), b2 = 1.0 / factorial(7),
+                   b3 = -1.0 / factorial(9), b4 = 1.0 / factorial(11), b5 = -1.0 / factorial(13),
+                   b6 = 1.0 / factorial(15), b7 = -1.0 / factorial(17), b8 = 1.0 / factorial(19);
+  const double sincHalf = 1.0 + h2 * (s1 + h2 * (s2 + h2 * (s3 + h2 * (s4 + h2 * (s5 + h2 * (s6 + h2 * s7))))));
+  const double cosHalf = 1.0 + h2 * (c1 + h2 * (c2 + h2 * (c3 + h2 * (c4 + h2 * (c5 + h2 * (c6 + h2 * c7))))));
+  b = b0 + t2 * (b1 + t2 * (b2 + t2 * (b3 + t2 * (b4 + t2 * (b5 + t2 * (b6 + t2 * (b7 + t2 * b8)))))));
   const double k = 0.5 * sincHalf;
   q = Quat(cosHalf, k * v.x(), k * v.y(), k * v.z());
   a = 0.5 * sincHalf * sincHalf;

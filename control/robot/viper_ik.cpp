@@ -1,6 +1,8 @@
 #include "control/robot/viper_ik.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
@@ -206,16 +208,30 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
   return reachable;
 }
 
+/// One branch's sines and cosines: θ_i = atan2(y_i, x_i) (for i = 2 that is δ = θ3 + β)
+/// and θ3's own (s3, c3). `ok` is false (per lane) where the branch has no solution or the
+/// pose sits on a wrist or shoulder singular set.
+template <typename T>
+struct BranchTrig {
+  std::array<T, 6> y;
+  std::array<T, 6> x;
+  T s3;
+  T c3;
+  decltype(T{} < T{}) ok;
+};
+
 /// One branch (shoulder, elbow and wrist flip chosen by sign), straight-line: the
-/// continued IK's path. The six angles depend only on sines and cosines found
-/// algebraically, so one batch of atan2 ends it. Returns kOk with q, or
-/// kNoSolutionWithinLimits, or kUnreachable — also when the pose sits on a wrist or
-/// shoulder singular set, where the branches meet and only the general solve (which
-/// keeps the reference's q4 or q1) applies.
-IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw, double rho,
-                     const JointVector& reference, const IkTolerances& tol, double shoulderSign, double elbowSign,
-                     double wristSign, JointVector& q, JointTrig& trig) noexcept {
-  if (rho < tol.shoulder) return IkStatus::kUnreachable;
+/// continued IK's path, from the flange orientation R (column-major, as Eigen stores it) and
+/// the wrist centre pw at distance rho from the joint-1 axis. Every sine and cosine comes
+/// algebraically, so one batch of atan2 ends it. T is double, or four lanes
+/// (detail::Double4), one pose each: a path's poses solved four at a time
+/// (solveIkOnBranchChain) take exactly the arithmetic of one solved alone.
+template <typename T>
+[[gnu::always_inline]] inline void branchTrig(const ViperModel& model, const T* R, T pwx, T pwy, T pwz, T rho,
+                                              double shoulderSign, double elbowSign, double wristSign,
+                                              const IkTolerances& tol, BranchTrig<T>& out) noexcept {
+  using detail::absOf;
+  using detail::sqrtOf;
   const double a1 = model.dh(0).a;
   const double d1 = model.dh(0).d;
   const double a2 = model.dh(1).a;
@@ -224,48 +240,78 @@ IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw
   // Reciprocals instead of divisions on the chain from the wrist centre to the angles (it
   // is latency-bound); the geometric one does not depend on the pose at all.
   const double inverseTwoA2L = 1.0 / (2.0 * a2 * L);
-  const double inverseRho = shoulderSign / rho;
-  const double c1 = pw.x() * inverseRho;
-  const double s1 = pw.y() * inverseRho;
-  const double X = c1 * pw.x() + s1 * pw.y() - a1;
-  const double Y = sa1 * (pw.z() - d1);
-  const double r2 = X * X + Y * Y;
-  double D = (r2 - a2 * a2 - L * L) * inverseTwoA2L;
-  if (std::fabs(D) > 1.0 + tol.elbow) return IkStatus::kUnreachable;
-  D = D > 1.0 ? 1.0 : (D < -1.0 ? -1.0 : D);  // not fmin/fmax: libm calls here
-  const double sd = elbowSign * std::sqrt(1.0 - D * D);
-  const double inverseR = 1.0 / std::sqrt(r2);
-  const double ca = X * inverseR, sa = Y * inverseR;
-  const double cg = (a2 + L * D) * inverseR, sg = L * sd * inverseR;
-  const double c2 = ca * cg + sa * sg;
-  const double s2 = sa * cg - ca * sg;
-  const double cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
-  const double sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
-  const double cphi = c2 * cdb - s2 * sdb;
-  const double sphi = s2 * cdb + c2 * sdb;
-  const Mat3 M = frame3Rotation(c1, s1, cphi, sphi).transpose() * flange.R;  // 3_R_6
-  const double s5abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2));
-  if (s5abs < tol.wrist) return IkStatus::kUnreachable;
+  const T inverseRho = shoulderSign / rho;
+  const T c1 = pwx * inverseRho;
+  const T s1 = pwy * inverseRho;
+  const T X = c1 * pwx + s1 * pwy - a1;
+  const T Y = sa1 * (pwz - d1);
+  const T r2 = X * X + Y * Y;
+  const T unclamped = (r2 - a2 * a2 - L * L) * inverseTwoA2L;  // cos(delta), delta = theta3 + beta
+  const auto reachable = absOf(unclamped) <= 1.0 + tol.elbow;
+  const T D = unclamped > 1.0 ? T{} + 1.0 : (unclamped < -1.0 ? T{} - 1.0 : unclamped);
+  const T sd = elbowSign * sqrtOf(1.0 - D * D);
+  // theta2 = atan2(Y, X) - atan2(L sd, a2 + L D); the second triangle has hypotenuse r.
+  const T inverseR = 1.0 / sqrtOf(r2);
+  const T ca = X * inverseR, sa = Y * inverseR;
+  const T cg = (a2 + L * D) * inverseR, sg = L * sd * inverseR;
+  const T c2 = ca * cg + sa * sg;
+  const T s2 = sa * cg - ca * sg;
+  // phi = theta2 + theta3 = theta2 + delta - beta
+  const T cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
+  const T sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
+  const T cphi = c2 * cdb - s2 * sdb;
+  const T sphi = s2 * cdb + c2 * sdb;
+  // 3_R_6 = 0_R_3ᵀ R, with alpha = (-90°, 0, -90°) as the model checked: the rows of 0_R_3ᵀ
+  // are (cφ c1, cφ s1, −sφ), (s1, −c1, 0), (−sφ c1, −sφ s1, −cφ). Six entries are used.
+  const T u0 = cphi * c1, u1 = cphi * s1, w0 = sphi * c1, w1 = sphi * s1;
+  const auto M0 = [&](int j) { return u0 * R[3 * j] + u1 * R[3 * j + 1] - sphi * R[3 * j + 2]; };
+  const auto M1 = [&](int j) { return s1 * R[3 * j] - c1 * R[3 * j + 1]; };
+  const auto M2 = [&](int j) { return -(w0 * R[3 * j]) - w1 * R[3 * j + 1] - cphi * R[3 * j + 2]; };
+  const T M02 = M0(2), M12 = M1(2), M22 = M2(2), M00 = M0(0), M10 = M1(0), M20 = M2(0);
+  const T s5abs = sqrtOf(M02 * M02 + M12 * M12);
   // The flipped wrist (theta4 + pi, -theta5, theta6 + pi) is the same atan2 with its
   // sines and cosines negated; see solve() for why theta6 comes from 5_R_6.
-  const double inverseS5 = -wristSign / s5abs;
-  const double c4 = M(0, 2) * inverseS5, s4 = M(1, 2) * inverseS5;
-  const double c5 = M(2, 2), s5 = wristSign * s5abs;
-  const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
-  const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
-  const double ys[6] = {s1, s2, sd, s4, s5, r10};
-  const double xs[6] = {c1, c2, D, c4, c5, r00};
-  double theta[6];
-  fastAtan2<6>(ys, xs, theta);
+  const T inverseS5 = -wristSign / s5abs;
+  const T c4 = M02 * inverseS5, s4 = M12 * inverseS5;
+  const T c5 = M22, s5 = wristSign * s5abs;
+  const T r00 = c4 * c5 * M00 + s4 * c5 * M10 + s5 * M20;
+  const T r10 = -s4 * M00 + c4 * M10;
+  out.y = {s1, s2, sd, s4, s5, r10};
+  out.x = {c1, c2, D, c4, c5, r00};
+  out.s3 = sdb;  // every pair is a unit vector already (M is a rotation), θ3 = δ − β included
+  out.c3 = cdb;
+  out.ok = (rho >= tol.shoulder) & reachable & (s5abs >= tol.wrist);
+}
+
+/// The joint values of a branch from its DH angles (theta[2] = δ), wrapped into the limits
+/// nearest the reference, and the sines and cosines they have; false when a joint has no
+/// value within its limits.
+inline bool branchJoints(const ViperModel& model, const JointVector& reference, double (&theta)[6],
+                         const std::array<double, 6>& y, const std::array<double, 6>& x, double s3, double c3,
+                         JointVector& q, JointTrig& trig) noexcept {
   theta[2] -= model.forearmAngle();  // theta3 = delta - beta
   JointVector angle;
   for (int i = 0; i < 6; ++i) angle[i] = theta[i] - model.dh(i).theta_offset;
-  if (!model.limits().wrapNearest(reference, angle)) return IkStatus::kNoSolutionWithinLimits;
+  if (!model.limits().wrapNearest(reference, angle)) return false;
   q = angle;
-  // Every pair is a unit vector already (M is a rotation), θ3 = δ − β included: (cdb, sdb).
-  trig.s = {s1, s2, sdb, s4, s5, r10};
-  trig.c = {c1, c2, cdb, c4, c5, r00};
-  return IkStatus::kOk;
+  trig.s = {y[0], y[1], s3, y[3], y[4], y[5]};
+  trig.c = {x[0], x[1], c3, x[3], x[4], x[5]};
+  return true;
+}
+
+/// Returns kOk with q, or kNoSolutionWithinLimits, or kUnreachable — also when the pose
+/// sits on a wrist or shoulder singular set, where the branches meet and only the general
+/// solve (which keeps the reference's q4 or q1) applies.
+IkStatus solveBranch(const ViperModel& model, const Pose& flange, const Vec3& pw, double rho,
+                     const JointVector& reference, const IkTolerances& tol, double shoulderSign, double elbowSign,
+                     double wristSign, JointVector& q, JointTrig& trig) noexcept {
+  BranchTrig<double> b;
+  branchTrig<double>(model, flange.R.data(), pw.x(), pw.y(), pw.z(), rho, shoulderSign, elbowSign, wristSign, tol, b);
+  if (!b.ok) return IkStatus::kUnreachable;
+  double theta[6];
+  fastAtan2<6>(b.y.data(), b.x.data(), theta);
+  return branchJoints(model, reference, theta, b.y, b.x, b.s3, b.c3, q, trig) ? IkStatus::kOk
+                                                                               : IkStatus::kNoSolutionWithinLimits;
 }
 
 }  // namespace
@@ -309,6 +355,10 @@ IkStatus nearestWithTrig(const ViperModel& model, const Pose& flange, const Join
   return status;
 }
 
+/// Within this (sine of the branch angle, or m from the joint-1 axis) of a singular set a
+/// seed's branch is not trusted: branches meet there, and every one is searched.
+constexpr double kNearSingular = 0.1;
+
 /// What tells the seed's branch: sin(delta) (elbow), sin(theta5) (wrist) and the direction
 /// theta1 points in (shoulder).
 struct SeedBranch {
@@ -340,7 +390,6 @@ IkStatus continueBranch(const ViperModel& model, const Pose& flange, const Joint
                         bool& searched) noexcept {
   searched = false;
   if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
-  constexpr double kNearSingular = 0.1;
   // The seed's branch from the signs of sin(delta), sin(theta5) and cos(theta1 - facing).
   const double sinDelta = branch.sinDelta;
   const double sinTheta5 = branch.sinTheta5;
@@ -386,6 +435,110 @@ IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const Join
                          const IkTolerances& tol) noexcept {
   bool searched = false;
   return continueBranch(model, flange, seed, seedBranch(model, seedTrig), out, trig, tol, searched);
+}
+
+int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges, const JointVector& seed,
+                         const JointTrig& seedTrig, std::span<JointVector> out, std::span<JointTrig> trig,
+                         const IkTolerances& tol) noexcept {
+  const auto count = static_cast<int>(std::min({flanges.size(), out.size(), trig.size(), std::size_t{kIkChainLength}}));
+  if (count == 0 || !seed.allFinite()) return 0;
+  // The branch every pose is solved on: the seed's, told as continueBranch tells it for
+  // the first pose. Whether each later pose's predecessor tells the same is checked below.
+  const SeedBranch first = seedBranch(model, seedTrig);
+  const double off = model.flangeOffset();
+  // Per pose (lane k of each row): wrist centre, rho, the branch's sines and cosines and
+  // its six atan2. Rows of lanes, so that SIMD results are stored whole; no initialisers:
+  // every lane read below is written first.
+  using Lanes = std::array<double, kIkChainLength>;
+  std::array<Lanes, 3> pw;
+  Lanes rho;
+  std::array<Lanes, 6> y;
+  std::array<Lanes, 6> x;
+  std::array<Lanes, 6> theta;
+  Lanes s3;
+  Lanes c3;
+  std::array<bool, kIkChainLength> ok;
+  const auto wristCentre = [&](const Pose& f, int i) { return f.p[i] - off * f.R(i, 2); };
+  const double shoulderSign =
+      first.cosTheta1 * wristCentre(flanges[0], 0) + first.sinTheta1 * wristCentre(flanges[0], 1) > 0.0 ? 1.0 : -1.0;
+  const double elbowSign = first.sinDelta >= 0.0 ? 1.0 : -1.0;
+  const double wristSign = first.sinTheta5 >= 0.0 ? 1.0 : -1.0;
+#if defined(__AVX__)
+  using detail::Double4;
+  const auto store = [](Lanes& to, Double4 v) { std::memcpy(to.data(), &v, sizeof v); };
+  // Lanes past `count` repeat the first pose: finite, and never read.
+  std::array<Double4, 9> R;
+  std::array<Double4, 3> p;
+  for (int k = 0; k < kIkChainLength; ++k) {
+    const Pose& f = flanges[static_cast<std::size_t>(k < count ? k : 0)];
+    for (std::size_t e = 0; e < 9; ++e) R[e][k] = f.R.data()[e];
+    for (std::size_t i = 0; i < 3; ++i) p[i][k] = f.p[static_cast<Eigen::Index>(i)];
+  }
+  const Double4 px = p[0] - off * R[6];
+  const Double4 py = p[1] - off * R[7];
+  const Double4 pz = p[2] - off * R[8];
+  const Double4 r = detail::sqrtOf(px * px + py * py);
+  BranchTrig<Double4> b;
+  branchTrig<Double4>(model, R.data(), px, py, pz, r, shoulderSign, elbowSign, wristSign, tol, b);
+  store(pw[0], px);
+  store(pw[1], py);
+  store(pw[2], pz);
+  store(rho, r);
+  for (std::size_t i = 0; i < 6; ++i) {
+    store(y[i], b.y[i]);
+    store(x[i], b.x[i]);
+    store(theta[i], detail::atan2Kernel(b.y[i], b.x[i]));
+  }
+  store(s3, b.s3);
+  store(c3, b.c3);
+  for (int k = 0; k < count; ++k) ok[static_cast<std::size_t>(k)] = b.ok[k] != 0;
+#else
+  for (int k = 0; k < count; ++k) {
+    const auto K = static_cast<std::size_t>(k);
+    const Pose& f = flanges[K];
+    for (int i = 0; i < 3; ++i) pw[static_cast<std::size_t>(i)][K] = wristCentre(f, i);
+    rho[K] = std::sqrt(pw[0][K] * pw[0][K] + pw[1][K] * pw[1][K]);
+    BranchTrig<double> b;
+    branchTrig<double>(model, f.R.data(), pw[0][K], pw[1][K], pw[2][K], rho[K], shoulderSign, elbowSign, wristSign,
+                       tol, b);
+    double angle[6];
+    fastAtan2<6>(b.y.data(), b.x.data(), angle);
+    for (std::size_t i = 0; i < 6; ++i) {
+      y[i][K] = b.y[i];
+      x[i][K] = b.x[i];
+      theta[i][K] = angle[i];
+    }
+    s3[K] = b.s3;
+    c3[K] = b.c3;
+    ok[K] = b.ok;
+  }
+#endif
+  // In path order, the checks continueBranch makes with each pose's own seed (the pose
+  // before it): the first pose that fails one is left to the caller's one-by-one solve.
+  for (int k = 0; k < count; ++k) {
+    const auto K = static_cast<std::size_t>(k);
+    const Pose& f = flanges[K];
+    if (!f.R.allFinite() || !f.p.allFinite()) return k;
+    const SeedBranch branch = k == 0 ? first : seedBranch(model, trig[K - 1]);
+    if (std::fabs(branch.sinDelta) < kNearSingular || std::fabs(branch.sinTheta5) < kNearSingular ||
+        rho[K] < kNearSingular) {
+      return k;
+    }
+    const bool sameBranch =
+        (branch.cosTheta1 * pw[0][K] + branch.sinTheta1 * pw[1][K] > 0.0 ? 1.0 : -1.0) == shoulderSign &&
+        (branch.sinDelta >= 0.0 ? 1.0 : -1.0) == elbowSign && (branch.sinTheta5 >= 0.0 ? 1.0 : -1.0) == wristSign;
+    if (!sameBranch || !ok[K]) return k;
+    double angles[6];
+    std::array<double, 6> ys;
+    std::array<double, 6> xs;
+    for (std::size_t i = 0; i < 6; ++i) {
+      angles[i] = theta[i][K];
+      ys[i] = y[i][K];
+      xs[i] = x[i][K];
+    }
+    if (!branchJoints(model, k == 0 ? seed : out[K - 1], angles, ys, xs, s3[K], c3[K], out[K], trig[K])) return k;
+  }
+  return count;
 }
 
 IkStatus solveIkContinued(const ViperModel& model, const Pose& flange, const JointVector& seed, JointVector& out,

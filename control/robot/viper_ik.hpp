@@ -4,6 +4,7 @@
 // iteration, no allocation; an unreachable pose is a status, never a NaN.
 #include <array>
 #include <cstdint>
+#include <span>
 
 #include "control/math/types.hpp"
 #include "control/robot/viper_kinematics.hpp"
@@ -66,6 +67,20 @@ IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const Join
 /// the previous solve along a path), which tell its branch without evaluating them again.
 IkStatus solveIkOnBranch(const ViperModel& model, const Pose& flange, const JointVector& seed,
                          const JointTrig& seedTrig, JointVector& out, JointTrig& trig,
+                         const IkTolerances& tol = {}) noexcept;
+
+/// Poses solved at once by solveIkOnBranchChain (SIMD lanes).
+inline constexpr int kIkChainLength = 4;
+
+/// Consecutive poses of a path, each solved as solveIkOnBranch would with the solution
+/// before it as its seed (the first with `seed`, `seedTrig`), up to kIkChainLength of them
+/// at once in SIMD lanes. The chain stops at the first pose that solveIkOnBranch would not
+/// solve on the chain's branch — one near a singular set, out of the branch's reach or its
+/// limits, or whose predecessor tells another branch — and returns how many it solved
+/// (out[k], trig[k] for k below that). The caller solves the pose it stopped at one by one
+/// (with whatever fallback it uses) and chains on from there.
+int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges, const JointVector& seed,
+                         const JointTrig& seedTrig, std::span<JointVector> out, std::span<JointTrig> trig,
                          const IkTolerances& tol = {}) noexcept;
 
 }  // namespace isc

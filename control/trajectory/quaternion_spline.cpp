@@ -89,25 +89,47 @@ Vec3 QuaternionSpline::angularVelocity(const SplineBasis& c) const noexcept {
 void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
                                 OrientationSensitivity& out) const noexcept {
   const auto first = static_cast<std::size_t>(c.firstIndex());
-  // The three exp factors are independent; computing them first lets their square roots and
-  // divisions overlap instead of queueing behind the chain of products below, and their sin/cos
-  // pairs go through the batched (SIMD) kernel in one call.
-  constexpr int kFactors = kActivePoints - 1;
-  std::array<Vec3, kActivePoints> v;
-  std::array<double, kActivePoints> vv{};  // |v_k|²
+  Quat P = p_[first];
+  out.frame[1] = Quat::Identity();  // P_0 = q_0: no frame change
+  // Factor k: exp(B̃_k ω_k) = A with Jl(B̃_k ω_k) = I + ja S + jb S², S = [B̃_k ω_k]x.
+  const auto applyFactor = [&](std::size_t k, const Quat& A, double ja, double jb) {
+    const std::size_t m = first + k;
+    const double b = c.value[k];
+    // Jl(bω) = I + (ja b) S + (jb b²) S², Jl(ω)⁻¹ = I - ½ S + d S², S = [ω]x, S³ = -|ω|² S.
+    const double a1 = ja * b;
+    const double b1 = jb * b * b;
+    const double a2 = -0.5;
+    const double b2 = inverseJacobianCoefficient_[m];
+    const double t2 = omegaSquaredNorm_[m];
+    out.weight[k] = b;
+    out.alpha[k] = b * (a1 + a2 - t2 * (a1 * b2 + a2 * b1));
+    out.beta[k] = b * (b1 + b2 + a1 * a2 - t2 * b1 * b2);
+    out.axis[k] = omegaWorld_[m];
+    if (k > 1) out.frame[k] = P * p_[m - 1].conjugate();
+    P = P * A;
+  };
+  // |B̃_k ω_k|² from the cached |ω_k|²: no vector formed before the path is chosen.
+  std::array<double, kActivePoints> vv{};
   bool small = true;
   for (std::size_t k = 1; k < kActivePoints; ++k) {
-    v[k] = c.value[k] * omega_[first + k];
-    vv[k] = v[k].squaredNorm();
-    small = small && vv[k] < so3detail::kSeriesAngle * so3detail::kSeriesAngle;
+    vv[k] = c.value[k] * c.value[k] * omegaSquaredNorm_[first + k];
+    small = small && vv[k] < so3detail::kPolynomialAngle * so3detail::kPolynomialAngle;
   }
-  std::array<Quat, kActivePoints> A;
-  std::array<double, kActivePoints> ja{};
-  std::array<double, kActivePoints> jb{};
   if (small) {
-    // The usual case: every factor by its series, from |v|² (so3ExpAndLeftJacobianCoefficientsSmall).
-    for (std::size_t k = 1; k < kActivePoints; ++k) so3ExpAndLeftJacobianCoefficientsSmall(v[k], vv[k], A[k], ja[k], jb[k]);
+    // The usual case: each factor by its polynomials from |v|² (so3ExpAndLeftJacobianCoefficientsSmall),
+    // used as soon as it is formed (kept in registers: arrays of them stalled on store forwarding).
+    for (std::size_t k = 1; k < kActivePoints; ++k) {
+      Quat A;
+      double ja = 0.0;
+      double jb = 0.0;
+      so3ExpAndLeftJacobianCoefficientsSmall(c.value[k] * omega_[first + k], vv[k], A, ja, jb);
+      applyFactor(k, A, ja, jb);
+    }
   } else {
+    // The three factors are independent: computing them first lets their square roots and
+    // divisions overlap instead of queueing behind the chain of products, and their sin/cos
+    // pairs go through the batched (SIMD) kernel in one call.
+    constexpr int kFactors = kActivePoints - 1;
     std::array<double, kActivePoints> theta{};
     std::array<double, kFactors> half{};
     for (std::size_t k = 1; k < kActivePoints; ++k) {
@@ -117,33 +139,23 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
     std::array<double, kFactors> sinHalf{};
     std::array<double, kFactors> cosHalf{};
     fastSinCos<kFactors>(half.data(), sinHalf.data(), cosHalf.data());
+    std::array<Quat, kActivePoints> A;
+    std::array<double, kActivePoints> ja{};
+    std::array<double, kActivePoints> jb{};
     for (std::size_t k = 1; k < kActivePoints; ++k) {
-      so3ExpAndLeftJacobianCoefficients(v[k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]}, A[k], ja[k], jb[k]);
+      so3ExpAndLeftJacobianCoefficients(c.value[k] * omega_[first + k], theta[k], SinCos{sinHalf[k - 1], cosHalf[k - 1]},
+                                        A[k], ja[k], jb[k]);
     }
-  }
-
-  Quat P = p_[first];
-  out.frame[1] = Quat::Identity();  // P_0 = q_0: no frame change
-  for (std::size_t k = 1; k < kActivePoints; ++k) {
-    const std::size_t m = first + k;
-    const double b = c.value[k];
-    // Jl(bω) = I + (ja b) S + (jb b²) S², Jl(ω)⁻¹ = I - ½ S + d S², S = [ω]x, S³ = -|ω|² S.
-    const double a1 = ja[k] * b;
-    const double b1 = jb[k] * b * b;
-    const double a2 = -0.5;
-    const double b2 = inverseJacobianCoefficient_[m];
-    const double t2 = omegaSquaredNorm_[m];
-    out.weight[k] = b;
-    out.alpha[k] = b * (a1 + a2 - t2 * (a1 * b2 + a2 * b1));
-    out.beta[k] = b * (b1 + b2 + a1 * a2 - t2 * b1 * b2);
-    out.axis[k] = omegaWorld_[m];
-    if (k > 1) out.frame[k] = P * p_[m - 1].conjugate();
-    P = P * A[k];
+    for (std::size_t k = 1; k < kActivePoints; ++k) applyFactor(k, A[k], ja[k], jb[k]);
   }
   // P is a product of unit quaternions, |P|² = 1 + ε with ε ~ 1e-15: one Newton step for
   // 1/|P|, (3 − |P|²)/2, is exact to O(ε²) — unit to rounding without the square root and
   // division that ended this chain.
-  q.coeffs() = P.coeffs() * (1.5 - 0.5 * P.coeffs().squaredNorm());
+  // Component by component: the product leaves P in two 128-bit halves, and reading them back
+  // as one 256-bit vector (coeffs()) stalled on store forwarding.
+  const double n2 = (P.w() * P.w() + P.x() * P.x()) + (P.y() * P.y() + P.z() * P.z());
+  const double scale = 1.5 - 0.5 * n2;
+  q = Quat(scale * P.w(), scale * P.x(), scale * P.y(), scale * P.z());
   R = q.toRotationMatrix();
 }
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "control/math/so3.hpp"
@@ -202,6 +203,77 @@ TEST(Corrector, WorkSpreadOverTicksGivesTheSamePassAfterItsTicks) {
     EXPECT_EQ(spread->result().twist[static_cast<std::size_t>(i)].linear,
               expected.twist[static_cast<std::size_t>(i)].linear);
   }
+}
+
+/// A pass as its definition reads: sampleCost at each sample in path order (each seeded by
+/// the one before), summed with the quadrature weights into the control points (eq. 10–12).
+/// Everything but the last point, whose correction is further projected (finishPass).
+struct ReferencePass {
+  ControlPointTwists twist{};
+  double integratedCost = 0.0;
+  double maxCost = 0.0;
+  int unreachableSamples = 0;
+};
+
+ReferencePass referencePass(const Corrector& c, const Trajectory& t, double uNow, const CorrectorCell& cell) {
+  ReferencePass r;
+  SampleGrid grid;
+  anchoredSamples(uNow, c.parameters().samples, grid);
+  const int firstMovable = t.span(uNow) + 1;
+  JointVector seed = cell.q0;
+  const Mat3 Rt = cell.baseToObject.R.transpose();
+  for (int s = 0; s < grid.count; ++s) {
+    TrajectorySample sample;
+    t.sample(grid.u[static_cast<std::size_t>(s)], sample);
+    Vec6 g;
+    bool outside = false;
+    const double H = c.sampleCost(cell.baseToObject * sample.pose, seed, cell.cameraFrames, g, nullptr, &outside);
+    const double w = grid.weight[static_cast<std::size_t>(s)];
+    r.integratedCost += w * H;
+    r.maxCost = std::max(r.maxCost, H);
+    r.unreachableSamples += outside ? 1 : 0;
+    std::array<Vec3, kActivePoints> gth;
+    sample.orientationSensitivity.transposeTimes(Rt * g.tail<3>(), gth);
+    for (int k = 0; k < kActivePoints; ++k) {
+      const int i = sample.firstIndex + k;
+      if (i < firstMovable) continue;
+      ControlPointTwist& tw = r.twist[static_cast<std::size_t>(i)];
+      tw.linear -= c.parameters().gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * (Rt * g.head<3>());
+      tw.angular -= c.parameters().gain * w * gth[static_cast<std::size_t>(k)];
+    }
+  }
+  return r;
+}
+
+// The pass solves its samples' IK four at a time along the path (solveIkOnBranchChain) and
+// falls back one by one where the chain stops: the result must be the definition's, for
+// trajectories in reach, reshaped at random, dragged out of reach and past the limits.
+TEST(Corrector, APassIsItsSamplesCostsSummedInPathOrder) {
+  CorrectorCell cell;
+  cell.costParams.joint_limits.q_th = JointVector::Constant(1.0);
+  cell.costParams.singularity.epsilon = 0.05;
+  auto corrector = cell.corrector();
+  std::mt19937_64 rng(57);
+  const Trajectory base = cell.initial();
+  int withUnreachable = 0;
+  for (int n = 0; n < 40; ++n) {
+    Trajectory t = n == 0 ? base : test::randomlyReshaped(base, 1, n % 4 == 0 ? 0.8 : 0.15, n % 3 == 0 ? 1.5 : 0.3, rng);
+    const double uNow = n % 2 == 0 ? 0.0 : std::uniform_real_distribution<double>(0.0, 0.9)(rng);
+    const ReferencePass expected = referencePass(*corrector, t, uNow, cell);
+    const CorrectionResult& actual = corrector->fullPass(t, uNow, cell.baseToObject, cell.q0, cell.cameraFrames);
+    withUnreachable += expected.unreachableSamples > 0 ? 1 : 0;
+    ASSERT_EQ(actual.unreachableSamples, expected.unreachableSamples) << "n=" << n;
+    const double scale = std::max(1.0, expected.integratedCost);
+    EXPECT_NEAR(actual.integratedCost, expected.integratedCost, 1e-12 * scale) << "n=" << n;
+    EXPECT_NEAR(actual.maxCost, expected.maxCost, 1e-12 * std::max(1.0, expected.maxCost)) << "n=" << n;
+    for (int i = 0; i + 1 < t.controlPointCount(); ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double size = std::max(1.0, expected.twist[k].linear.norm() + expected.twist[k].angular.norm());
+      EXPECT_LT((actual.twist[k].linear - expected.twist[k].linear).norm(), 1e-10 * size) << "n=" << n << " i=" << i;
+      EXPECT_LT((actual.twist[k].angular - expected.twist[k].angular).norm(), 1e-10 * size) << "n=" << n << " i=" << i;
+    }
+  }
+  EXPECT_GT(withUnreachable, 5);  // the one-by-one fallbacks were exercised
 }
 
 TEST(Corrector, APassDoesNotAllocate) {

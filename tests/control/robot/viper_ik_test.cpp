@@ -4,6 +4,8 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "control/robot/manipulability.hpp"
 #include "control/robot/viper_ik.hpp"
@@ -335,6 +337,160 @@ TEST_F(ViperIk, OnBranchAgreesWithContinuedWithinLimitsAndNeverJumpsBranch) {
     ++checked;
   }
   EXPECT_GT(checked, 500);
+}
+
+/// A path's IK one pose at a time (solveIkOnBranch from the last solution) and the same
+/// through solveIkOnBranchChain, chaining on after each stop as the corrector does.
+struct PathIk {
+  std::vector<IkStatus> status;
+  std::vector<JointVector> q;
+  std::vector<JointTrig> trig;
+  int stops = 0;
+};
+
+PathIk oneByOne(const ViperModel& m, const std::vector<Pose>& path, JointVector seed) {
+  PathIk r;
+  JointTrig seedTrig = jointTrig(m, seed);
+  for (const Pose& T : path) {
+    JointVector q = seed;
+    JointTrig t = seedTrig;
+    r.status.push_back(solveIkOnBranch(m, T, seed, seedTrig, q, t));
+    if (r.status.back() == IkStatus::kOk) {
+      seed = q;
+      seedTrig = t;
+    }
+    r.q.push_back(seed);
+    r.trig.push_back(seedTrig);
+  }
+  return r;
+}
+
+PathIk chained(const ViperModel& m, const std::vector<Pose>& path, JointVector seed) {
+  PathIk r;
+  JointTrig seedTrig = jointTrig(m, seed);
+  const auto n = static_cast<int>(path.size());
+  for (int k = 0; k < n;) {
+    std::array<JointVector, kIkChainLength> q;
+    std::array<JointTrig, kIkChainLength> t;
+    const auto rest = static_cast<std::size_t>(n - k);
+    const int solved = solveIkOnBranchChain(m, std::span<const Pose>(&path[static_cast<std::size_t>(k)], rest), seed,
+                                            seedTrig, q, t);
+    EXPECT_GE(solved, 0);
+    EXPECT_LE(solved, std::min<int>(kIkChainLength, n - k));
+    for (int c = 0; c < solved; ++c) {
+      seed = q[static_cast<std::size_t>(c)];
+      seedTrig = t[static_cast<std::size_t>(c)];
+      r.status.push_back(IkStatus::kOk);
+      r.q.push_back(seed);
+      r.trig.push_back(seedTrig);
+    }
+    k += solved;
+    if (solved == std::min<int>(kIkChainLength, n - k + solved)) continue;
+    ++r.stops;
+    JointVector one = seed;
+    JointTrig oneTrig = seedTrig;
+    r.status.push_back(solveIkOnBranch(m, path[static_cast<std::size_t>(k)], seed, seedTrig, one, oneTrig));
+    if (r.status.back() == IkStatus::kOk) {
+      seed = one;
+      seedTrig = oneTrig;
+    }
+    r.q.push_back(seed);
+    r.trig.push_back(seedTrig);
+    ++k;
+  }
+  return r;
+}
+
+/// Random straight joint-space paths of 24 poses, some through the wrist and elbow singular
+/// sets and past the limits of q4 (limited to ±1.6 rad), some with a non-finite pose, some
+/// whose wrist centre jumps to the other side of the joint-1 axis (the shoulder's branch).
+std::vector<Pose> randomPath(const ViperModel& m, std::mt19937_64& rng, int kind, JointVector& start) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  JointVector a = randomWithinLimits(m.limits(), rng);
+  a[3] = 0.8 * u(rng);
+  JointVector d;
+  for (int i = 0; i < 6; ++i) d[i] = 0.04 * u(rng);
+  if (kind == 1) d[4] = a[4] > 0.0 ? -std::fabs(a[4]) / 12.0 : std::fabs(a[4]) / 12.0;  // across q5 = 0
+  if (kind == 2) a[2] = -m.dh(2).theta_offset - m.forearmAngle() + 0.3, d[2] = -0.03;  // across the elbow set
+  if (kind == 3) d[3] = a[3] > 0.0 ? 0.08 : -0.08;                                        // past the q4 limit
+  std::vector<Pose> path;
+  for (int k = 0; k < 24; ++k) {
+    JointVector q = a + (k + 1) * d;
+    if (kind == 5 && k >= 9) q[0] += 2.5;  // the wrist centre swings past 90° in azimuth
+    path.push_back(flangePose(m, q));
+  }
+  if (kind == 4) path[11].p.x() = std::numeric_limits<double>::quiet_NaN();
+  start = a;
+  return path;
+}
+
+TEST_F(ViperIk, AChainOfPosesSolvedInLanesIsThePathSolvedPoseByPose) {
+  ViperParameters tight = model.parameters();
+  tight.limits.lower[3] = -1.6;
+  tight.limits.upper[3] = 1.6;
+  const ViperModel m(tight);
+  std::mt19937_64 rng(27);
+  int stops = 0, smoothPaths = 0, smoothStops = 0, compared = 0, nearSingular = 0;
+  for (int n = 0; n < 1800; ++n) {
+    const int kind = n % 6;
+    JointVector start;
+    const std::vector<Pose> path = randomPath(m, rng, kind, start);
+    const PathIk expected = oneByOne(m, path, start);
+    const PathIk actual = chained(m, path, start);
+    ASSERT_EQ(actual.status.size(), path.size());
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      ASSERT_EQ(actual.status[k], expected.status[k]) << "n=" << n << " k=" << k;
+      // The same arithmetic in lanes as alone: equal to rounding (FMA contraction may differ).
+      // At a singular set (a lane may land on one: only the seed's distance is checked) the
+      // joints are ill-conditioned and rounding grows; there both must give the pose.
+      const SingularDistance sd = singularDistance(m, expected.q[k]);
+      if (expected.status[k] == IkStatus::kOk && (sd.elbow < 1e-3 || sd.wrist < 1e-3)) {
+        EXPECT_LE(poseError(flangePose(m, actual.q[k]), path[k]), 1e-12) << "n=" << n << " k=" << k;
+        ++nearSingular;
+      } else {
+        EXPECT_LT((actual.q[k] - expected.q[k]).cwiseAbs().maxCoeff(), 1e-13) << "n=" << n << " k=" << k;
+        for (std::size_t i = 0; i < 6; ++i) {
+          EXPECT_NEAR(actual.trig[k].s[i], expected.trig[k].s[i], 1e-13);
+          EXPECT_NEAR(actual.trig[k].c[i], expected.trig[k].c[i], 1e-13);
+        }
+      }
+      ++compared;
+    }
+    stops += actual.stops;
+    if (kind == 0) {
+      // The seed too: pose 0's branch is told by it.
+      const SingularDistance s0 = singularDistance(m, start);
+      bool clear = s0.wrist > 0.15 && s0.elbow > 0.15 && s0.shoulder > 0.15;
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        const SingularDistance s = singularDistance(m, expected.q[k]);
+        clear = clear && s.wrist > 0.15 && s.elbow > 0.15 && s.shoulder > 0.15 && expected.status[k] == IkStatus::kOk;
+      }
+      // Away from the singular sets and the limits nothing is left to the one-by-one solve.
+      if (clear) {
+        ++smoothPaths;
+        smoothStops += actual.stops;
+      }
+    }
+  }
+  EXPECT_GT(smoothPaths, 50);
+  EXPECT_EQ(smoothStops, 0);
+  EXPECT_GT(stops, 300);  // the stops (singular sets, limits, a NaN) were exercised
+  EXPECT_EQ(compared, 1800 * 24);
+  EXPECT_LT(nearSingular, compared / 20);  // the pose-only comparison stays the exception
+}
+
+TEST_F(ViperIk, AChainStopsAtANonFinitePoseAndSolvesNothingFromANonFiniteSeed) {
+  const JointVector q = (model.limits().lower + model.limits().upper) / 2.0 + JointVector::Constant(0.3);
+  std::array<Pose, 4> poses;
+  for (int k = 0; k < 4; ++k) poses[static_cast<std::size_t>(k)] = flangePose(model, q + JointVector::Constant(0.01 * k));
+  poses[2].R(1, 1) = std::numeric_limits<double>::infinity();
+  std::array<JointVector, 4> out;
+  std::array<JointTrig, 4> trig;
+  EXPECT_EQ(solveIkOnBranchChain(model, poses, q, jointTrig(model, q), out, trig), 2);
+  JointVector bad = q;
+  bad[1] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(solveIkOnBranchChain(model, poses, bad, jointTrig(model, q), out, trig), 0);
+  EXPECT_EQ(solveIkOnBranchChain(model, std::span<const Pose>(), q, jointTrig(model, q), out, trig), 0);
 }
 
 }  // namespace

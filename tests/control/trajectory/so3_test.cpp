@@ -96,34 +96,37 @@ TEST(So3, JacobiansMatchCentralDifferences) {
   }
 }
 
-// The spline's small-angle path (no square root, no sin/cos) against libm's closed forms
-// and the general path, across the whole range where it is used.
+// The spline's polynomial path (no square root, no sin/cos) against closed forms in long
+// double (independent of the polynomials, no cancellation at these angles) and against the
+// general path, across the whole range where it is used (θ < kPolynomialAngle).
 TEST(So3, SmallAngleExpAndJacobianCoefficientsMatchTheClosedForms) {
   std::mt19937_64 rng(12);
-  for (int trial = 0; trial < 2000; ++trial) {
-    const Vec3 v = trial == 0 ? Vec3::Zero() : randomRotationVector(rng, so3detail::kSeriesAngle);
+  for (int trial = 0; trial < 4000; ++trial) {
+    // Half the trials below kSeriesAngle, where the general path has its own series.
+    const double bound = trial % 2 == 0 ? so3detail::kSeriesAngle : so3detail::kPolynomialAngle;
+    const Vec3 v = trial == 0 ? Vec3::Zero() : randomRotationVector(rng, bound);
     const double theta = v.norm();
     Quat q;
     double a = 0.0;
     double b = 0.0;
     so3ExpAndLeftJacobianCoefficientsSmall(v, v.squaredNorm(), q, a, b);
     const Eigen::AngleAxisd reference(theta, theta > 0.0 ? Vec3(v / theta) : Vec3::UnitX());
-    EXPECT_LT((q.toRotationMatrix() - reference.toRotationMatrix()).norm(), 2e-16);
-    EXPECT_NEAR(q.norm(), 1.0, 2e-16);
-    EXPECT_NEAR(q.w(), std::cos(0.5 * theta), 2e-16);
+    EXPECT_LT((q.toRotationMatrix() - reference.toRotationMatrix()).norm(), 6e-16) << theta;
+    EXPECT_NEAR(q.norm(), 1.0, 3e-16) << theta;
+    EXPECT_NEAR(q.w(), std::cos(0.5 * theta), 2.5e-16) << theta;
     Quat qg;
     double ag = 0.0;
     double bg = 0.0;
     so3ExpAndLeftJacobianCoefficients(v, qg, ag, bg);
-    EXPECT_LT((q.coeffs() - qg.coeffs()).norm(), 2e-16);
-    EXPECT_NEAR(a, ag, 2e-16);
-    EXPECT_NEAR(b, bg, 2e-16);
+    EXPECT_LT((q.coeffs() - qg.coeffs()).norm(), 4e-16) << theta;
+    EXPECT_NEAR(a, ag, 3e-16) << theta;
     if (theta > 0.02) {
-      // (1 − cos θ)/θ² as 2 sin²(θ/2)/θ² (no cancellation); (θ − sin θ)/θ³ from libm loses
-      // ~eps/θ² to cancellation, hence the range and the tolerance.
-      const double s = std::sin(0.5 * theta);
-      EXPECT_NEAR(a, 2.0 * s * s / (theta * theta), 1e-15);
-      EXPECT_NEAR(b, (theta - std::sin(theta)) / (theta * theta * theta), 2e-12);
+      // (1 − cos θ)/θ² as 2 sin²(θ/2)/θ², and (θ − sin θ)/θ³ in long double, whose 11 extra
+      // bits absorb the cancellation (~eps/θ² relative) down to θ = 0.02.
+      const long double t = theta;
+      const long double s = std::sin(0.5L * t);
+      EXPECT_NEAR(a, static_cast<double>(2.0L * s * s / (t * t)), 3e-16) << theta;
+      EXPECT_NEAR(b, static_cast<double>((t - std::sin(t)) / (t * t * t)), 1e-16) << theta;
     }
   }
 }
