@@ -173,10 +173,11 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
   constexpr int kBlock = kIkChainLength;
   for (int s = next_; s < end; s += kBlock) {
     const int n = end - s < kBlock ? end - s : kBlock;
-    std::array<TrajectorySample, kBlock> sample;
-    std::array<Pose, kBlock> gripper;
-    std::array<ReachProjection, kBlock> reach;
-    std::array<Pose, kBlock> flange;
+    // Members, not locals: their types' initialisers would clear ~2 KiB per block.
+    std::array<TrajectorySample, kBlock>& sample = block_.sample;
+    std::array<Pose, kBlock>& gripper = block_.gripper;
+    std::array<ReachProjection, kBlock>& reach = block_.reach;
+    std::array<Pose, kBlock>& flange = block_.flange;
     for (int k = 0; k < n; ++k) {
       const auto K = static_cast<std::size_t>(k);
       const auto S = static_cast<std::size_t>(s + k);
@@ -193,8 +194,8 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
     }
     std::array<JointVector, kBlock> q;
     std::array<JointTrig, kBlock> trig;
-    std::array<bool, kBlock> solved{};
-    std::array<bool, kBlock> outside{};
+    std::array<bool, kBlock> solved;
+    std::array<bool, kBlock> outside;
     for (int k = 0; k < n;) {
       const auto K = static_cast<std::size_t>(k);
       const auto rest = static_cast<std::size_t>(n - k);

@@ -141,6 +141,14 @@ class Corrector {
   /// basis at u_now. Refilled when the trajectory's control-point count changes.
   std::array<SplineBasis, kMaxSamples> gridBasis_{};
   int gridBasisCount_ = 0;
+  /// The poses of the kIkChainLength samples runSamples works on at once.
+  struct Block {
+    std::array<TrajectorySample, kIkChainLength> sample;
+    std::array<Pose, kIkChainLength> gripper;
+    std::array<ReachProjection, kIkChainLength> reach;
+    std::array<Pose, kIkChainLength> flange;
+  };
+  Block block_;
   PlacedObstacles obstacles_{};  ///< the camera arm's shapes for the current step (a member: ~20 KiB off the stack)
 };
 

@@ -42,12 +42,44 @@ template <typename T>
   return best;
 }
 
+#if defined(__AVX__)
+/// The candidate x + 2pi k nearest ref (k = round((ref - x) / 2pi)) when it settles the
+/// question alone — within [lo, hi], |k| <= 2 and nearer ref than 3 rad, so that every other
+/// candidate is more than 2pi - 3 away — else NaN. Then it is what nearestCongruent picks, bit
+/// for bit (the same x + shift with an exact shift): the usual case along a path, at a fifth
+/// of the work.
+[[gnu::always_inline]] inline detail::Double4 nearestCongruentFast(detail::Double4 x, detail::Double4 ref,
+                                                                   detail::Double4 lo, detail::Double4 hi) noexcept {
+  constexpr double kTwoPi = 6.283185307179586476925;
+  constexpr double kRoundMagic = 6755399441055744.0;  // 1.5 * 2^52: x + it - it rounds x to an integer
+  const detail::Double4 k = ((ref - x) * (1.0 / kTwoPi) + kRoundMagic) - kRoundMagic;
+  const detail::Double4 candidate = x + k * kTwoPi;
+  const auto settles = (candidate >= lo) & (candidate <= hi) & (detail::absOf(k) <= 2.0) &
+                       (detail::absOf(candidate - ref) < 3.0);
+  return settles ? candidate : detail::Double4{} + std::numeric_limits<double>::quiet_NaN();
+}
+#endif
+
 }  // namespace
 
 bool JointLimits::wrapNearest(const JointVector& reference, JointVector& angle) const noexcept {
   JointVector best;
 #if defined(__AVX__)
   using detail::Double4;
+  {
+    const Double4 first = nearestCongruentFast(Double4{angle[0], angle[1], angle[2], angle[3]},
+                                               Double4{reference[0], reference[1], reference[2], reference[3]},
+                                               Double4{lower[0], lower[1], lower[2], lower[3]},
+                                               Double4{upper[0], upper[1], upper[2], upper[3]});
+    const Double4 second = nearestCongruentFast(Double4{angle[4], angle[5], 0.0, 0.0},
+                                                Double4{reference[4], reference[5], 0.0, 0.0},
+                                                Double4{lower[4], lower[5], -1.0, -1.0}, Double4{upper[4], upper[5], 1.0, 1.0});
+    best << first[0], first[1], first[2], first[3], second[0], second[1];
+    if (!best.hasNaN()) {
+      angle = best;
+      return true;
+    }
+  }
   // Joints 0-3 in one register, 4-5 in another padded with a lane that always fits.
   const Double4 first = nearestCongruent(Double4{angle[0], angle[1], angle[2], angle[3]},
                                          Double4{reference[0], reference[1], reference[2], reference[3]},

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -92,4 +93,51 @@ TEST(JointLimits, WrapNearestOfAllJointsAgreesWithTheJointByJointRule) {
 }
 
 }  // namespace
+// Along a path the reference is the previous solution, a small step from a congruent value:
+// the six-joint wrap settles most joints from the nearest candidate alone, and must still pick
+// exactly (bit for bit) what the rule picks, also where that candidate lies
+// just beyond a limit and the next one has to be taken.
+TEST(JointLimits, WrapNearestOfAllJointsAlongAPathIsTheRulesChoiceExactly) {
+  constexpr double kPi = std::numbers::pi;
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int beyond = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    JointLimits l;
+    JointVector angle;
+    JointVector reference;
+    for (int i = 0; i < 6; ++i) {
+      angle[i] = kPi * u(rng);
+      const double k = std::round(u(rng));  // -1, 0, 1
+      reference[i] = angle[i] + 2.0 * kPi * k + 0.2 * u(rng);
+      l.lower[i] = std::min(reference[i], angle[i] + 2.0 * kPi * k) - 2.0 * std::fabs(u(rng));
+      l.upper[i] = std::max(reference[i], angle[i] + 2.0 * kPi * k) + 2.0 * std::fabs(u(rng));
+      if (trial % 4 == 0 && i == trial % 6) {
+        // The nearest candidate just beyond the upper limit.
+        l.upper[i] = angle[i] + 2.0 * kPi * k - 1e-9;
+        l.lower[i] = std::min(l.lower[i], l.upper[i] - 7.0);
+        ++beyond;
+      }
+    }
+    // The rule itself: of x + 2pi k, k = 0, -1, 1, -2, 2, the first nearest within the limits.
+    JointVector expected = angle;
+    bool expectedFound = true;
+    for (int i = 0; i < 6; ++i) {
+      double best = std::numeric_limits<double>::quiet_NaN();
+      for (const double k : {0.0, -1.0, 1.0, -2.0, 2.0}) {
+        const double c = angle[i] + k * 6.283185307179586476925;
+        if (c >= l.lower[i] && c <= l.upper[i] && !(std::fabs(c - reference[i]) >= std::fabs(best - reference[i]))) best = c;
+      }
+      expected[i] = best;
+      expectedFound = expectedFound && !std::isnan(best);
+    }
+    JointVector all = angle;
+    ASSERT_EQ(l.wrapNearest(reference, all), expectedFound) << "trial " << trial;
+    if (expectedFound) {
+      EXPECT_EQ(all, expected) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(beyond, 4000);
+}
+
 }  // namespace isc
