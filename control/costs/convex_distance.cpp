@@ -418,31 +418,34 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, co
 
 void placeShapeInto(PlacedShape& s, const CollisionShape& shape, const Pose& base_T_owner,
                     const Vec3& bounding_centre, double bounding_radius) noexcept {
-  const Pose T = base_T_owner * shape.placement;
+  // base_T_owner * placement formed in place: a local pose copied into s stalled on store
+  // forwarding (a 3×3 written column by column, then read back at once).
+  s.R.noalias() = base_T_owner.R * shape.placement.R;
+  s.p.noalias() = base_T_owner.R * shape.placement.p;
+  s.p += base_T_owner.p;
+  const auto T = [&s](const Vec3& x) -> Vec3 { return s.R * x + s.p; };
   s.kind = shape.kind;
-  s.R = T.R;
-  s.p = T.p;
   s.half_extents = shape.kind == ShapeKind::kBox ? shape.half_extents : Vec3::Zero();
   s.radius = shape.radius;
-  s.centre = T * bounding_centre;
+  s.centre = T(bounding_centre);
   s.bounding_radius = bounding_radius;
   if (shape.kind == ShapeKind::kCapsule) {
-    s.a = T * shape.segment_a;
-    s.b = T * shape.segment_b;
+    s.a = T(shape.segment_a);
+    s.b = T(shape.segment_b);
   } else {
-    s.a = s.b = T.p;
+    s.a = s.b = s.p;
   }
   s.vertex_count = 0;
   if (shape.kind == ShapeKind::kBox) {
-    for (int i = 0; i < 3; ++i) s.axis[static_cast<std::size_t>(i)] = shape.half_extents[i] * T.R.col(i);
+    for (int i = 0; i < 3; ++i) s.axis[static_cast<std::size_t>(i)] = shape.half_extents[i] * s.R.col(i);
     for (std::size_t id = 0; id < 8; ++id) {
-      s.vertex[id] = T.p + ((id & 1) ? s.axis[0] : Vec3(-s.axis[0])) + ((id & 2) ? s.axis[1] : Vec3(-s.axis[1])) +
+      s.vertex[id] = s.p + ((id & 1) ? s.axis[0] : Vec3(-s.axis[0])) + ((id & 2) ? s.axis[1] : Vec3(-s.axis[1])) +
                      ((id & 4) ? s.axis[2] : Vec3(-s.axis[2]));
     }
     s.vertex_count = 8;
   } else if (shape.kind == ShapeKind::kConvexHull) {
     for (int i = 0; i < shape.vertex_count; ++i) {
-      s.vertex[static_cast<std::size_t>(i)] = T * shape.vertices[static_cast<std::size_t>(i)];
+      s.vertex[static_cast<std::size_t>(i)] = T(shape.vertices[static_cast<std::size_t>(i)]);
     }
     s.vertex_count = shape.vertex_count;
   }
