@@ -54,31 +54,43 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
       gripperToFlange_(parameters.flangeToGripper.inverse()),
       tcpIsOffset_(gripperToFlange_.R == Mat3::Identity()) {}
 
-Pose Corrector::flangeTarget(const Pose& baseToGripper) const noexcept {
-  if (!tcpIsOffset_) return baseToGripper * gripperToFlange_;
-  Pose target;
-  target.R = baseToGripper.R;
-  target.p = baseToGripper.R * gripperToFlange_.p + baseToGripper.p;  // as Pose::operator*
-  return target;
+void Corrector::placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept {
+  // base · tool (the gripper pose) · gT_f formed in place: poses returned by value and
+  // copied along stalled on store forwarding (a 3×3 written column by column, read at once).
+  out.gripperPoint.noalias() = base.R * tool.p;
+  out.gripperPoint += base.p;
+  if (tcpIsOffset_) {
+    // A pure-offset TCP: the gripper's rotation is the flange's.
+    flange.R.noalias() = base.R * tool.R;
+    flange.p.noalias() = flange.R * gripperToFlange_.p;
+  } else {
+    const Mat3 gripperR = base.R * tool.R;
+    flange.R.noalias() = gripperR * gripperToFlange_.R;
+    flange.p.noalias() = gripperR * gripperToFlange_.p;
+  }
+  flange.p += out.gripperPoint;
+  // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
+  // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
+  out.excess = projectIntoReach(model_, flange, p_.reachMargin, out.inward);
 }
 
-IkStatus Corrector::solveSample(const ReachProjection& reach, const JointVector& seed, const JointTrig& seedTrig,
+IkStatus Corrector::solveSample(const Pose& flange, double excess, const JointVector& seed, const JointTrig& seedTrig,
                                 JointVector& q, JointTrig& trig, bool& outside) const noexcept {
   // The solution continued from the previous sample: its branch, unless near a singular
   // set (the arm follows a path on one branch; see solveIkOnBranch).
-  IkStatus status = solveIkOnBranch(model_, reach.flange, seed, seedTrig, q, trig);
-  outside = reach.excess > 0.0;
+  IkStatus status = solveIkOnBranch(model_, flange, seed, seedTrig, q, trig);
+  outside = excess > 0.0;
   if (status == IkStatus::kNoSolutionWithinLimits) {
     // That branch leaves the joint limits here: the same branch ignoring the limits (one
     // straight-line solve), and the joint-limit penalty, which keeps growing past the
     // limit, pushes the path back.
-    status = solveIkOnBranch(relaxed_, reach.flange, seed, seedTrig, q, trig);
+    status = solveIkOnBranch(relaxed_, flange, seed, seedTrig, q, trig);
     outside = true;
   }
   return status;
 }
 
-double Corrector::costAt(const Pose& baseToGripper, const ReachProjection& reach, const JointVector& q,
+double Corrector::costAt(const SampleReach& reach, const JointVector& q,
                          const JointTrig& trig, const LinkFrames& cameraFrames, const PlacedObstacles* obstacles,
                          CollisionWarmStart* warm, Vec6& gradient, CostBreakdown* terms) const noexcept {
   LinkFrames frames;
@@ -104,7 +116,7 @@ double Corrector::costAt(const Pose& baseToGripper, const ReachProjection& reach
   // The wrench (force f, torque m) at the wrist centre, moved to the gripper point: the
   // force is the same, the torque gains (p_w − p_g) × f.
   gradient.head<3>() = x.head<3>();
-  gradient.tail<3>() = x.tail<3>() + (J.centre - baseToGripper.p).cross(x.head<3>());
+  gradient.tail<3>() = x.tail<3>() + (J.centre - reach.gripperPoint).cross(x.head<3>());
   double H = h.H;
   if (reach.excess > 0.0) {
     H += p_.reachWeight * reach.excess * reach.excess;
@@ -121,14 +133,14 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
                              Vec6& gradient, CostBreakdown* terms, bool* unreachable,
                              CollisionWarmStart* warm, const PlacedObstacles* obstacles,
                              JointTrig* seedTrig) const noexcept {
-  // A pose out of reach is moved to the nearest reachable one (wrist centre pulled in);
-  // its cost is that pose's H plus k_R e², whose gradient points back into the reach.
-  const ReachProjection reach = projectIntoReach(model_, flangeTarget(baseToGripper), p_.reachMargin);
+  Pose flange;
+  SampleReach reach;
+  placeSample(baseToGripper, Pose{}, flange, reach);
   JointVector q;
   JointTrig trig;
   bool outside = false;
   const IkStatus status =
-      solveSample(reach, seed, seedTrig != nullptr ? *seedTrig : jointTrig(model_, seed), q, trig, outside);
+      solveSample(flange, reach.excess, seed, seedTrig != nullptr ? *seedTrig : jointTrig(model_, seed), q, trig, outside);
   if (unreachable) *unreachable = outside;
   if (status != IkStatus::kOk) {
     // Only non-finite or degenerate input gets here: a defined cost, no push.
@@ -138,7 +150,7 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   }
   seed = q;
   if (seedTrig != nullptr) *seedTrig = trig;
-  return costAt(baseToGripper, reach, q, trig, cameraFrames, obstacles, warm, gradient, terms);
+  return costAt(reach, q, trig, cameraFrames, obstacles, warm, gradient, terms);
 }
 
 void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
@@ -175,8 +187,7 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
     const int n = end - s < kBlock ? end - s : kBlock;
     // Members, not locals: their types' initialisers would clear ~2 KiB per block.
     std::array<TrajectorySample, kBlock>& sample = block_.sample;
-    std::array<Pose, kBlock>& gripper = block_.gripper;
-    std::array<ReachProjection, kBlock>& reach = block_.reach;
+    std::array<SampleReach, kBlock>& reach = block_.reach;
     std::array<Pose, kBlock>& flange = block_.flange;
     for (int k = 0; k < n; ++k) {
       const auto K = static_cast<std::size_t>(k);
@@ -187,10 +198,7 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
       } else {
         snapshot_.sample(grid_.u[S], sample[K]);
       }
-      gripper[K] = baseToObject_ * sample[K].pose;
-      // A pose out of reach is moved to the nearest reachable one (see sampleCost).
-      reach[K] = projectIntoReach(model_, flangeTarget(gripper[K]), p_.reachMargin);
-      flange[K] = reach[K].flange;
+      placeSample(baseToObject_, sample[K].pose, flange[K], reach[K]);
     }
     std::array<JointVector, kBlock> q;
     std::array<JointTrig, kBlock> trig;
@@ -214,14 +222,14 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
       if (k == n) break;
       // The pose the chain stopped at, one by one with sampleCost's fallbacks.
       const auto J = static_cast<std::size_t>(k);
-      solved[J] = solveSample(reach[J], seed_, seedTrig_, q[J], trig[J], outside[J]) == IkStatus::kOk;
+      solved[J] = solveSample(flange[J], reach[J].excess, seed_, seedTrig_, q[J], trig[J], outside[J]) == IkStatus::kOk;
       if (solved[J]) {
         seed_ = q[J];
         seedTrig_ = trig[J];
       }
       ++k;
     }
-    for (int k = 0; k < n; ++k) accumulate(s + k, sample[static_cast<std::size_t>(k)], gripper[static_cast<std::size_t>(k)],
+    for (int k = 0; k < n; ++k) accumulate(s + k, sample[static_cast<std::size_t>(k)],
                                            reach[static_cast<std::size_t>(k)], solved[static_cast<std::size_t>(k)],
                                            outside[static_cast<std::size_t>(k)], q[static_cast<std::size_t>(k)],
                                            trig[static_cast<std::size_t>(k)], cameraFrames);
@@ -229,14 +237,14 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
   next_ = end;
 }
 
-void Corrector::accumulate(int s, const TrajectorySample& sample, const Pose& gripper, const ReachProjection& reach,
+void Corrector::accumulate(int s, const TrajectorySample& sample, const SampleReach& reach,
                            bool solved, bool outside, const JointVector& q, const JointTrig& trig,
                            const LinkFrames& cameraFrames) noexcept {
   Vec6 g;
   CostBreakdown terms;
   double H = p_.reachWeight;  // an IK failure (non-finite or degenerate input only): defined cost, no push
   if (solved) {
-    H = costAt(gripper, reach, q, trig, cameraFrames, &obstacles_, &warm_, g, &terms);
+    H = costAt(reach, q, trig, cameraFrames, &obstacles_, &warm_, g, &terms);
   } else {
     g.setZero();
   }

@@ -24,7 +24,6 @@
 
 #include "control/costs/cost_sum.hpp"
 #include "control/math/types.hpp"
-#include "control/robot/reach.hpp"
 #include "control/robot/viper_ik.hpp"
 #include "control/robot/viper_kinematics.hpp"
 #include "control/robot/viper_model.hpp"
@@ -101,20 +100,27 @@ class Corrector {
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
   void runSamples(int count, const LinkFrames& cameraFrames) noexcept;
   void finishPass() noexcept;
+  /// What a sample's cost needs besides its IK: the gripper point (base frame) and the
+  /// reach projection's excess and inward direction.
+  struct SampleReach {
+    Vec3 gripperPoint;
+    double excess;
+    Vec3 inward;
+  };
   /// Sample s's cost added to the pass being built (its IK already solved, or not: solved).
-  void accumulate(int s, const TrajectorySample& sample, const Pose& gripper, const ReachProjection& reach, bool solved,
-                  bool outside, const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames) noexcept;
+  void accumulate(int s, const TrajectorySample& sample, const SampleReach& reach, bool solved, bool outside,
+                  const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames) noexcept;
 
-  /// gT_f applied: the flange pose that puts the gripper at baseToGripper.
-  Pose flangeTarget(const Pose& baseToGripper) const noexcept;
+  /// The flange target of the gripper pose base · tool (gT_f applied), moved into the reach.
+  void placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept;
   /// The IK of a sample, on the seed's branch, else that branch beyond the limits (outside
-  /// then true, as when the pose was out of reach).
-  IkStatus solveSample(const ReachProjection& reach, const JointVector& seed, const JointTrig& seedTrig,
+  /// then true, as when the pose was out of reach: excess > 0).
+  IkStatus solveSample(const Pose& flange, double excess, const JointVector& seed, const JointTrig& seedTrig,
                        JointVector& q, JointTrig& trig, bool& outside) const noexcept;
   /// H and its pose gradient at a solved sample (the rest of sampleCost).
-  double costAt(const Pose& baseToGripper, const ReachProjection& reach, const JointVector& q, const JointTrig& trig,
-                const LinkFrames& cameraFrames, const PlacedObstacles* obstacles, CollisionWarmStart* warm,
-                Vec6& gradient, CostBreakdown* terms) const noexcept;
+  double costAt(const SampleReach& reach, const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames,
+                const PlacedObstacles* obstacles, CollisionWarmStart* warm, Vec6& gradient,
+                CostBreakdown* terms) const noexcept;
 
   ViperModel model_;
   ViperModel relaxed_;  ///< same geometry, limits ±3π: IK for poses beyond the limits
@@ -144,9 +150,8 @@ class Corrector {
   /// The poses of the kIkChainLength samples runSamples works on at once.
   struct Block {
     std::array<TrajectorySample, kIkChainLength> sample;
-    std::array<Pose, kIkChainLength> gripper;
-    std::array<ReachProjection, kIkChainLength> reach;
     std::array<Pose, kIkChainLength> flange;
+    std::array<SampleReach, kIkChainLength> reach;
   };
   Block block_;
   PlacedObstacles obstacles_{};  ///< the camera arm's shapes for the current step (a member: ~20 KiB off the stack)

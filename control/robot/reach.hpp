@@ -16,5 +16,8 @@ struct ReachProjection {
 /// Wrist centre moved radially (in the plane of joints 2–3, about the shoulder point of
 /// the nearer shoulder configuration) to within [|a2 − L| + margin, a2 + L − margin].
 ReachProjection projectIntoReach(const ViperModel& model, const Pose& flange, double margin) noexcept;
+/// The same in place: moves `flange` (its position only) and returns the excess; inward is
+/// set when the excess is positive.
+double projectIntoReach(const ViperModel& model, Pose& flange, double margin, Vec3& inward) noexcept;
 
 }  // namespace isc
