@@ -22,10 +22,10 @@ Vec3 dampedSolve(const Mat3& M, const Vec3& h, double mu2) noexcept {
                            c02 * b.x() + c12 * b.y() + c22 * b.z());
 }
 
-/// Mᵀ x = h for M with determinant det (Cramer). Inlined: two calls per sample.
-[[gnu::always_inline]] inline Vec3 inverseTransposeTimes(const Mat3& M, double det, const Vec3& h) noexcept {
+/// Mᵀ x = h for M with determinant 1 / inverseDet (Cramer). Inlined: two calls per sample.
+[[gnu::always_inline]] inline Vec3 inverseTransposeTimes(const Mat3& M, double inverseDet, const Vec3& h) noexcept {
   const Vec3 a = M.col(0), b = M.col(1), c = M.col(2);
-  return (h.x() * b.cross(c) + h.y() * c.cross(a) + h.z() * a.cross(b)) / det;
+  return (h.x() * b.cross(c) + h.y() * c.cross(a) + h.z() * a.cross(b)) * inverseDet;
 }
 
 }  // namespace
@@ -59,9 +59,13 @@ Vec6 dampedTransposeSolve(const WristCentreJacobian& J, const JointVector& g, do
 namespace isc {
 
 Vec6 transposeSolve(const WristCentreJacobian& J, const JointVector& g) noexcept {
+  // Both reciprocals up front: the two divisions overlap instead of ending each block's
+  // chain (the second block waits for the first's answer).
+  const double inverseDetB = 1.0 / J.detB;
+  const double inverseDetA = 1.0 / J.detA;
   Vec6 x;
-  x.tail<3>() = inverseTransposeTimes(J.B, J.detB, g.tail<3>());
-  x.head<3>() = inverseTransposeTimes(J.A, J.detA, g.head<3>() - J.C.transpose() * x.tail<3>());
+  x.tail<3>() = inverseTransposeTimes(J.B, inverseDetB, g.tail<3>());
+  x.head<3>() = inverseTransposeTimes(J.A, inverseDetA, g.head<3>() - J.C.transpose() * x.tail<3>());
   return x;
 }
 
