@@ -466,13 +466,19 @@ int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges,
 #if defined(__AVX__)
   using detail::Double4;
   const auto store = [](Lanes& to, Double4 v) { std::memcpy(to.data(), &v, sizeof v); };
-  // Lanes past `count` repeat the first pose: finite, and never read.
+  // Lanes past `count` repeat the first pose: finite, and never read. Each vector built
+  // from its four scalars at once (lane by lane through memory, its reload stalled on
+  // store forwarding).
+  const Pose* lane[kIkChainLength];
+  for (int k = 0; k < kIkChainLength; ++k) lane[k] = &flanges[static_cast<std::size_t>(k < count ? k : 0)];
   std::array<Double4, 9> R;
   std::array<Double4, 3> p;
-  for (int k = 0; k < kIkChainLength; ++k) {
-    const Pose& f = flanges[static_cast<std::size_t>(k < count ? k : 0)];
-    for (std::size_t e = 0; e < 9; ++e) R[e][k] = f.R.data()[e];
-    for (std::size_t i = 0; i < 3; ++i) p[i][k] = f.p[static_cast<Eigen::Index>(i)];
+  for (std::size_t e = 0; e < 9; ++e) {
+    R[e] = Double4{lane[0]->R.data()[e], lane[1]->R.data()[e], lane[2]->R.data()[e], lane[3]->R.data()[e]};
+  }
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto I = static_cast<Eigen::Index>(i);
+    p[i] = Double4{lane[0]->p[I], lane[1]->p[I], lane[2]->p[I], lane[3]->p[I]};
   }
   const Double4 px = p[0] - off * R[6];
   const Double4 py = p[1] - off * R[7];
