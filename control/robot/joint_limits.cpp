@@ -66,28 +66,21 @@ bool JointLimits::wrapNearest(const JointVector& reference, JointVector& angle) 
   JointVector best;
 #if defined(__AVX__)
   using detail::Double4;
-  {
-    const Double4 first = nearestCongruentFast(Double4{angle[0], angle[1], angle[2], angle[3]},
-                                               Double4{reference[0], reference[1], reference[2], reference[3]},
-                                               Double4{lower[0], lower[1], lower[2], lower[3]},
-                                               Double4{upper[0], upper[1], upper[2], upper[3]});
-    const Double4 second = nearestCongruentFast(Double4{angle[4], angle[5], 0.0, 0.0},
-                                                Double4{reference[4], reference[5], 0.0, 0.0},
-                                                Double4{lower[4], lower[5], -1.0, -1.0}, Double4{upper[4], upper[5], 1.0, 1.0});
-    best << first[0], first[1], first[2], first[3], second[0], second[1];
-    if (!best.hasNaN()) {
-      angle = best;
-      return true;
-    }
-  }
   // Joints 0-3 in one register, 4-5 in another padded with a lane that always fits.
-  const Double4 first = nearestCongruent(Double4{angle[0], angle[1], angle[2], angle[3]},
-                                         Double4{reference[0], reference[1], reference[2], reference[3]},
-                                         Double4{lower[0], lower[1], lower[2], lower[3]},
-                                         Double4{upper[0], upper[1], upper[2], upper[3]});
-  const Double4 second = nearestCongruent(Double4{angle[4], angle[5], 0.0, 0.0}, Double4{reference[4], reference[5], 0.0, 0.0},
-                                          Double4{lower[4], lower[5], -1.0, -1.0}, Double4{upper[4], upper[5], 1.0, 1.0});
-  best << first[0], first[1], first[2], first[3], second[0], second[1];
+  const auto inLanes = [&](auto rule) {
+    const Double4 first = rule(Double4{angle[0], angle[1], angle[2], angle[3]},
+                               Double4{reference[0], reference[1], reference[2], reference[3]},
+                               Double4{lower[0], lower[1], lower[2], lower[3]}, Double4{upper[0], upper[1], upper[2], upper[3]});
+    const Double4 second = rule(Double4{angle[4], angle[5], 0.0, 0.0}, Double4{reference[4], reference[5], 0.0, 0.0},
+                                Double4{lower[4], lower[5], -1.0, -1.0}, Double4{upper[4], upper[5], 1.0, 1.0});
+    best << first[0], first[1], first[2], first[3], second[0], second[1];
+  };
+  inLanes([](Double4 x, Double4 ref, Double4 lo, Double4 hi) { return nearestCongruentFast(x, ref, lo, hi); });
+  if (!best.hasNaN()) {
+    angle = best;
+    return true;
+  }
+  inLanes([](Double4 x, Double4 ref, Double4 lo, Double4 hi) { return nearestCongruent(x, ref, lo, hi); });
 #else
   for (int i = 0; i < 6; ++i) best[i] = nearestCongruent(angle[i], reference[i], lower[i], upper[i]);
 #endif

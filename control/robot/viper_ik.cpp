@@ -383,6 +383,28 @@ SeedBranch seedBranch(const ViperModel& model, const JointTrig& t) noexcept {
   return {sinDelta, t.s[4], t.c[0], t.s[0]};
 }
 
+/// The shoulder, elbow and wrist a branch is told by (±1 each, as solveBranch takes them).
+struct BranchSigns {
+  double shoulder;
+  double elbow;
+  double wrist;
+  bool operator==(const BranchSigns&) const = default;
+};
+
+/// The branch `seed` tells for a pose whose wrist centre is (pwx, pwy, ·) at rho from the
+/// joint-1 axis: the signs of sin(delta) and sin(theta5), and the shoulder with theta1
+/// within 90° of facing the wrist centre or turned by pi. False when the seed or the pose
+/// is within kNearSingular of a singular set, where branches meet and every one is searched.
+bool toldBranch(const SeedBranch& seed, double pwx, double pwy, double rho, BranchSigns& out) noexcept {
+  if (std::fabs(seed.sinDelta) < kNearSingular || std::fabs(seed.sinTheta5) < kNearSingular || rho < kNearSingular) {
+    return false;
+  }
+  out.shoulder = seed.cosTheta1 * pwx + seed.sinTheta1 * pwy > 0.0 ? 1.0 : -1.0;
+  out.elbow = seed.sinDelta >= 0.0 ? 1.0 : -1.0;
+  out.wrist = seed.sinTheta5 >= 0.0 ? 1.0 : -1.0;
+  return true;
+}
+
 /// The seed's branch; `searched` tells whether the answer already comes from the full
 /// search (near a singular set, or this shoulder out of reach), so that no caller repeats it.
 IkStatus continueBranch(const ViperModel& model, const Pose& flange, const JointVector& seed,
@@ -390,20 +412,16 @@ IkStatus continueBranch(const ViperModel& model, const Pose& flange, const Joint
                         bool& searched) noexcept {
   searched = false;
   if (!flange.R.allFinite() || !flange.p.allFinite() || !seed.allFinite()) return IkStatus::kUnreachable;
-  // The seed's branch from the signs of sin(delta), sin(theta5) and cos(theta1 - facing).
-  const double sinDelta = branch.sinDelta;
-  const double sinTheta5 = branch.sinTheta5;
   const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
-  if (std::fabs(sinDelta) < kNearSingular || std::fabs(sinTheta5) < kNearSingular || rho < kNearSingular) {
+  BranchSigns signs;
+  if (!toldBranch(branch, pw.x(), pw.y(), rho, signs)) {
     searched = true;
     return nearestWithTrig(model, flange, seed, out, trig, tol);
   }
-  // The seed's shoulder: theta1 within 90° of facing the wrist centre, or turned by pi.
-  const double shoulderSign = branch.cosTheta1 * pw.x() + branch.sinTheta1 * pw.y() > 0.0 ? 1.0 : -1.0;
   JointVector q;
-  const IkStatus status = solveBranch(model, flange, pw, rho, seed, tol, shoulderSign, sinDelta >= 0.0 ? 1.0 : -1.0,
-                                      sinTheta5 >= 0.0 ? 1.0 : -1.0, q, trig);
+  const IkStatus status =
+      solveBranch(model, flange, pw, rho, seed, tol, signs.shoulder, signs.elbow, signs.wrist, q, trig);
   if (status == IkStatus::kOk) {
     out = q;
     return status;
@@ -459,10 +477,11 @@ int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges,
   Lanes c3;
   std::array<bool, kIkChainLength> ok;
   const auto wristCentre = [&](const Pose& f, int i) { return f.p[i] - off * f.R(i, 2); };
-  const double shoulderSign =
-      first.cosTheta1 * wristCentre(flanges[0], 0) + first.sinTheta1 * wristCentre(flanges[0], 1) > 0.0 ? 1.0 : -1.0;
-  const double elbowSign = first.sinDelta >= 0.0 ? 1.0 : -1.0;
-  const double wristSign = first.sinTheta5 >= 0.0 ? 1.0 : -1.0;
+  const double pwx0 = wristCentre(flanges[0], 0);
+  const double pwy0 = wristCentre(flanges[0], 1);
+  BranchSigns chainSigns;
+  if (!toldBranch(first, pwx0, pwy0, std::sqrt(pwx0 * pwx0 + pwy0 * pwy0), chainSigns)) return 0;  // the first is searched
+  const double shoulderSign = chainSigns.shoulder, elbowSign = chainSigns.elbow, wristSign = chainSigns.wrist;
 #if defined(__AVX__)
   using detail::Double4;
   const auto store = [](Lanes& to, Double4 v) { std::memcpy(to.data(), &v, sizeof v); };
@@ -525,15 +544,11 @@ int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges,
     const auto K = static_cast<std::size_t>(k);
     const Pose& f = flanges[K];
     if (!f.R.allFinite() || !f.p.allFinite()) return k;
-    const SeedBranch branch = k == 0 ? first : seedBranch(model, trig[K - 1]);
-    if (std::fabs(branch.sinDelta) < kNearSingular || std::fabs(branch.sinTheta5) < kNearSingular ||
-        rho[K] < kNearSingular) {
+    BranchSigns signs;
+    if (!toldBranch(k == 0 ? first : seedBranch(model, trig[K - 1]), pw[0][K], pw[1][K], rho[K], signs) ||
+        !(signs == chainSigns) || !ok[K]) {
       return k;
     }
-    const bool sameBranch =
-        (branch.cosTheta1 * pw[0][K] + branch.sinTheta1 * pw[1][K] > 0.0 ? 1.0 : -1.0) == shoulderSign &&
-        (branch.sinDelta >= 0.0 ? 1.0 : -1.0) == elbowSign && (branch.sinTheta5 >= 0.0 ? 1.0 : -1.0) == wristSign;
-    if (!sameBranch || !ok[K]) return k;
     double angles[6];
     std::array<double, 6> ys;
     std::array<double, 6> xs;
