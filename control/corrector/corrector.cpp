@@ -200,41 +200,45 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
       }
       placeSample(baseToObject_, sample[K].pose, flange[K], reach[K]);
     }
-    std::array<JointVector, kBlock> q;
-    std::array<JointTrig, kBlock> trig;
-    std::array<bool, kBlock> solved;
-    std::array<bool, kBlock> outside;
-    for (int k = 0; k < n;) {
+    solveBlock(n);
+    for (int k = 0; k < n; ++k) {
       const auto K = static_cast<std::size_t>(k);
-      const auto rest = static_cast<std::size_t>(n - k);
-      const int chained = solveIkOnBranchChain(model_, std::span<const Pose>(&flange[K], rest), seed_, seedTrig_,
-                                               std::span<JointVector>(&q[K], rest), std::span<JointTrig>(&trig[K], rest));
-      for (int c = k; c < k + chained; ++c) {
-        const auto C = static_cast<std::size_t>(c);
-        solved[C] = true;
-        outside[C] = reach[C].excess > 0.0;
-      }
-      k += chained;
-      if (chained > 0) {
-        seed_ = q[static_cast<std::size_t>(k - 1)];
-        seedTrig_ = trig[static_cast<std::size_t>(k - 1)];
-      }
-      if (k == n) break;
-      // The pose the chain stopped at, one by one with sampleCost's fallbacks.
-      const auto J = static_cast<std::size_t>(k);
-      solved[J] = solveSample(flange[J], reach[J].excess, seed_, seedTrig_, q[J], trig[J], outside[J]) == IkStatus::kOk;
-      if (solved[J]) {
-        seed_ = q[J];
-        seedTrig_ = trig[J];
-      }
-      ++k;
+      accumulate(s + k, sample[K], reach[K], block_.solved[K], block_.outside[K], block_.q[K], block_.trig[K],
+                 cameraFrames);
     }
-    for (int k = 0; k < n; ++k) accumulate(s + k, sample[static_cast<std::size_t>(k)],
-                                           reach[static_cast<std::size_t>(k)], solved[static_cast<std::size_t>(k)],
-                                           outside[static_cast<std::size_t>(k)], q[static_cast<std::size_t>(k)],
-                                           trig[static_cast<std::size_t>(k)], cameraFrames);
   }
   next_ = end;
+}
+
+void Corrector::solveBlock(int n) noexcept {
+  // As one chain along the path while it holds (solveIkOnBranchChain); the pose it stops
+  // at one by one with sampleCost's fallbacks, then the chain again from there.
+  for (int k = 0; k < n;) {
+    const auto K = static_cast<std::size_t>(k);
+    const auto rest = static_cast<std::size_t>(n - k);
+    const int chained =
+        solveIkOnBranchChain(model_, std::span<const Pose>(&block_.flange[K], rest), seed_, seedTrig_,
+                             std::span<JointVector>(&block_.q[K], rest), std::span<JointTrig>(&block_.trig[K], rest));
+    for (int c = k; c < k + chained; ++c) {
+      const auto C = static_cast<std::size_t>(c);
+      block_.solved[C] = true;
+      block_.outside[C] = block_.reach[C].excess > 0.0;
+    }
+    k += chained;
+    if (chained > 0) {
+      seed_ = block_.q[static_cast<std::size_t>(k - 1)];
+      seedTrig_ = block_.trig[static_cast<std::size_t>(k - 1)];
+    }
+    if (k == n) break;
+    const auto J = static_cast<std::size_t>(k);
+    block_.solved[J] = solveSample(block_.flange[J], block_.reach[J].excess, seed_, seedTrig_, block_.q[J],
+                                   block_.trig[J], block_.outside[J]) == IkStatus::kOk;
+    if (block_.solved[J]) {
+      seed_ = block_.q[J];
+      seedTrig_ = block_.trig[J];
+    }
+    ++k;  // every round moves on by at least one pose
+  }
 }
 
 void Corrector::accumulate(int s, const TrajectorySample& sample, const SampleReach& reach,

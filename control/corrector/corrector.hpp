@@ -100,6 +100,8 @@ class Corrector {
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
   void runSamples(int count, const LinkFrames& cameraFrames) noexcept;
   void finishPass() noexcept;
+  /// The IK of the block's first n samples, in path order from seed_ (which it advances).
+  void solveBlock(int n) noexcept;
   /// What a sample's cost needs besides its IK: the gripper point (base frame) and the
   /// reach projection's excess and inward direction.
   struct SampleReach {
@@ -152,6 +154,11 @@ class Corrector {
     std::array<TrajectorySample, kIkChainLength> sample;
     std::array<Pose, kIkChainLength> flange;
     std::array<SampleReach, kIkChainLength> reach;
+    // Their IK (solveBlock): q and trig where solved; outside as sampleCost reports it.
+    std::array<JointVector, kIkChainLength> q;
+    std::array<JointTrig, kIkChainLength> trig;
+    std::array<bool, kIkChainLength> solved;
+    std::array<bool, kIkChainLength> outside;
   };
   Block block_;
   PlacedObstacles obstacles_{};  ///< the camera arm's shapes for the current step (a member: ~20 KiB off the stack)
