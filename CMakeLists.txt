@@ -30,6 +30,8 @@ add_compile_options(-ffp-contract=fast)
 # libm call for negative arguments on the hot paths (IK, spline, collision).
 add_compile_options(-fno-math-errno)
 
+# Before any install() rule: CMAKE_INSTALL_DATADIR and friends must be set when they are used.
+include(GNUInstallDirs)
 include(cmake/IscWarnings.cmake)
 include(cmake/IscSanitizers.cmake)
 include(cmake/IscEmbed.cmake)
@@ -42,6 +44,14 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+# SHA-256 of the inputs (provenance); docs/dependencies.md.
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# The tools' command lines and JSON outputs (docs/dependencies.md); never in the loop.
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(nlohmann_json 3.10 REQUIRED CONFIG)
+
+include(cmake/IscBuildInfo.cmake)
 
 add_subdirectory(control)
 add_subdirectory(hal)

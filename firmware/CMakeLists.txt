@@ -11,11 +11,12 @@ isc_embed_text(isc_firmware default_system_config "${PROJECT_SOURCE_DIR}/config/
 target_include_directories(isc_firmware PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
-target_link_libraries(isc_firmware PUBLIC isc::control isc::hal tomlplusplus::tomlplusplus PRIVATE isc_warnings)
+target_link_libraries(isc_firmware PUBLIC isc::control isc::hal isc_build_info tomlplusplus::tomlplusplus
+                                   PRIVATE PkgConfig::SODIUM isc_warnings)
 set_target_properties(isc_firmware PROPERTIES EXPORT_NAME firmware)
 install(TARGETS isc_firmware EXPORT iscTargets)
 
 # The composition root: the only place that links the real drivers.
 add_executable(isc-firmware main.cpp hardware_devices.cpp)
-target_link_libraries(isc-firmware PRIVATE isc::firmware isc::drivers isc_warnings)
+target_link_libraries(isc-firmware PRIVATE isc::firmware isc::drivers isc_tool_common isc_warnings)
 install(TARGETS isc-firmware)

@@ -41,6 +41,9 @@ endif()
 if(ISC_BUILD_TESTS)
   add_test(NAME IscSim.ContractDeterminismAndBadScenario
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_test.sh $<TARGET_FILE:isc-sim>)
+  add_test(NAME IscSim.InstalledUsesItsInstalledPlotScript
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/installed_plot_script_test.sh ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/short.toml)
 
   # The paper's experiments, whole, at full telemetry rate (docs/experiments.md, "Tests").
   # About 10 s each in Release; the sanitizer tree (-O1, ASan) would take minutes, so there
@@ -65,6 +68,23 @@ if(ISC_BUILD_TESTS)
 endif()
 
 if(ISC_BUILD_TESTS)
+  # Every executable's command line (--help, --version, exit 2) and the scripts' --help.
+  add_test(NAME Tools.CommandLineContract
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/cli_contract_test.sh ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-audit>
+                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>)
+  add_test(NAME IscFirmware.ExitCodes
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_exit_test.sh
+                   $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)
+  add_test(NAME IscAudit.ExitCodeFollowsTheGate
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/audit/isc_audit_gate_test.sh $<TARGET_FILE:isc-audit>)
+  if(NOT ISC_SANITIZE)
+    # README's main command on a fresh clone (experiment 2 in full: Release only, like the experiments).
+    add_test(NAME RunDemo.OnAFreshClone
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo/run_demo_clone_test.sh ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR})
+    set_tests_properties(RunDemo.OnAFreshClone PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+  endif()
   add_test(NAME IscRecord.DrainsTheFirmwaresTelemetryRing
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/record/isc_record_test.sh
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-record> ${PROJECT_SOURCE_DIR}/config/sim.toml)

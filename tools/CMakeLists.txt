@@ -1,6 +1,13 @@
 # Command-line tools integrators use offline and on the cell.
+
+# What every executable shares: the command line (CLI11: --help, --version, exit code 2),
+# checked output files, starting a helper without a shell.
+add_library(isc_tool_common STATIC common/command_line.cpp common/output_file.cpp common/spawn.cpp)
+target_include_directories(isc_tool_common PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(isc_tool_common PUBLIC CLI11::CLI11 isc_build_info PRIVATE isc_warnings)
+
 add_library(isc_kin_cli STATIC kin/kin_cli.cpp)
-target_link_libraries(isc_kin_cli PUBLIC isc::firmware PRIVATE isc_warnings)
+target_link_libraries(isc_kin_cli PUBLIC isc::firmware isc_tool_common PRIVATE isc_warnings)
 target_include_directories(isc_kin_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
 add_executable(isc-kin kin/main.cpp)
@@ -8,15 +15,15 @@ target_link_libraries(isc-kin PRIVATE isc_kin_cli isc_warnings)
 install(TARGETS isc-kin)
 
 add_executable(isc-record record/main.cpp)
-target_link_libraries(isc-record PRIVATE isc::firmware isc_warnings)
+target_link_libraries(isc-record PRIVATE isc::firmware isc_tool_common isc_warnings)
 install(TARGETS isc-record)
 
 add_library(isc_scenario STATIC sim/scenario.cpp)
 target_link_libraries(isc_scenario PUBLIC isc::firmware PRIVATE isc_warnings)
 target_include_directories(isc_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
-add_executable(isc-sim sim/main.cpp)
-target_link_libraries(isc-sim PRIVATE isc_scenario isc_warnings)
+add_executable(isc-sim sim/main.cpp sim/plan_costs.cpp)
+target_link_libraries(isc-sim PRIVATE isc_scenario isc_tool_common nlohmann_json::nlohmann_json isc_warnings)
 # GCC 12 reports a false -Wrestrict on std::string concatenation (GCC bug 105329).
 target_compile_options(isc-sim PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # Debian's interpreter, where python3-matplotlib lives (a pyenv or venv python3 earlier in
@@ -37,7 +44,8 @@ target_include_directories(isc_heap_counter PUBLIC $<BUILD_INTERFACE:${PROJECT_S
 target_link_libraries(isc_heap_counter PRIVATE isc_warnings)
 
 add_executable(isc-audit audit/main.cpp)
-target_link_libraries(isc-audit PRIVATE isc::firmware isc_heap_counter isc_warnings)
+target_link_libraries(isc-audit PRIVATE isc::firmware isc_heap_counter isc_tool_common nlohmann_json::nlohmann_json
+                                        isc_warnings)
 target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)
 

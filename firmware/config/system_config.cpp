@@ -358,18 +358,14 @@ SystemConfig parseSystemConfig(std::string_view text, const std::string& file, c
   TomlReader reader = TomlReader::parse(text, file);
   SystemConfig config;
   config.file = file;
+  config.sourceText = std::string(text);
   readSystemConfig(reader, directory, config);
   reader.finish();
   return config;
 }
 
 SystemConfig loadSystemConfig(const std::string& path) {
-  TomlReader reader = TomlReader::parseFile(path);
-  SystemConfig config;
-  config.file = path;
-  readSystemConfig(reader, directoryOf(path), config);
-  reader.finish();
-  return config;
+  return parseSystemConfig(readConfigText(path), path, directoryOf(path));
 }
 
 SystemConfig defaultSystemConfig() {

@@ -75,7 +75,8 @@ struct HardwareConfig {
 };
 
 struct SystemConfig {
-  std::string file;     ///< where it came from (for messages)
+  std::string file;        ///< where it came from (for messages)
+  std::string sourceText;  ///< the text it was parsed from (its SHA-256 is the run's provenance)
   std::string hal = "sim";
   RealtimeConfig realtime;
   ControllerConfig controller;

@@ -1,7 +1,13 @@
 #include "firmware/config/toml_reader.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <sstream>
 
 namespace isc {
@@ -46,12 +52,53 @@ TomlReader TomlReader::parse(std::string_view text, std::string file) {
   return TomlReader(std::move(root), table, std::move(file), "");
 }
 
+std::string readConfigText(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO must not wait for a writer; fstat then tells what it is.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw ConfigError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) {
+    const int err = errno;
+    ::close(fd);
+    throw ConfigError(path, "", std::string("cannot stat the file: ") + std::strerror(err));
+  }
+  const char* kind = S_ISDIR(st.st_mode) ? "a directory" : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "a device"
+                     : S_ISFIFO(st.st_mode) ? "a pipe" : S_ISSOCK(st.st_mode) ? "a socket" : nullptr;
+  if (kind != nullptr) {
+    ::close(fd);
+    throw ConfigError(path, "", std::string("is ") + kind + ", not a regular configuration file");
+  }
+  if (st.st_size > static_cast<off_t>(kMaxConfigBytes)) {
+    ::close(fd);
+    throw ConfigError(path, "", "is " + std::to_string(st.st_size) + " bytes, larger than any configuration (" +
+                                    std::to_string(kMaxConfigBytes) + " bytes at most)");
+  }
+  std::string text(static_cast<std::size_t>(st.st_size), '\0');
+  std::size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + got, text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      ::close(fd);
+      throw ConfigError(path, "", std::string("cannot read the file: ") + (n == 0 ? "it shrank while read" : std::strerror(err)));
+    }
+    got += static_cast<std::size_t>(n);
+  }
+  ::close(fd);
+  bool setting = false;  // a non-blank line outside a comment
+  for (std::size_t i = 0; i < text.size() && !setting;) {
+    const std::size_t end = std::min(text.find('\n', i), text.size());
+    const std::size_t first = text.find_first_not_of(" \t\r", i);
+    setting = first < end && text[first] != '#';
+    i = end + 1;
+  }
+  if (!setting) throw ConfigError(path, "", "is empty (no setting in it): refusing to run on defaults");
+  return text;
+}
+
 TomlReader TomlReader::parseFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, "", "cannot open the file");
-  std::ostringstream content;
-  content << in.rdbuf();
-  return parse(content.str(), path);
+  return parse(readConfigText(path), path);
 }
 
 TomlReader::TomlReader(std::shared_ptr<const toml::table> root, const toml::table& table, std::string file,
@@ -74,9 +121,39 @@ const toml::node* TomlReader::find(std::string_view key) {
   return n;
 }
 
+namespace {
+
+/// Optimal string alignment distance (Damerau–Levenshtein without repeated edits): how
+/// many typing mistakes turn a into b. Keys are short; this is start-up only.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+}  // namespace
+
 const toml::node& TomlReader::require(std::string_view key) {
   const toml::node* n = find(key);
-  if (!n) fail(key, "missing required key");
+  if (!n) {
+    // A misspelt key is the likelier story than a forgotten one: name the key that is
+    // there (and unread) rather than the one that is missing.
+    for (const auto& [other, value] : *table_) {
+      const std::string_view name = other.str();
+      if (used_.count(name) == 0 && editDistance(name, key) <= 2) {
+        fail(name, "unknown key (did you mean '" + std::string(key) + "'?)");
+      }
+    }
+    fail(key, "missing required key");
+  }
   return *n;
 }
 

@@ -20,6 +20,15 @@ struct Range {
   double max;
 };
 
+/// Configuration files are small: anything larger is not one (and /dev/zero never ends).
+inline constexpr std::size_t kMaxConfigBytes = 1 << 20;
+
+/// The text of a configuration file: a regular file (symlinks followed) of at most
+/// kMaxConfigBytes holding at least one setting. A directory, a device, a pipe
+/// (/dev/stdin), an empty or comment-only file is a ConfigError naming the path, so an
+/// empty /etc/isc/cell.toml can never quietly run the code defaults.
+std::string readConfigText(const std::string& path);
+
 /// The directory part of a file path ("." for a bare file name): where relative paths
 /// inside that config file are resolved.
 std::string directoryOf(const std::string& path);

@@ -25,8 +25,10 @@ bool preemptRt(std::string& detail) {
   }
   utsname u{};
   uname(&u);
-  detail = std::string(u.release) + " " + u.version;
-  return std::strstr(u.version, "PREEMPT_RT") != nullptr;
+  const bool isRt = std::strstr(u.version, "PREEMPT_RT") != nullptr;
+  // Say plainly which way it is: a bare "PREEMPT_DYNAMIC" version string reads like a yes.
+  detail = std::string(isRt ? "" : "missing: this kernel is ") + u.release + " " + u.version;
+  return isRt;
 }
 
 void prefaultStack() {

@@ -4,6 +4,23 @@
 
 namespace isc {
 
+const char* faultName(FaultCode c) noexcept {
+  switch (c) {
+    case FaultCode::kNone: return "none";
+    case FaultCode::kVisionStale: return "vision_stale";
+    case FaultCode::kVisionLost: return "vision_lost";
+    case FaultCode::kHapticLinkLost: return "haptic_link_lost";
+    case FaultCode::kDeadmanReleased: return "deadman_released";
+    case FaultCode::kDriveFault: return "drive_fault";
+    case FaultCode::kDriveLinkLost: return "drive_link_lost";
+    case FaultCode::kNonFiniteInput: return "non_finite_input";
+    case FaultCode::kOutputRejected: return "output_rejected";
+    case FaultCode::kDeadlineMisses: return "deadline_misses";
+    case FaultCode::kEStop: return "estop";
+  }
+  return "unknown";
+}
+
 std::string_view telemetryCsvHeader() noexcept {
   return "t,u,lambda_1,lambda_2,lambda_3,lambda_u,f_1,f_2,f_3,H,H_JL,H_S,H_C,H_traj,"
          "q_1,q_2,q_3,q_4,q_5,q_6,qcmd_1,qcmd_2,qcmd_3,qcmd_4,qcmd_5,qcmd_6,"

@@ -23,6 +23,9 @@ enum class FaultCode : std::uint16_t {
   kEStop = 10,             ///< e-stop input: safe stop until an explicit reset
 };
 
+/// The fault's name in docs/telemetry.md and summary.json ("vision_stale", …).
+const char* faultName(FaultCode code) noexcept;
+
 struct TelemetryRecord {
   std::uint64_t tick = 0;
   double t = 0.0;  ///< s since start

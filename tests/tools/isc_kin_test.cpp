@@ -90,8 +90,31 @@ TEST(IscKin, BadArgumentsExitTwoWithUsage) {
            {"fk", "1", "2", "3", "4", "5", "nan"}, {"--batch", "extra"}}) {
     const Result r = kin(args);
     EXPECT_EQ(r.code, 2) << (args.empty() ? "" : args[0]);
-    EXPECT_NE(r.err.find("usage"), std::string::npos);
+    EXPECT_NE(r.err.find("sage"), std::string::npos) << r.err;  // "usage:" or CLI11's "Usage:"
   }
+}
+
+TEST(IscKin, HelpAndVersionGoToStdoutAndExitZero) {
+  const Result help = kin({"--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("Exit codes"), std::string::npos) << help.out;
+  EXPECT_TRUE(help.err.empty());
+  const Result version = kin({"--version"});
+  EXPECT_EQ(version.code, 0);
+  EXPECT_EQ(version.out.rfind("isc-kin (isc ", 0), 0u) << version.out;
+  EXPECT_NE(version.out.find("commit "), std::string::npos) << version.out;
+}
+
+TEST(IscKin, UnknownOptionExitsTwo) {
+  const Result r = kin({"--frobnicate"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--frobnicate"), std::string::npos) << r.err;
+}
+
+TEST(IscKin, BatchOfGoodLinesExitsZero) {
+  const Result r = kin({"--batch"}, "fk 0 0 0 0 0 0\njac 0.1 0.2 0.3 0.4 0.5 0.6\n");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
 TEST(IscKin, BatchAnswersEveryLineInOrderAndReportsMalformedOnes) {
@@ -103,7 +126,8 @@ TEST(IscKin, BatchAnswersEveryLineInOrderAndReportsMalformedOnes) {
       "fk 1 2\n"
       "fk 0.1 -0.8 1.9 0.4 0.7 -0.3\n";
   const Result r = kin({"--batch"}, input);
-  ASSERT_EQ(r.code, 0);
+  ASSERT_EQ(r.code, 1);  // three lines failed: the exit code says so
+  EXPECT_NE(r.err.find("3 requests failed"), std::string::npos) << r.err;
   std::istringstream lines(r.out);
   std::vector<std::string> out;
   for (std::string l; std::getline(lines, l);) out.push_back(l);

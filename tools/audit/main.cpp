@@ -1,8 +1,9 @@
-// isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json] [--period-us N]
+// isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json] [--period-us N] [--no-gate]
 // Runs the firmware's own tick (same code, same config) against the simulated devices and
 // reports per-phase and whole-tick compute time (min, median, p99, p99.9, max), wake-up
 // latency (real-time mode), deadline misses, heap allocations and page faults inside the
 // loop, the stack high-water mark, and the worst tick's phase breakdown. docs/timing.md.
+// Exits 1 when an audited goal fails (allocations, page faults, deadline misses), unless --no-gate.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -14,25 +15,22 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "firmware/config/system_config.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/realtime.hpp"
 #include "firmware/sim/sim_cell.hpp"
+#include "tools/common/command_line.hpp"
 #include "tools/common/heap_counter.hpp"
 
 namespace {
 
-const char* const kUsage =
-    "usage: isc-audit [--config FILE] [--ticks N] [--realtime | --fast] [--worst-case] [--json] [--period-us N]\n"
-    "  --ticks       ticks to run (default 100000)\n"
-    "  --realtime    one tick per period on clock_nanosleep, SCHED_FIFO when permitted\n"
-    "  --fast        back to back, as fast as possible (default)\n"
-    "  --worst-case  every cost active at once: joint-limit and singularity bands and obstacles\n"
-    "                reached along the whole trajectory\n"
-    "  --json        machine-readable report\n"
-    "  --period-us   loop period instead of the config's (100..10000 us; 250 = 4 kHz): the\n"
-    "                real-time period, and what a fast-mode tick must fit in\n";
+const char* const kFooter =
+    "Exit codes: 0 every audited goal met (0 heap allocations, 0 page faults, 0 deadline misses in the\n"
+    "loop); 1 a goal failed (named on stderr; --no-gate reports without failing) or the run failed;\n"
+    "2 bad arguments. In --fast mode a deadline miss is a tick whose compute exceeded the period.";
 
 /// The operator keeps reshaping the trajectory and moving along it: every part works.
 struct BusyHand : isc::HandScript {
@@ -80,11 +78,8 @@ Stats statsOf(std::vector<double> v) {
   return s;
 }
 
-std::string json(const Stats& s) {
-  char b[256];
-  std::snprintf(b, sizeof b, "{\"min\": %.3f, \"median\": %.3f, \"p99\": %.3f, \"p999\": %.3f, \"max\": %.3f}", s.min,
-                s.median, s.p99, s.p999, s.max);
-  return b;
+nlohmann::ordered_json json(const Stats& s) {
+  return {{"min", s.min}, {"median", s.median}, {"p99", s.p99}, {"p999", s.p999}, {"max", s.max}};
 }
 
 long pageFaults() {
@@ -115,39 +110,37 @@ constexpr unsigned char kPaint = 0xA5;
 
 std::atomic<bool> g_stop{false};
 
+std::string joined(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"Timing audit: the firmware's own tick against the simulated devices, phase by phase."};
+  isc::cli::configure(app, "isc-audit", kFooter);
   std::string configPath;
   long long ticks = 100000;
-  bool realtime = false, worst = false, asJson = false;
+  bool realtime = false, fast = false, worst = false, asJson = false, noGate = false;
   long long periodUs = 0;  // 0: the config's
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--config" && i + 1 < argc) configPath = argv[++i];
-    else if (a == "--ticks" && i + 1 < argc) {
-      char* end = nullptr;
-      ticks = std::strtoll(argv[++i], &end, 10);
-      if (*end != '\0' || ticks < 1) {
-        std::fprintf(stderr, "isc-audit: --ticks must be a positive integer\n");
-        return 2;
-      }
-    } else if (a == "--period-us" && i + 1 < argc) {
-      char* end = nullptr;
-      periodUs = std::strtoll(argv[++i], &end, 10);
-      if (*end != '\0' || periodUs < 100 || periodUs > 10000) {
-        std::fprintf(stderr, "isc-audit: --period-us must be an integer in [100, 10000] (period_s's range)\n");
-        return 2;
-      }
-    } else if (a == "--realtime") realtime = true;
-    else if (a == "--fast") realtime = false;
-    else if (a == "--worst-case") worst = true;
-    else if (a == "--json") asJson = true;
-    else {
-      std::fprintf(stderr, "isc-audit: bad argument '%s'\n%s", a.c_str(), kUsage);
-      return 2;
-    }
-  }
+  app.add_option("--config", configPath, "System configuration (default: the embedded config/sim.toml)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--ticks", ticks, "Ticks to run (default 100000)")->check(isc::cli::atLeast(1));
+  auto* realtimeFlag = app.add_flag("--realtime", realtime, "One tick per period on clock_nanosleep, SCHED_FIFO when permitted");
+  app.add_flag("--fast", fast, "Back to back, as fast as possible (default)")->excludes(realtimeFlag);
+  app.add_flag("--worst-case", worst,
+               "Every cost active at once: joint-limit and singularity bands and obstacles reached along the "
+               "whole trajectory");
+  app.add_flag("--json", asJson, "Machine-readable report");
+  app.add_option("--period-us", periodUs,
+                 "Loop period instead of the config's (100..10000 us; 250 = 4 kHz): the real-time period, and "
+                 "what a fast-mode tick must fit in")
+      ->check(CLI::Range(100LL, 10000LL));
+  app.add_flag("--no-gate", noGate, "Report only: exit 0 even when an audited goal fails");
+  if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
+
   try {
     isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);
     config.telemetry.enabled = false;
@@ -222,6 +215,12 @@ int main(int argc, char** argv) {
     const std::size_t stack = measureStack();
     total.resize(k);
 
+    std::vector<std::string> failedGoals;
+    if (allocations > 0) failedGoals.push_back(std::to_string(allocations) + " heap allocations");
+    if (faults > 0) failedGoals.push_back(std::to_string(faults) + " page faults");
+    if (misses > 0) failedGoals.push_back(std::to_string(misses) + " deadline misses");
+    const bool goalsMet = failedGoals.empty();
+
     const Stats tickStats = statsOf(total);
     const Stats wakeStats = statsOf(wake);
     const std::size_t worstTick =
@@ -233,24 +232,28 @@ int main(int argc, char** argv) {
       phaseStats.push_back(statsOf(v));
     }
     if (asJson) {
-      std::printf("{\n  \"mode\": \"%s\",\n  \"worst_case\": %s,\n  \"period_us\": %.1f,\n  \"ticks\": %zu,\n  \"tick_us\": %s,\n",
-                  realtime ? "realtime" : "fast", worst ? "true" : "false", config.controller.period * 1e6, k,
-                  json(tickStats).c_str());
-      std::printf("  \"wakeup_latency_us\": {\"median\": %.3f, \"p99\": %.3f, \"max\": %.3f},\n", wakeStats.median,
-                  wakeStats.p99, wakeStats.max);
-      std::printf("  \"deadline_misses\": %llu,\n  \"heap_allocations\": %llu,\n  \"page_faults\": %ld,\n",
-                  static_cast<unsigned long long>(misses), allocations, faults);
-      std::printf("  \"stack_high_water_bytes\": %zu,\n  \"phases\": {\n", stack);
+      nlohmann::ordered_json report;
+      report["mode"] = realtime ? "realtime" : "fast";
+      report["worst_case"] = worst;
+      report["period_us"] = config.controller.period * 1e6;
+      report["ticks"] = k;
+      report["tick_us"] = json(tickStats);
+      report["wakeup_latency_us"] = {{"median", wakeStats.median}, {"p99", wakeStats.p99}, {"max", wakeStats.max}};
+      report["deadline_misses"] = misses;
+      report["heap_allocations"] = allocations;
+      report["page_faults"] = faults;
+      report["stack_high_water_bytes"] = stack;
+      nlohmann::ordered_json phaseJson;
+      nlohmann::ordered_json worstPhases;
       for (int p = 0; p < isc::kTickPhases; ++p) {
-        std::printf("    \"%s\": %s%s\n", isc::phaseName(static_cast<isc::TickPhase>(p)), json(phaseStats[static_cast<std::size_t>(p)]).c_str(),
-                    p + 1 < isc::kTickPhases ? "," : "");
+        const char* name = isc::phaseName(static_cast<isc::TickPhase>(p));
+        phaseJson[name] = json(phaseStats[static_cast<std::size_t>(p)]);
+        worstPhases[name] = static_cast<double>(phases[worstTick][static_cast<std::size_t>(p)]) / 1e3;
       }
-      std::printf("  },\n  \"worst_tick\": {\"index\": %zu, \"total_us\": %.3f, \"phases_us\": {", worstTick, total[worstTick]);
-      for (int p = 0; p < isc::kTickPhases; ++p) {
-        std::printf("%s\"%s\": %.3f", p ? ", " : "", isc::phaseName(static_cast<isc::TickPhase>(p)),
-                    static_cast<double>(phases[worstTick][static_cast<std::size_t>(p)]) / 1e3);
-      }
-      std::printf("}}\n}\n");
+      report["phases"] = std::move(phaseJson);
+      report["worst_tick"] = {{"index", worstTick}, {"total_us", total[worstTick]}, {"phases_us", std::move(worstPhases)}};
+      report["gate"] = {{"passed", goalsMet}, {"failed", failedGoals}};
+      std::printf("%s\n", report.dump(2).c_str());
     } else {
       std::printf("isc-audit: %zu ticks, %s mode, period %.0f us%s\n", k, realtime ? "real-time" : "as-fast-as-possible",
                   config.controller.period * 1e6, worst ? ", worst case (every cost active)" : "");
@@ -276,7 +279,12 @@ int main(int argc, char** argv) {
       std::printf("\n");
     }
     loop.stop();
-    return 0;
+    if (!goalsMet) {
+      std::fprintf(stderr, "isc-audit: audited goal%s failed: %s%s\n", failedGoals.size() > 1 ? "s" : "",
+                   joined(failedGoals).c_str(), noGate ? " (--no-gate: reported only)" : "");
+      if (!noGate) return isc::cli::kExitFailure;
+    }
+    return isc::cli::kExitOk;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isc-audit: %s\n", e.what());
     return 1;

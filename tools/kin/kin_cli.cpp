@@ -12,6 +12,7 @@
 #include "control/robot/viper_ik.hpp"
 #include "control/robot/viper_kinematics.hpp"
 #include "firmware/config/robot_config.hpp"
+#include "tools/common/command_line.hpp"
 
 namespace isc::kin {
 namespace {
@@ -20,14 +21,21 @@ constexpr int kExitOk = 0;
 constexpr int kExitUsage = 2;
 constexpr int kExitNoSolution = 3;
 
-const char* const kUsage =
-    "usage: isc-kin [--config ROBOT.toml] fk Q1 Q2 Q3 Q4 Q5 Q6\n"
-    "       isc-kin [--config ROBOT.toml] jac Q1 Q2 Q3 Q4 Q5 Q6\n"
-    "       isc-kin [--config ROBOT.toml] ik X Y Z QW QX QY QZ [--near Q1 Q2 Q3 Q4 Q5 Q6]\n"
-    "       isc-kin [--config ROBOT.toml] --batch   (one request per line on stdin)\n"
-    "Angles in rad, lengths in m; fk prints 'x y z qw qx qy qz' (qw >= 0), jac the 36\n"
-    "entries of the flange's geometric Jacobian row-major (rows vx vy vz wx wy wz).\n"
-    "Exit codes: 0 ok, 2 bad arguments, 3 no IK solution within joint limits.\n";
+constexpr int kExitBatchFailed = 1;
+
+const char* const kRequests =
+    "Requests (one on the command line, or one per line on stdin with --batch):\n"
+    "  fk Q1 Q2 Q3 Q4 Q5 Q6                          flange pose: x y z qw qx qy qz (qw >= 0)\n"
+    "  jac Q1 Q2 Q3 Q4 Q5 Q6                         the 36 entries of the flange's geometric Jacobian,\n"
+    "                                                row-major (rows vx vy vz wx wy wz)\n"
+    "  ik X Y Z QW QX QY QZ [--near Q1 Q2 Q3 Q4 Q5 Q6]  the nearest solution within the joint limits\n"
+    "Angles in rad, lengths in m, numbers printed with 17 significant digits.\n"
+    "Exit codes: 0 ok; 1 --batch: at least one line failed (each answered 'error: ...'); 2 bad\n"
+    "arguments or robot file; 3 no IK solution within the joint limits.";
+
+std::string usage() {
+  return "usage: isc-kin [--config ROBOT.toml] fk|jac|ik ... | --batch\n" + std::string(kRequests) + "\n";
+}
 
 /// A request that cannot be answered; `code` is the exit code it maps to.
 struct RequestError {
@@ -120,45 +128,49 @@ std::vector<std::string> split(const std::string& line) {
 }  // namespace
 
 int run(const std::vector<std::string>& argsIn, std::istream& in, std::ostream& out, std::ostream& err) {
-  std::vector<std::string> args = argsIn;
-  std::optional<std::string> configPath;
-  if (args.size() >= 2 && args[0] == "--config") {
-    configPath = args[1];
-    args.erase(args.begin(), args.begin() + 2);
-  }
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    (args.empty() ? err : out) << kUsage;
-    return args.empty() ? kExitUsage : kExitOk;
+  CLI::App app{"Viper kinematics for offline checks: forward kinematics, Jacobian, inverse kinematics."};
+  cli::configure(app, "isc-kin", kRequests);
+  std::string configPath;
+  bool batch = false;
+  app.add_option("--config", configPath, "Robot model (TOML) instead of the embedded Viper S850");
+  app.add_flag("--batch", batch, "Answer one request per line of stdin, one answer line each");
+  // Everything from the request's name on is the request: its own grammar, shared with --batch.
+  app.prefix_command();
+  if (const auto code = cli::parse(app, argsIn, out, err)) return *code;
+  const std::vector<std::string> args = app.remaining();
+  if (batch == !args.empty()) {
+    err << "isc-kin: " << (batch ? "--batch takes no request on the command line" : "no request given") << "\n"
+        << usage();
+    return kExitUsage;
   }
   std::optional<ViperModel> model;
   try {
-    model.emplace(configPath ? loadViperModel(*configPath) : defaultViperModel());
+    model.emplace(configPath.empty() ? defaultViperModel() : loadViperModel(configPath));
   } catch (const std::exception& e) {
     err << "isc-kin: " << e.what() << "\n";
     return kExitUsage;
   }
 
-  if (args[0] == "--batch") {
-    if (args.size() != 1) {
-      err << "isc-kin: --batch takes no further arguments\n" << kUsage;
-      return kExitUsage;
-    }
+  if (batch) {
+    int failed = 0;
     for (std::string line; std::getline(in, line);) {
       try {
         out << answer(*model, split(line)) << "\n";
       } catch (const RequestError& e) {
         out << "error: " << e.message << "\n";
+        ++failed;
       }
     }
     out.flush();
-    return kExitOk;
+    if (failed > 0) err << "isc-kin: " << failed << " request" << (failed > 1 ? "s" : "") << " failed\n";
+    return failed > 0 ? kExitBatchFailed : kExitOk;
   }
   try {
     out << answer(*model, args) << "\n";
     return kExitOk;
   } catch (const RequestError& e) {
     err << "isc-kin: " << e.message << "\n";
-    if (e.code == kExitUsage) err << kUsage;
+    if (e.code == kExitUsage) err << usage();
     return e.code;
   }
 }

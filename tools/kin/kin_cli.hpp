@@ -8,7 +8,7 @@
 
 namespace isc::kin {
 
-/// Exit codes: 0 ok, 2 bad arguments (usage printed), 3 no IK solution within limits.
+/// Exit codes: 0 ok, 1 a --batch line failed, 2 bad arguments (usage printed), 3 no IK solution within limits.
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 }  // namespace isc::kin

@@ -101,18 +101,14 @@ Scenario parseScenario(std::string_view text, const std::string& file, const std
   TomlReader reader = TomlReader::parse(text, file);
   Scenario s;
   s.file = file;
+  s.text = std::string(text);
   readScenario(reader, directory, s);
   reader.finish();
   return s;
 }
 
 Scenario loadScenario(const std::string& path) {
-  TomlReader reader = TomlReader::parseFile(path);
-  Scenario s;
-  s.file = path;
-  readScenario(reader, directoryOf(path), s);
-  reader.finish();
-  return s;
+  return parseScenario(readConfigText(path), path, directoryOf(path));
 }
 
 MasterVector ScriptedHand::target(double t) const noexcept {

@@ -29,6 +29,7 @@ struct FaultWindow {
 
 struct Scenario {
   std::string file;
+  std::string text;       ///< as read (its SHA-256 goes into summary.json)
   double duration = 0.0;  ///< s
   SystemConfig system;
   std::vector<HandWindow> hand;

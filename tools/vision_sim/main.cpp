@@ -12,20 +12,9 @@
 #include <string>
 
 #include "drivers/vision_shm/isc_vision_writer.h"
+#include "tools/common/command_line.hpp"
 
 namespace {
-
-int usage() {
-  std::fprintf(stderr, "usage: isc-vision-sim --name SHM_NAME --duration S [--rate HZ]\n");
-  return 2;
-}
-
-bool parsePositive(const char* text, double& out) {
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtod(text, &end);
-  return errno == 0 && end != text && *end == '\0' && std::isfinite(out) && out > 0.0;
-}
 
 /// Rotation of angle a (rad) about unit axis (x, y, z) as a quaternion w, x, y, z.
 void axisAngle(double a, double x, double y, double z, double q[4]) {
@@ -38,23 +27,18 @@ void axisAngle(double a, double x, double y, double z, double q[4]) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CLI::App app{"Publishes a slowly moving simulated cMo and cMg through the vision writer library (C API)."};
+  isc::cli::configure(app, "isc-vision-sim",
+                      "Exit codes: 0 published for the whole duration; 1 the segment could not be opened or a\n"
+                      "publish was refused; 2 bad arguments.");
   std::string name;
   double duration = 0.0;
   double rate = 30.0;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (i + 1 >= argc) return usage();
-    if (arg == "--name") {
-      name = argv[++i];
-    } else if (arg == "--duration") {
-      if (!parsePositive(argv[++i], duration)) return usage();
-    } else if (arg == "--rate") {
-      if (!parsePositive(argv[++i], rate) || rate > 1000.0) return usage();
-    } else {
-      return usage();
-    }
-  }
-  if (name.empty() || duration <= 0.0) return usage();
+  app.add_option("--name", name, "Shared-memory segment, e.g. /isc_vision")->required();
+  app.add_option("--duration", duration, "Seconds to publish for")->required()->check(isc::cli::positive());
+  app.add_option("--rate", rate, "Samples per second (default 30, at most 1000)")
+      ->check(isc::cli::positive() & CLI::Range(0.0, 1000.0));
+  if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
 
   char err[256] = {};
   isc_vision_writer* writer = isc_vision_writer_open(name.c_str(), 0640, err, sizeof(err));

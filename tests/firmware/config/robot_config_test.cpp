@@ -82,7 +82,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"non-number entry", "a_m              = [0.075,", "a_m = [\"x\",", "dh.a_m[0]"},
         BadCase{"unknown key", "[limits]", "colour = 1\n[limits]", "dh.colour"},
         BadCase{"unknown table", "[limits]", "[extra]\nx = 1\n[limits]", "extra"},
-        BadCase{"missing table", "[limits]", "[limitz]", "limits"},
+        BadCase{"misspelt table", "[limits]", "[limitz]", "limitz"},  // the unknown key is named, not the missing one
         BadCase{"inverted limits", "lower_deg  = [-170.0", "lower_deg  = [ 171.0", "limits.lower_deg[0]"},
         BadCase{"margin too wide", "margin_deg = [   2.0", "margin_deg = [  95.0", "limits.margin_deg[0]"},
         BadCase{"not a spherical wrist", "alpha_deg        = [-90.0, 0.0,   -90.0, 90.0",

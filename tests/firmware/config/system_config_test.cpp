@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -85,6 +89,62 @@ INSTANTIATE_TEST_SUITE_P(
              "gripper_arm.robot"},
         Edit{"negative damping", "damping = [5.0, 5.0, 5.0, 0.05]", "damping = [-5.0, 5.0, 5.0, 0.05]",
              "haptics.damping[0]"}));
+
+/// GIVEN a path that is not a regular file of settings WHEN it is loaded as the system
+/// config THEN a ConfigError names the path and says what it is: an empty /etc/isc/cell.toml
+/// or a directory must never quietly run the code defaults (hal = "sim").
+TEST(ConfigFile, OnlyARegularFileWithSettingsIsAConfig) {
+  char dirTemplate[] = "/tmp/isc-config-test-XXXXXX";
+  ASSERT_NE(mkdtemp(dirTemplate), nullptr);
+  const std::string dir = dirTemplate;
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir + "/" + name) << text;
+    return dir + "/" + name;
+  };
+  const std::string fifo = dir + "/fifo";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  const struct {
+    std::string path;
+    const char* says;
+  } cases[] = {
+      {dir, "is a directory"},
+      {"/dev/zero", "is a device"},
+      {"/dev/null", "is a device"},
+      {fifo, "is a pipe"},
+      {write("empty.toml", ""), "is empty"},
+      {write("comments.toml", "# only a comment\n\n   # and another\n"), "is empty"},
+      {write("huge.toml", "# " + std::string(kMaxConfigBytes, 'x') + "\n"), "larger than any configuration"},
+      {dir + "/absent.toml", "cannot open the file"},
+  };
+  for (const auto& c : cases) {
+    try {
+      loadSystemConfig(c.path);
+      ADD_FAILURE() << "accepted " << c.path;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.file(), c.path);
+      EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+    }
+  }
+  // One setting is enough to be a config (the rest are the documented defaults).
+  EXPECT_EQ(loadSystemConfig(write("one.toml", "# a comment\nperiod_s = 0.002\n")).controller.period, 0.002);
+  for (const char* f : {"empty.toml", "comments.toml", "huge.toml", "one.toml", "fifo"}) std::remove((dir + "/" + f).c_str());
+  rmdir(dir.c_str());
+}
+
+/// GIVEN a misspelt key where a required one is expected THEN the error names the key that
+/// is in the file (and suggests the right one), not the one that is missing.
+TEST(ConfigFile, AMisspeltKeyIsNamedRatherThanTheMissingOne) {
+  std::string text = shippedSim();
+  text.replace(text.find("hal = \"sim\""), 11, "hal = \"hardware\"");
+  text += "\n[hardware.haptic]\npeer_adress = \"127.0.0.1\"\npeer_port = 5000\n";
+  try {
+    parseSystemConfig(text, "cell.toml", ".");
+    FAIL() << "accepted a misspelt peer_address";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "hardware.haptic.peer_adress") << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'peer_address'"), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace
 }  // namespace isc

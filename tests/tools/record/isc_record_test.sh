@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # isc-firmware writes telemetry to its shared-memory ring while isc-record drains it to
-# CSV; the recorder ends by itself when the firmware stops.
+# CSV; the recorder ends by itself when the firmware stops. A write that fails (a full
+# disk for the CSV, a file-size limit for the black box) is reported by file and reason,
+# and the exit code says so.
 set -euo pipefail
 firmware="$1"
 record="$2"
@@ -8,15 +10,49 @@ config_src="$3"
 dir="$(mktemp -d)"
 name="/isc-test-record-$$"
 trap 'rm -rf "$dir"; rm -f "/dev/shm/${name#/}"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
 sed "s|^shm_name = .*|shm_name = \"$name\"|" "$config_src" > "$dir/cell.toml"
+wait_for_ring() { for _ in $(seq 100); do [[ -e "/dev/shm/${name#/}" ]] && return 0; sleep 0.02; done; }
+
 "$firmware" --config "$dir/cell.toml" --duration 2 > "$dir/firmware.log" 2>&1 &
 fw=$!
-for _ in $(seq 50); do [[ -e "/dev/shm/${name#/}" ]] && break; sleep 0.02; done
+wait_for_ring
 "$record" --name "$name" --out "$dir/telemetry.csv" --every 10
 wait "$fw"
 lines=$(wc -l < "$dir/telemetry.csv")
-head -1 "$dir/telemetry.csv" | grep -q '^t,u,lambda_1,' || { echo "FAIL: no header"; exit 1; }
+head -1 "$dir/telemetry.csv" | grep -q '^t,u,lambda_1,' || fail "no header"
 # 2 s at 1 kHz, every 10th tick: ~200 rows (minus what was written before the recorder attached).
-(( lines > 100 && lines <= 202 )) || { echo "FAIL: $lines lines"; cat "$dir/firmware.log"; exit 1; }
-grep -q "2000 ticks" "$dir/firmware.log" || { echo "FAIL: firmware statistics line missing"; cat "$dir/firmware.log"; exit 1; }
+(( lines > 100 && lines <= 202 )) || { cat "$dir/firmware.log"; fail "$lines lines"; }
+grep -q "2000 ticks" "$dir/firmware.log" || { cat "$dir/firmware.log"; fail "firmware statistics line missing"; }
 echo "isc-record drained $((lines - 1)) rows"
+
+# A full disk under the CSV: named, exit 1 (it was 1 without a word before).
+"$firmware" --config "$dir/cell.toml" --duration 1 > "$dir/firmware.log" 2>&1 &
+fw=$!
+wait_for_ring
+set +e
+"$record" --name "$name" --out /dev/full 2> "$dir/record.err"
+rc=$?
+set -e
+wait "$fw" || true
+[[ $rc -eq 1 ]] || fail "writing to /dev/full exited $rc"
+grep -q "/dev/full: write failed: No space left on device" "$dir/record.err" || fail "$(cat "$dir/record.err")"
+echo "ok   a full disk is reported: $(head -1 "$dir/record.err")"
+
+# A black box that cannot be written whole (a file-size limit, SIGXFSZ ignored so the write
+# fails with EFBIG): reported, exit 1, although the CSV (/dev/null, not limited) was fine.
+# The firmware's camera at 1 Hz makes it stop on vision loss within the first second.
+sed "s|^vision_rate_hz = .*|vision_rate_hz = 1.0|" "$dir/cell.toml" > "$dir/stop.toml"
+mkdir "$dir/box"
+"$firmware" --config "$dir/stop.toml" --duration 2 > "$dir/firmware.log" 2>&1 &
+fw=$!
+wait_for_ring
+set +e
+( trap '' XFSZ; ulimit -f 16; exec "$record" --name "$name" --out /dev/null --blackbox "$dir/box" ) 2> "$dir/record.err"
+rc=$?
+set -e
+wait "$fw" || true
+[[ $rc -eq 1 ]] || fail "an incomplete black box exited $rc: $(cat "$dir/record.err")"
+grep -q "black box incomplete: $dir/box/blackbox-[0-9]*.csv: write failed: File too large" "$dir/record.err" ||
+  fail "$(cat "$dir/record.err")"
+echo "ok   an incomplete black box is reported: $(grep incomplete "$dir/record.err")"
