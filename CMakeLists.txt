@@ -47,6 +47,9 @@ find_package(tomlplusplus REQUIRED)
 find_package(PkgConfig REQUIRED)
 # SHA-256 of the inputs (provenance); docs/dependencies.md.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+# sd_notify: readiness and the service manager's watchdog (firmware/runtime/housekeeper.cpp).
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
+find_package(Threads REQUIRED)
 # The tools' command lines and JSON outputs (docs/dependencies.md); never in the loop.
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)

@@ -16,6 +16,8 @@ add_library(isc_drivers STATIC
   clock/monotonic_clock.cpp
   common/datagram.cpp
   common/datagram_link.cpp
+  common/mapping_guard.cpp
+  common/shared_memory.cpp
   common/udp_socket.cpp
   virtuose/virtuose_wire.cpp
   virtuose/virtuose_udp_device.cpp
@@ -52,7 +54,7 @@ endif()
 target_include_directories(isc_drivers PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
-target_link_libraries(isc_drivers PUBLIC isc::hal isc::vision_writer PRIVATE isc_warnings rt)
+target_link_libraries(isc_drivers PUBLIC isc::hal isc::vision_writer PRIVATE PkgConfig::SODIUM isc_warnings rt)
 target_compile_features(isc_drivers PUBLIC cxx_std_20)
 set_target_properties(isc_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME drivers)
 install(TARGETS isc_drivers isc_vision_writer EXPORT iscTargets)

@@ -12,7 +12,7 @@ target_include_directories(isc_firmware PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
 target_link_libraries(isc_firmware PUBLIC isc::control isc::hal isc_build_info tomlplusplus::tomlplusplus
-                                   PRIVATE PkgConfig::SODIUM isc_warnings)
+                                   PRIVATE PkgConfig::SODIUM PkgConfig::SYSTEMD Threads::Threads isc_warnings)
 set_target_properties(isc_firmware PROPERTIES EXPORT_NAME firmware)
 install(TARGETS isc_firmware EXPORT iscTargets)
 

@@ -1,5 +1,12 @@
 #include "firmware/hardware_devices.hpp"
 
+#include <grp.h>
+#include <pwd.h>
+
+#include <cstdlib>
+#include <stdexcept>
+#include <vector>
+
 #include "drivers/can/cia402_bus.hpp"
 #include "drivers/can/socketcan_transport.hpp"
 #include "drivers/clock/monotonic_clock.hpp"
@@ -17,7 +24,14 @@ drivers::UdpLinkConfig link(const UdpEndpointConfig& e) {
   c.peerAddress = e.peerAddress;
   c.peerPort = static_cast<std::uint16_t>(e.peerPort);
   c.linkTimeout = e.linkTimeout;
+  if (!e.authKeyFile.empty()) c.key = drivers::loadLinkKey(e.authKeyFile);
   return c;
+}
+
+bool numeric(const std::string& s, unsigned long& out) {
+  char* end = nullptr;
+  out = std::strtoul(s.c_str(), &end, 10);
+  return !s.empty() && *end == '\0';
 }
 
 /// One arm's bus: CiA 402 over SocketCAN, or the UDP joint link.
@@ -28,7 +42,6 @@ struct ArmBus {
 
   ArmBus(const ArmBusConfig& b, const hal::Clock& clock) {
     if (b.transport == "can") {
-      can = std::make_unique<drivers::SocketCanTransport>(b.interface);
       drivers::Cia402BusConfig c;
       for (std::size_t i = 0; i < 6; ++i) {
         c.nodeIds[i] = static_cast<std::uint8_t>(b.nodeIds[i]);
@@ -37,8 +50,11 @@ struct ArmBus {
         c.scaling[i].direction = b.directions[i];
       }
       c.heartbeatTimeout = b.heartbeatTimeout;
+      can = std::make_unique<drivers::SocketCanTransport>(b.interface, c.nodeIds);
       cia402 = std::make_unique<drivers::Cia402Bus>(c, *can, clock);
-      cia402->start();
+      if (cia402->start() != hal::DriveResult::ok) {
+        throw std::runtime_error(b.interface + ": the NMT start of the drives could not be sent");
+      }
     } else {
       udp = std::make_unique<drivers::JointUdpDrives>(link(b.udp), clock);
     }
@@ -47,6 +63,30 @@ struct ArmBus {
 };
 
 }  // namespace
+
+uid_t resolveUser(const std::string& nameOrId, const std::string& key) {
+  unsigned long id = 0;
+  if (numeric(nameOrId, id)) return static_cast<uid_t>(id);
+  passwd pw{};
+  passwd* found = nullptr;
+  std::vector<char> buffer(16384);
+  if (getpwnam_r(nameOrId.c_str(), &pw, buffer.data(), buffer.size(), &found) != 0 || found == nullptr) {
+    throw std::runtime_error(key + ": no such user '" + nameOrId + "'");
+  }
+  return found->pw_uid;
+}
+
+gid_t resolveGroup(const std::string& nameOrId, const std::string& key) {
+  unsigned long id = 0;
+  if (numeric(nameOrId, id)) return static_cast<gid_t>(id);
+  group gr{};
+  group* found = nullptr;
+  std::vector<char> buffer(16384);
+  if (getgrnam_r(nameOrId.c_str(), &gr, buffer.data(), buffer.size(), &found) != 0 || found == nullptr) {
+    throw std::runtime_error(key + ": no such group '" + nameOrId + "'");
+  }
+  return found->gr_gid;
+}
 
 struct HardwareDevices::Impl {
   drivers::MonotonicClock clock;
@@ -67,6 +107,8 @@ HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make
   drivers::VisionShmReaderConfig r;
   r.name = config.visionShm;
   r.maxAttempts = config.visionAttempts;
+  r.writer.uid = resolveUser(config.visionWriterUser, "hardware.vision.writer_user");
+  r.writer.gid = resolveGroup(config.visionWriterGroup, "hardware.vision.writer_group");
   impl_->vision = std::make_unique<drivers::VisionShmReader>(r);
 }
 
@@ -75,5 +117,7 @@ HardwareDevices::~HardwareDevices() = default;
 Devices HardwareDevices::devices() noexcept {
   return {*impl_->haptic, impl_->gripper->drives(), impl_->camera->drives(), *impl_->vision, impl_->clock};
 }
+
+std::string HardwareDevices::maintain() { return impl_->vision->maintain(); }
 
 }  // namespace isc

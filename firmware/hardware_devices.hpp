@@ -3,6 +3,7 @@
 // main links drivers/). Everything is opened here, at start-up; a device that cannot be
 // opened throws with a message naming it.
 #include <memory>
+#include <string>
 
 #include "firmware/config/system_config.hpp"
 #include "firmware/loop/firmware_loop.hpp"
@@ -17,10 +18,17 @@ class HardwareDevices {
   HardwareDevices& operator=(const HardwareDevices&) = delete;
 
   Devices devices() noexcept;
+  /// Outside the loop (the housekeeping thread): re-opens what must be re-opened (the
+  /// vision segment). Returns a message when something was refused, empty otherwise.
+  std::string maintain();
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// A user or group given by name or number, as uid/gid (start-up; throws naming it).
+uid_t resolveUser(const std::string& nameOrId, const std::string& key);
+gid_t resolveGroup(const std::string& nameOrId, const std::string& key);
 
 }  // namespace isc

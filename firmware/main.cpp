@@ -1,8 +1,9 @@
 // isc-firmware: the controller firmware of the teleoperation PC.
 //   isc-firmware [--config FILE] [--duration S]
 // Without --config it runs the embedded default (config/sim.toml: simulated devices).
-// SIGINT/SIGTERM stop it cleanly: force zeroed, drives stopped and disabled, telemetry
-// flushed; a tick-statistics line is printed at exit. Exit codes: --help.
+// SIGINT/SIGTERM and the end of --duration stop it through the stop sequence, tick by
+// tick: quick stop acknowledged by the drives (or a bounded wait), then disable, force
+// zeroed all along; a tick-statistics line is printed at exit. Exit codes: --help.
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -10,14 +11,15 @@
 #include <optional>
 #include <string>
 
+#include "drivers/common/shared_memory.hpp"
 #include "firmware/config/system_config.hpp"
 #include "firmware/hardware_devices.hpp"
 #include "firmware/loop/firmware_loop.hpp"
+#include "firmware/runtime/housekeeper.hpp"
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/provenance.hpp"
 #include "firmware/runtime/realtime.hpp"
 #include "firmware/sim/sim_cell.hpp"
-#include "firmware/telemetry/shared_memory.hpp"
 #include "tools/common/command_line.hpp"
 
 namespace {
@@ -30,21 +32,14 @@ constexpr int kExitPeriod = 4;      ///< the loop could not hold its period (the
 
 const char* const kFooter =
     "Exit codes: 0 stopped cleanly (signal or --duration); 1 start-up failed (config, device, real-time\n"
-    "set-up; reason on stderr); 2 bad arguments; 3 the run ended in a latched safety stop (its cause on\n"
-    "stderr); 4 the loop could not hold its period (deadline-miss stop).";
+    "set-up; reason on stderr), or the drives did not acknowledge the stop; 2 bad arguments; 3 the run\n"
+    "ended in a latched safety stop (its cause on stderr); 4 the loop could not hold its period (a\n"
+    "deadline-miss or stall stop).";
 
 /// The simulated operator of `hal = "sim"`: holds the deadman, leaves the handle at rest.
 struct RestingHand : isc::HandScript {
   isc::MasterVector target(double) const noexcept override { return isc::MasterVector::Zero(); }
 };
-
-/// Whether the time supervision ever stopped the loop during the run.
-bool periodLost(const isc::SafetySupervisor& safety) {
-  for (int i = 0; i < safety.faultCount() - safety.droppedFaults(); ++i) {
-    if (safety.fault(i).code == isc::FaultCode::kDeadlineMisses) return true;
-  }
-  return false;
-}
 
 }  // namespace
 
@@ -66,63 +61,101 @@ int main(int argc, char** argv) {
                 provenance.iscVersion.c_str(), provenance.gitCommit.c_str(), config.file.c_str(),
                 provenance.systemConfigSha256.c_str(), config.hal.c_str(), provenance.startedUtc.c_str());
     std::fflush(stdout);
+    const bool onCell = config.hal == "hardware";
     RestingHand hand;
-    std::unique_ptr<isc::SimCell> cell;
+    std::unique_ptr<isc::SimCell> simCell;
     std::unique_ptr<isc::HardwareDevices> hardware;
-    if (config.hal == "sim") {
-      cell = std::make_unique<isc::SimCell>(config, hand);
-    } else {
+    if (onCell) {
       hardware = std::make_unique<isc::HardwareDevices>(config.hardware);
+    } else {
+      simCell = std::make_unique<isc::SimCell>(config, hand);
     }
-    const isc::Devices devices = cell ? cell->devices() : hardware->devices();
+    const isc::Devices devices = simCell ? simCell->devices() : hardware->devices();
 
-    isc::SharedMemorySegment segment;
+    isc::drivers::SharedMemorySegment segment;
     std::optional<isc::TelemetryWriter> telemetry;
     if (config.telemetry.enabled) {
       const auto capacity = static_cast<std::uint32_t>(config.telemetry.blackBoxSeconds / config.controller.period);
-      segment = isc::SharedMemorySegment::create(config.telemetry.shmName, isc::telemetryRingBytes(capacity),
-                                                 config.telemetry.shmMode);
-      telemetry.emplace(segment.data(), capacity);
+      const std::size_t bytes = isc::telemetryRingBytes(capacity);
+      const gid_t group = config.telemetry.shmGroup.empty()
+                              ? static_cast<gid_t>(-1)
+                              : isc::resolveGroup(config.telemetry.shmGroup, "telemetry.shm_group");
+      try {
+        segment = isc::drivers::SharedMemorySegment::create(config.telemetry.shmName, bytes, config.telemetry.shmMode,
+                                                            group);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(config.file + ": telemetry.black_box_s = " +
+                                 std::to_string(config.telemetry.blackBoxSeconds) + " needs a " +
+                                 std::to_string(bytes >> 20) + " MiB ring: " + e.what());
+      }
+      telemetry.emplace(segment.data(), capacity, segment.truncatedFlag());
     }
     isc::FirmwareLoop loop(config, devices, telemetry ? &*telemetry : nullptr);
 
-    for (const std::string& w : isc::enterRealtime(config.realtime)) {
+    // The housekeeping thread starts before this thread turns real-time: it keeps the
+    // ordinary scheduling class, and stays off the loop's CPU.
+    std::atomic<std::uint64_t> progress{0};
+    isc::Housekeeper housekeeper(
+        progress, [&hardware] { return hardware ? hardware->maintain() : std::string(); },
+        config.realtime.enabled ? config.realtime.cpu : -1);
+    const bool refusalIsError = onCell && config.realtime.enabled && !config.realtime.allowRefused;
+    for (const std::string& w : isc::enterRealtime(config.realtime, refusalIsError)) {
       std::fprintf(stderr, "isc-firmware: warning: %s\n", w.c_str());
     }
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
 
-    const auto periodNs = static_cast<std::int64_t>(config.controller.period * 1e9 + 0.5);
-    const auto maxTicks = duration > 0.0 ? static_cast<std::uint64_t>(duration / config.controller.period + 0.5) : 0;
-    isc::PeriodicRunner runner(periodNs, g_stop);
+    const double period = config.controller.period;
+    const auto periodNs = static_cast<std::int64_t>(period * 1e9 + 0.5);
+    const auto maxTicks = duration > 0.0 ? static_cast<std::uint64_t>(duration / period + 0.5) : 0;
+    // The stop sequence's own waits are bounded; this bounds the shutdown once more, so a
+    // process asked to stop always ends.
+    const auto shutdownBound =
+        static_cast<std::uint64_t>((config.safety.stop.quickStop + config.safety.stop.disable) / period) + 100;
+    isc::PeriodicRunner runner(periodNs);
     isc::SimFaults noFaults;
     std::uint64_t stops = 0;
+    std::uint64_t shutdownTicks = 0;
+    bool shuttingDown = false;
     loop.start();
-    const isc::RunnerStatistics stats = runner.run(
-        [&](int misses) {
-          const isc::TickReport r = loop.tick(misses);
-          stops += r.safetyStopFired ? 1 : 0;
-          if (cell) cell->advance(noFaults);
-          return true;
-        },
-        maxTicks);
-    loop.stop();
+    isc::service::ready();
+    const isc::RunnerStatistics stats = runner.run([&](const isc::TickTiming& timing) {
+      if (!shuttingDown && (g_stop.load(std::memory_order_relaxed) || (maxTicks > 0 && loop.ticks() >= maxTicks))) {
+        shuttingDown = true;
+        loop.requestShutdown();
+        isc::service::stopping();
+      }
+      const isc::TickReport r = loop.tick(timing);
+      progress.store(r.tick + 1, std::memory_order_relaxed);
+      stops += r.safetyStopFired ? 1 : 0;
+      if (simCell) simCell->advance(noFaults);
+      if (!shuttingDown) return true;
+      return !loop.shutdownComplete() && ++shutdownTicks < shutdownBound;
+    });
+    loop.finish();
     segment.unlink();
     const isc::SafetySupervisor& safety = loop.safety();
     std::printf(
-        "isc-firmware: %llu ticks, %llu deadline misses, compute mean %.1f us max %.1f us, wake-up latency max "
-        "%.1f us, %llu safety stops, %d faults logged\n",
+        "isc-firmware: %llu ticks, %llu deadline misses, %llu missed periods, compute mean %.1f us max %.1f us, "
+        "wake-up latency max %.1f us, %llu safety stops, %d faults logged, %llu write failures\n",
         static_cast<unsigned long long>(stats.ticks), static_cast<unsigned long long>(stats.deadlineMisses),
+        static_cast<unsigned long long>(stats.skippedSlots),
         stats.ticks ? stats.sumComputeNs / static_cast<double>(stats.ticks) / 1e3 : 0.0,
         static_cast<double>(stats.maxComputeNs) / 1e3, static_cast<double>(stats.maxWakeupLatencyNs) / 1e3,
-        static_cast<unsigned long long>(stops), safety.faultCount());
-    if (periodLost(safety)) {
-      std::fprintf(stderr, "isc-firmware: the loop could not hold its %.0f us period (deadline-miss stop)\n",
-                   config.controller.period * 1e6);
+        static_cast<unsigned long long>(stops), safety.faultCount(),
+        static_cast<unsigned long long>(loop.writeFailures()));
+    if (!loop.shutdownComplete()) {
+      std::fprintf(stderr, "isc-firmware: the drives did not acknowledge the stop within %llu ticks\n",
+                   static_cast<unsigned long long>(shutdownBound));
+      return isc::cli::kExitFailure;
+    }
+    if (safety.everRaised(isc::FaultCode::kDeadlineMisses) || safety.everRaised(isc::FaultCode::kLoopStall)) {
+      std::fprintf(stderr, "isc-firmware: the loop could not hold its %.0f us period (%s stop)\n", period * 1e6,
+                   safety.everRaised(isc::FaultCode::kLoopStall) ? "stall" : "deadline-miss");
       return kExitPeriod;
     }
     if (safety.state() == isc::SafetyState::kSafeStop) {
-      std::fprintf(stderr, "isc-firmware: ended in a latched safety stop: %s\n", isc::faultName(safety.activeFault()));
+      std::fprintf(stderr, "isc-firmware: ended in a latched safety stop: %s\n", isc::faultName(safety.latchedCause()));
       return kExitSafetyStop;
     }
     return isc::cli::kExitOk;

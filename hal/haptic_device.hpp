@@ -37,13 +37,19 @@ struct HapticState {
   std::uint64_t sequence = 0;                    ///< sequence number of the accepted device datagram
   HapticLinkStatus status = HapticLinkStatus::linkLost;
   HapticButtons buttons{};
+  /// Round-trip delay of the link (s): from a command leaving the PC to the device state
+  /// that answers it arriving, measured on the host clock; negative while unknown (no
+  /// answer yet). The passivity of the haptic loop holds only below a bound (docs/safety.md).
+  double roundTripDelay = -1.0;
 };
 
 struct HapticCommand {
   HapticVector force = HapticVector::Zero();  ///< tau: N, N, N, Nm on the 4 DOFs (layout above)
+  /// false: the device must apply no force at all, whatever `force` says (stopping, safe stop).
+  bool forcesEnabled = true;
 };
 
-enum class HapticWriteResult : std::uint8_t {
+enum class [[nodiscard]] HapticWriteResult : std::uint8_t {
   ok,
   rejected,  ///< a non-finite force: nothing was sent
   ioError,   ///< the transport refused the command (e.g. socket buffer full)
@@ -54,7 +60,7 @@ enum class HapticWriteResult : std::uint8_t {
 class HapticDevice {
  public:
   virtual ~HapticDevice() = default;
-  virtual HapticState read() noexcept = 0;
+  [[nodiscard]] virtual HapticState read() noexcept = 0;
   virtual HapticWriteResult write(const HapticCommand& command) noexcept = 0;
 };
 

@@ -34,7 +34,7 @@ struct JointDriveState {
   }
 };
 
-enum class DriveResult : std::uint8_t {
+enum class [[nodiscard]] DriveResult : std::uint8_t {
   ok,
   rejected,  ///< invalid argument (non-finite target, out of the drive's count range): nothing sent
   ioError,   ///< the transport refused a frame/datagram (bus or socket buffer full)
@@ -47,7 +47,7 @@ enum class DriveResult : std::uint8_t {
 class JointDrives {
  public:
   virtual ~JointDrives() = default;
-  virtual JointDriveState read() noexcept = 0;
+  [[nodiscard]] virtual JointDriveState read() noexcept = 0;
   /// Position targets (rad) for the next cycle; ignored by drives not enabled.
   virtual DriveResult writePositionTargets(const JointVector& target) noexcept = 0;
   virtual DriveResult enable() noexcept = 0;

@@ -28,6 +28,7 @@ enum class VisionReadStatus : std::uint8_t {
   inconsistent,  ///< the writer kept the record busy (or torn) for every bounded retry
   invalid,       ///< a consistent record failed validation (magic, version, checksum, finite, unit quaternion)
   noSample,      ///< nothing valid was ever read
+  untrusted,     ///< the segment is not the configured writer's (owner, group, mode) or was truncated: nothing read
 };
 
 struct VisionReading {
@@ -39,7 +40,7 @@ struct VisionReading {
 class VisionPoseSource {
  public:
   virtual ~VisionPoseSource() = default;
-  virtual VisionReading latest() noexcept = 0;
+  [[nodiscard]] virtual VisionReading latest() noexcept = 0;
 };
 
 }  // namespace isc::hal

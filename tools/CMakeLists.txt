@@ -15,7 +15,7 @@ target_link_libraries(isc-kin PRIVATE isc_kin_cli isc_warnings)
 install(TARGETS isc-kin)
 
 add_executable(isc-record record/main.cpp)
-target_link_libraries(isc-record PRIVATE isc::firmware isc_tool_common isc_warnings)
+target_link_libraries(isc-record PRIVATE isc::firmware isc::drivers isc_tool_common isc_warnings)
 install(TARGETS isc-record)
 
 add_library(isc_scenario STATIC sim/scenario.cpp)

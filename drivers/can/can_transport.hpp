@@ -1,6 +1,7 @@
 #pragma once
 // The seam between a CAN protocol (CiA 402 bus) and the wire: SocketCAN on the cell,
-// an in-process bus with simulated nodes in tests. Both calls are non-blocking.
+// CAN over UDP to a gateway, an in-process bus with simulated nodes in tests. Both calls
+// are non-blocking.
 #include <cstdint>
 
 #include "drivers/can/can_frame.hpp"
@@ -10,7 +11,9 @@ namespace isc::drivers {
 enum class CanIo : std::uint8_t {
   ok,          ///< frame sent / frame received
   wouldBlock,  ///< send: the transmit queue is full; receive: no frame pending
-  error,       ///< the interface failed (bus off, interface down, …)
+  error,       ///< the interface failed (interface down, …)
+  ignored,     ///< receive: a frame that is not a data frame (remote request, error frame): counted, read on
+  busOff,      ///< the controller is bus-off (error frame, or a send refused for it): nothing reaches the drives
 };
 
 class CanTransport {

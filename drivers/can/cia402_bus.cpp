@@ -48,8 +48,13 @@ bool Cia402Bus::toCounts(std::size_t j, double q, std::int32_t& counts) const no
 }
 
 bool Cia402Bus::sendFrame(const CanFrame& frame) noexcept {
-  if (transport_.send(frame) != CanIo::ok) {
+  const CanIo r = transport_.send(frame);
+  if (r != CanIo::ok) {
     ++counters_.sendErrors;
+    if (r == CanIo::busOff && !busOff_) {
+      busOff_ = true;
+      ++counters_.busOffEvents;
+    }
     return false;
   }
   ++counters_.framesSent;
@@ -131,15 +136,27 @@ hal::JointDriveState Cia402Bus::read() noexcept {
   const double now = clock_.now();
   for (int i = 0; i < config_.maxFramesPerTick; ++i) {
     CanFrame f;
-    if (transport_.receive(f) != CanIo::ok) break;
-    ++counters_.framesReceived;
-    handle(f, now);
+    const CanIo r = transport_.receive(f);
+    if (r == CanIo::ok) {
+      busOff_ = false;  // frames arrive again: the controller is back on the bus
+      ++counters_.framesReceived;
+      handle(f, now);
+    } else if (r == CanIo::ignored) {
+      ++counters_.ignoredFrames;  // a remote request or an error frame: read on, it hides no data frame
+    } else if (r == CanIo::busOff) {
+      if (!busOff_) ++counters_.busOffEvents;
+      busOff_ = true;
+      break;
+    } else {
+      if (r == CanIo::error) ++counters_.receiveErrors;
+      break;
+    }
   }
   hal::JointDriveState s;
   s.timestamp = now;
   for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
     Node& n = nodes_[j];
-    const bool up = n.heartbeatSeen && n.operational && n.haveTpdo &&
+    const bool up = !busOff_ && n.heartbeatSeen && n.operational && n.haveTpdo &&
                     (now - n.lastHeartbeat) <= config_.heartbeatTimeout &&
                     (now - n.lastTpdo) <= config_.heartbeatTimeout;
     if (n.linkUp && !up) ++counters_.heartbeatTimeouts;

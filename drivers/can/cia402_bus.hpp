@@ -42,6 +42,9 @@ struct Cia402BusCounters {
   std::uint64_t unknownFrames = 0;      ///< not from one of our nodes / not a known object
   std::uint64_t heartbeatTimeouts = 0;  ///< transitions of a drive to link lost
   std::uint64_t nmtStartsSent = 0;
+  std::uint64_t ignoredFrames = 0;      ///< remote requests and error frames the transport passed up
+  std::uint64_t receiveErrors = 0;      ///< receive() failures (the tick's reading stops there)
+  std::uint64_t busOffEvents = 0;       ///< transitions into bus-off
 };
 
 class Cia402Bus final : public hal::JointDrives {
@@ -62,6 +65,8 @@ class Cia402Bus final : public hal::JointDrives {
 
   const Cia402BusCounters& counters() const noexcept { return counters_; }
   cia402::State driveState(std::size_t joint) const noexcept { return nodes_[joint].state; }
+  /// The controller is bus-off: every drive reads as link lost until a frame arrives again.
+  bool busOff() const noexcept { return busOff_; }
   std::uint16_t lastEmcyCode(std::size_t joint) const noexcept { return nodes_[joint].emcyCode; }
 
   double toRad(std::size_t joint, std::int32_t counts) const noexcept;
@@ -97,6 +102,7 @@ class Cia402Bus final : public hal::JointDrives {
   const hal::Clock& clock_;
   std::array<Node, hal::kJointsPerArm> nodes_{};
   Mode mode_ = Mode::disable;
+  bool busOff_ = false;
   Cia402BusCounters counters_{};
 };
 

@@ -10,12 +10,13 @@ InProcessCanTransport::InProcessCanTransport(std::span<const Cia402SimNodeParams
 }
 
 CanIo InProcessCanTransport::send(const CanFrame& frame) noexcept {
-  if (busOff_) return CanIo::error;
+  if (busOff_) return CanIo::busOff;
   for (std::size_t i = 0; i < count_; ++i) nodes_[i].onFrame(frame, *this);
   return CanIo::ok;
 }
 
 CanIo InProcessCanTransport::receive(CanFrame& frame) noexcept {
+  if (busOff_) return CanIo::busOff;
   if (size_ == 0) return CanIo::wouldBlock;
   frame = queue_[head_];
   head_ = (head_ + 1) % kQueueCapacity;

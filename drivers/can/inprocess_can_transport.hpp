@@ -29,7 +29,7 @@ class InProcessCanTransport final : public CanTransport, private CanFrameSink {
   Cia402SimNode& node(std::size_t i) noexcept { return nodes_[i]; }
   std::size_t nodeCount() const noexcept { return count_; }
   void injectFault(std::size_t i, std::uint16_t errorCode) noexcept { nodes_[i].injectFault(errorCode, *this); }
-  /// While set, send() fails with CanIo::error (bus off).
+  /// While set, send() and receive() report CanIo::busOff.
   void setBusOff(bool off) noexcept { busOff_ = off; }
   std::size_t droppedFrames() const noexcept { return dropped_; }
 

@@ -1,25 +1,37 @@
 #pragma once
-// One end of a validated UDP datagram link: drains the socket each tick (bounded),
-// drops and counts everything not exactly right, keeps the newest accepted payload,
-// and reports the link lost when no datagram was accepted for linkTimeout.
+// One end of a validated UDP datagram link: drains the socket each tick (bounded), drops
+// and counts everything not exactly right, keeps the newest accepted payload, reports the
+// link lost when no datagram was accepted for linkTimeout, and measures the round trip
+// from the peer's echo of our own send times (docs/protocols.md).
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "drivers/common/datagram.hpp"
+#include "drivers/common/link_acceptor.hpp"
 #include "drivers/common/udp_socket.hpp"
 #include "hal/clock.hpp"
 
 namespace isc::drivers {
 
 struct UdpLinkConfig {
-  std::string localAddress = "127.0.0.1";
+  std::string localAddress = "127.0.0.1";  ///< the address to bind to (never 0.0.0.0 on the cell)
   std::uint16_t localPort = 0;  ///< 0: any free port (tests)
   std::string peerAddress = "127.0.0.1";
   std::uint16_t peerPort = 0;   ///< the only sender accepted, and where we send
   double linkTimeout = 0.05;    ///< s without an accepted datagram before the link is lost
-  int maxDatagramsPerTick = 8;  ///< recvfrom calls per poll() at most (bounded tick)
+  /// recvfrom calls per poll() at most (bounded tick). The receive buffer is kept smaller
+  /// than this many datagrams, so reaching it means they arrive faster than they can be
+  /// read: a flood (counted, and the state is not trusted that tick).
+  int maxDatagramsPerTick = 64;
+  /// SO_RCVBUF (bytes); 0: half the per-tick cap of datagrams (~1 KiB of kernel memory each,
+  /// the kernel doubles the request), so a stall of a few ticks keeps the newest and a flood
+  /// fills it instead of growing a backlog.
+  int receiveBufferBytes = 0;
+  std::uint64_t maxSequenceJump = 1u << 16;  ///< a sequence further ahead is refused (a minute at 1 kHz)
+  std::optional<datagram::Key> key;          ///< authenticated mode: every datagram carries a MAC under it
 };
 
 /// Why datagrams were dropped; every received datagram lands in exactly one of
@@ -34,15 +46,23 @@ struct LinkCounters {
   std::uint64_t badChecksum = 0;
   std::uint64_t badVersion = 0;
   std::uint64_t badType = 0;
+  std::uint64_t badAuth = 0;   ///< MAC wrong or missing (authenticated mode), or a MAC where none is expected
   std::uint64_t stale = 0;     ///< sequence <= last accepted: duplicated, replayed, reordered, delayed
+  std::uint64_t tooFarAhead = 0;   ///< sequence beyond maxSequenceJump: refused (forged or corrupt)
+  std::uint64_t otherSession = 0;  ///< another session while the current one is alive
+  std::uint64_t restarts = 0;      ///< resynchronisations after a silence (a restarted sender)
   std::uint64_t badValue = 0;  ///< payload decodes to non-finite or out-of-range values
   std::uint64_t receiveErrors = 0;
+  std::uint64_t floods = 0;    ///< polls that reached maxDatagramsPerTick
   std::uint64_t sent = 0;
   std::uint64_t sendErrors = 0;
   std::uint64_t linkLostEvents = 0;  ///< transitions from up to lost
 };
 
 void countFrameError(datagram::FrameError e, LinkCounters& c) noexcept;
+void countVerdict(LinkAcceptor::Verdict v, LinkCounters& c) noexcept;
+/// A random non-zero session id for a sender starting now (start-up only).
+std::uint32_t newSessionId();
 
 /// Payload: the decoded type; decode(payloadBytes, out) returns false for bad values.
 template <class Payload>
@@ -50,29 +70,36 @@ class DatagramLink {
  public:
   using Decoder = bool (*)(const std::uint8_t* payload, Payload& out) noexcept;
 
+  /// Throws std::invalid_argument for a bad configuration, std::runtime_error when the
+  /// socket cannot be opened (start-up only).
   DatagramLink(const UdpLinkConfig& config, const hal::Clock& clock, datagram::FrameSpec rx, datagram::FrameSpec tx,
                Decoder decode)
       : config_(config),
         clock_(clock),
-        socket_(config.localAddress, config.localPort),
+        socket_(config.localAddress, config.localPort,
+                config.receiveBufferBytes > 0 ? config.receiveBufferBytes : config.maxDatagramsPerTick * 256),
         peer_(makeAddress(config.peerAddress, config.peerPort)),
         rx_(rx),
         tx_(tx),
-        decode_(decode) {
+        decode_(decode),
+        acceptor_(config.linkTimeout, config.maxSequenceJump),
+        session_(newSessionId()) {
     if (!(config.linkTimeout > 0.0) || config.maxDatagramsPerTick < 1 || config.peerPort == 0 ||
-        tx.datagramSize() > datagram::kMaxDatagramSize || rx.datagramSize() > datagram::kMaxDatagramSize) {
+        config.maxSequenceJump < 1 || tx.datagramSize(true) > datagram::kMaxDatagramSize ||
+        rx.datagramSize(true) > datagram::kMaxDatagramSize) {
       throw std::invalid_argument("udp link to " + config.peerAddress + ":" + std::to_string(config.peerPort) +
-                                  ": linkTimeout must be > 0, maxDatagramsPerTick >= 1 and the peer port set");
+                                  ": linkTimeout must be > 0, maxDatagramsPerTick and maxSequenceJump >= 1 and the "
+                                  "peer port set");
     }
   }
 
-  /// Throws std::invalid_argument for a bad configuration, std::runtime_error when the
-  /// socket cannot be opened (start-up only).
   /// Drains at most maxDatagramsPerTick datagrams; true if a new payload was accepted.
   bool poll() noexcept {
     bool fresh = false;
-    bool pendingValid = false;
-    for (int i = 0; i < config_.maxDatagramsPerTick; ++i) {
+    const double now = clock_.now();
+    const datagram::Key* key = config_.key ? &*config_.key : nullptr;
+    int taken = 0;
+    for (; taken < config_.maxDatagramsPerTick; ++taken) {
       std::size_t size = 0;
       sockaddr_in from{};
       const auto r = socket_.receive(buffer_.data(), buffer_.size(), size, from);
@@ -87,13 +114,9 @@ class DatagramLink {
         continue;
       }
       datagram::Header h;
-      const datagram::FrameError e = datagram::decodeFrame(rx_, buffer_.data(), size, h);
+      const datagram::FrameError e = datagram::decodeFrame(rx_, buffer_.data(), size, h, key);
       if (e != datagram::FrameError::none) {
         countFrameError(e, counters_);
-        continue;
-      }
-      if (hasAccepted_ && h.sequence <= lastSequence_) {
-        ++counters_.stale;
         continue;
       }
       Payload p{};
@@ -101,31 +124,43 @@ class DatagramLink {
         ++counters_.badValue;
         continue;
       }
-      if (pendingValid) ++counters_.superseded;
-      pendingValid = true;
+      const LinkAcceptor::Verdict v = acceptor_.offer(h.session, h.sequence, now);
+      countVerdict(v, counters_);
+      if (!LinkAcceptor::accepted(v)) continue;
+      if (fresh) ++counters_.superseded;
       latest_ = p;
-      lastSequence_ = h.sequence;
-      hasAccepted_ = true;
+      peerTimestampNs_ = h.timestampNs;
+      peerReceivedAt_ = now;
+      if (h.echoTimestampNs != 0) noteRoundTrip(now - static_cast<double>(h.echoTimestampNs) * 1e-9 -
+                                                static_cast<double>(h.echoHoldNs) * 1e-9);
       fresh = true;
     }
-    const double now = clock_.now();
-    if (fresh) {
-      ++counters_.accepted;
-      lastAcceptTime_ = now;
-    }
-    const bool up = hasAccepted_ && (now - lastAcceptTime_) <= config_.linkTimeout;
+    flooded_ = taken >= config_.maxDatagramsPerTick;
+    if (flooded_) ++counters_.floods;
+    if (fresh) ++counters_.accepted;
+    const bool up = acceptor_.up(now);
     if (wasUp_ && !up) ++counters_.linkLostEvents;
     wasUp_ = up;
     return fresh;
   }
 
-  /// Encodes and sends one datagram to the peer (sequence incremented per call).
+  /// Encodes and sends one datagram to the peer (sequence incremented per call), echoing
+  /// the newest accepted datagram's send time so the peer can measure the round trip.
   bool send(const std::uint8_t* payload) noexcept {
     std::array<std::uint8_t, datagram::kMaxDatagramSize> out{};
     const double t = clock_.now();
-    const auto ns = static_cast<std::uint64_t>(t > 0.0 ? t * 1e9 : 0.0);
-    datagram::encodeFrame(tx_, ++txSequence_, ns, payload, out.data());
-    if (!socket_.sendTo(peer_, out.data(), tx_.datagramSize())) {
+    datagram::Header h;
+    h.sequence = ++txSequence_;
+    h.timestampNs = nanoseconds(t);
+    h.session = session_;
+    if (acceptor_.any()) {
+      h.echoTimestampNs = peerTimestampNs_;
+      const double hold = t - peerReceivedAt_;
+      h.echoHoldNs = hold <= 0.0 ? 0u : hold >= 4.0 ? 0xFFFFFFFFu : static_cast<std::uint32_t>(hold * 1e9);
+    }
+    const datagram::Key* key = config_.key ? &*config_.key : nullptr;
+    datagram::encodeFrame(tx_, h, payload, out.data(), key);
+    if (!socket_.sendTo(peer_, out.data(), tx_.datagramSize(key != nullptr))) {
       ++counters_.sendErrors;
       return false;
     }
@@ -133,15 +168,34 @@ class DatagramLink {
     return true;
   }
 
-  bool linkUp() const noexcept { return wasUp_; }
-  bool everAccepted() const noexcept { return hasAccepted_; }
+  /// Up: a datagram accepted within linkTimeout, and no flood in the last poll.
+  bool linkUp() const noexcept { return wasUp_ && !flooded_; }
+  bool everAccepted() const noexcept { return acceptor_.any(); }
   const Payload& latest() const noexcept { return latest_; }
-  std::uint64_t lastSequence() const noexcept { return lastSequence_; }
-  double lastAcceptTime() const noexcept { return lastAcceptTime_; }
+  std::uint64_t lastSequence() const noexcept { return acceptor_.lastSequence(); }
+  double lastAcceptTime() const noexcept { return acceptor_.lastAccept(); }
+  /// The largest round trip among the last kRoundTripWindow measured (s); < 0 before the first.
+  double roundTrip() const noexcept { return roundTripMax_; }
+  std::uint32_t session() const noexcept { return session_; }
   const LinkCounters& counters() const noexcept { return counters_; }
   std::uint16_t localPort() const noexcept { return socket_.localPort(); }
 
+  static constexpr int kRoundTripWindow = 64;
+
  private:
+  static std::uint64_t nanoseconds(double t) noexcept {
+    return t > 0.0 ? static_cast<std::uint64_t>(t * 1e9) : 1u;  // 0 means "no echo" on the wire
+  }
+  /// Passivity needs the worst recent delay, not the average: the window's maximum.
+  void noteRoundTrip(double rtt) noexcept {
+    roundTrips_[static_cast<std::size_t>(roundTripHead_)] = rtt;
+    roundTripHead_ = (roundTripHead_ + 1) % kRoundTripWindow;
+    if (roundTripCount_ < kRoundTripWindow) ++roundTripCount_;
+    double m = roundTrips_[0];
+    for (int i = 1; i < roundTripCount_; ++i) m = roundTrips_[static_cast<std::size_t>(i)] > m ? roundTrips_[static_cast<std::size_t>(i)] : m;
+    roundTripMax_ = m;
+  }
+
   UdpLinkConfig config_;
   const hal::Clock& clock_;
   UdpSocket socket_;
@@ -149,15 +203,26 @@ class DatagramLink {
   datagram::FrameSpec rx_;
   datagram::FrameSpec tx_;
   Decoder decode_;
+  LinkAcceptor acceptor_;
+  std::uint32_t session_;
   // One byte more than any valid datagram would not do: MSG_TRUNC reports the real size.
   std::array<std::uint8_t, datagram::kMaxDatagramSize> buffer_{};
   Payload latest_{};
-  std::uint64_t lastSequence_ = 0;
   std::uint64_t txSequence_ = 0;
-  double lastAcceptTime_ = 0.0;
-  bool hasAccepted_ = false;
+  std::uint64_t peerTimestampNs_ = 0;
+  double peerReceivedAt_ = 0.0;
+  std::array<double, kRoundTripWindow> roundTrips_{};
+  int roundTripHead_ = 0;
+  int roundTripCount_ = 0;
+  double roundTripMax_ = -1.0;
   bool wasUp_ = false;
+  bool flooded_ = false;
   LinkCounters counters_{};
 };
+
+/// Reads an authentication key file: exactly 32 bytes, or 64 hex digits (and a newline);
+/// a regular file owned by this user with no group or other permission (0600/0400).
+/// Throws std::runtime_error naming the file and what is wrong (start-up only).
+datagram::Key loadLinkKey(const std::string& path);
 
 }  // namespace isc::drivers

@@ -25,11 +25,16 @@ bool sameEndpoint(const sockaddr_in& a, const sockaddr_in& b) noexcept {
   return a.sin_family == b.sin_family && a.sin_port == b.sin_port && a.sin_addr.s_addr == b.sin_addr.s_addr;
 }
 
-UdpSocket::UdpSocket(const std::string& localAddress, std::uint16_t localPort) {
+UdpSocket::UdpSocket(const std::string& localAddress, std::uint16_t localPort, int receiveBuffer) {
   const sockaddr_in local = makeAddress(localAddress, localPort);
   const std::string where = localAddress + ":" + std::to_string(localPort);
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::runtime_error("udp " + where + ": socket failed: " + std::strerror(errno));
+  if (receiveBuffer > 0 && ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &receiveBuffer, sizeof receiveBuffer) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error("udp " + where + ": SO_RCVBUF failed: " + reason);
+  }
   if (::bind(fd_, reinterpret_cast<const sockaddr*>(&local), sizeof(local)) != 0) {
     const std::string reason = std::strerror(errno);
     ::close(fd_);
@@ -37,7 +42,11 @@ UdpSocket::UdpSocket(const std::string& localAddress, std::uint16_t localPort) {
   }
   sockaddr_in bound{};
   socklen_t len = sizeof(bound);
-  ::getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len);
+  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&bound), &len) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::close(fd_);
+    throw std::runtime_error("udp " + where + ": getsockname failed: " + reason);
+  }
   port_ = ntohs(bound.sin_port);
 }
 

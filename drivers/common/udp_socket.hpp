@@ -16,7 +16,8 @@ bool sameEndpoint(const sockaddr_in& a, const sockaddr_in& b) noexcept;
 class UdpSocket {
  public:
   /// Binds to localAddress:localPort (port 0: the kernel picks one, see localPort()).
-  UdpSocket(const std::string& localAddress, std::uint16_t localPort);
+  /// receiveBuffer > 0 sets SO_RCVBUF (bytes; the kernel doubles it for its bookkeeping).
+  UdpSocket(const std::string& localAddress, std::uint16_t localPort, int receiveBuffer = 0);
   ~UdpSocket();
   UdpSocket(const UdpSocket&) = delete;
   UdpSocket& operator=(const UdpSocket&) = delete;

@@ -67,23 +67,27 @@ JointUdpDriveSimulator::JointUdpDriveSimulator(const UdpLinkConfig& config, cons
     : link_(config, clock, w::kCommandFrame, w::kStateFrame, &w::decodeCommand), drives_(params, q0) {}
 
 void JointUdpDriveSimulator::step(double dt) noexcept {
+  // The drive end counts what its drives refused, as a real bridge would log it.
+  auto apply = [this](hal::DriveResult r) {
+    if (r != hal::DriveResult::ok) ++refused_;
+  };
   if (link_.poll()) {
     const w::CommandPayload& c = link_.latest();
     JointVector target;
     for (int i = 0; i < 6; ++i) target[i] = c.target[i];
-    drives_.writePositionTargets(target);
+    apply(drives_.writePositionTargets(target));
     if (c.faultResetCount != lastFaultResetCount_) {
       lastFaultResetCount_ = c.faultResetCount;
-      drives_.faultReset();
+      apply(drives_.faultReset());
     } else if (c.mode == w::kModeEnable) {
-      drives_.enable();
+      apply(drives_.enable());
     } else if (c.mode == w::kModeQuickStop) {
-      drives_.quickStop();
+      apply(drives_.quickStop());
     } else {
-      drives_.disable();
+      apply(drives_.disable());
     }
   } else if (link_.everAccepted() && !link_.linkUp()) {
-    drives_.quickStop();
+    apply(drives_.quickStop());  // the drive's command watchdog
   }
   drives_.step(dt);
   const hal::JointDriveState d = drives_.read();
@@ -98,7 +102,7 @@ void JointUdpDriveSimulator::step(double dt) noexcept {
   }
   std::array<std::uint8_t, sizeof(w::StatePayload)> bytes{};
   w::encodeState(s, bytes.data());
-  link_.send(bytes.data());
+  if (!link_.send(bytes.data())) ++refused_;
 }
 
 }  // namespace isc::drivers

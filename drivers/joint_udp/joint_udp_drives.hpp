@@ -44,12 +44,15 @@ class JointUdpDriveSimulator {
   void step(double dt) noexcept;
   hal::SimJointDrives& drives() noexcept { return drives_; }
   const LinkCounters& counters() const noexcept { return link_.counters(); }
+  /// Requests the drives refused and state datagrams that could not be sent.
+  std::uint64_t refused() const noexcept { return refused_; }
   std::uint16_t localPort() const noexcept { return link_.localPort(); }
 
  private:
   DatagramLink<joint_udp::wire::CommandPayload> link_;
   hal::SimJointDrives drives_;
   std::uint8_t lastFaultResetCount_ = 0;
+  std::uint64_t refused_ = 0;
 };
 
 }  // namespace isc::drivers

@@ -24,6 +24,7 @@ class VirtuoseDeviceSimulator {
   bool commandLinkUp() const noexcept { return link_.linkUp(); }
 
   const LinkCounters& counters() const noexcept { return link_.counters(); }
+  std::uint32_t session() const noexcept { return link_.session(); }
   std::uint16_t localPort() const noexcept { return link_.localPort(); }
 
  private:

@@ -31,6 +31,7 @@ hal::HapticState VirtuoseUdpDevice::read() noexcept {
     s.buttons.estop = (p.buttons & w::kButtonEstop) != 0;
     s.sequence = link_.lastSequence();
     s.status = p.deviceStatus == w::kDeviceFault ? hal::HapticLinkStatus::fault : hal::HapticLinkStatus::ok;
+    s.roundTripDelay = link_.roundTrip();
   }
   if (!link_.linkUp()) s.status = hal::HapticLinkStatus::linkLost;
   return s;
@@ -38,13 +39,13 @@ hal::HapticState VirtuoseUdpDevice::read() noexcept {
 
 hal::HapticWriteResult VirtuoseUdpDevice::write(const hal::HapticCommand& command) noexcept {
   if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
+  const bool armed = command.forcesEnabled && link_.linkUp() && (link_.latest().buttons & w::kButtonDeadman) != 0 &&
+                     (link_.latest().buttons & w::kButtonEstop) == 0;
   w::CommandPayload c{};
   for (int i = 0; i < hal::kHapticDofs; ++i) {
     const double bound = i < 3 ? config_.maxForce : config_.maxTorque;
-    c.force[i] = std::clamp(command.force[i], -bound, bound);
+    c.force[i] = armed ? std::clamp(command.force[i], -bound, bound) : 0.0;  // disabled means zero, twice over
   }
-  const bool armed = link_.linkUp() && (link_.latest().buttons & w::kButtonDeadman) != 0 &&
-                     (link_.latest().buttons & w::kButtonEstop) == 0;
   c.flags = armed ? w::kFlagForcesEnabled : 0u;
   std::array<std::uint8_t, sizeof(w::CommandPayload)> bytes{};
   w::encodeCommand(c, bytes.data());

@@ -22,8 +22,8 @@ class VirtuoseUdpDevice final : public hal::HapticDevice {
   /// Drains the socket (bounded) and returns the newest accepted state; status is
   /// linkLost when none was accepted within link.linkTimeout.
   hal::HapticState read() noexcept override;
-  /// Clamps to maxForce/maxTorque and sends; forces are flagged enabled only while the
-  /// last accepted state had the deadman held and no e-stop.
+  /// Clamps to maxForce/maxTorque and sends; forces are flagged enabled only when the
+  /// command asks for them and the last accepted state had the deadman held and no e-stop.
   hal::HapticWriteResult write(const hal::HapticCommand& command) noexcept override;
 
   const LinkCounters& counters() const noexcept { return link_.counters(); }

@@ -2,6 +2,7 @@
 #include "drivers/vision_shm/isc_vision_writer.h"
 
 #include <fcntl.h>
+#include <grp.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -50,6 +51,11 @@ bool copyPose(const isc_vision_pose* in, vs::PoseValues& out) noexcept {
 extern "C" {
 
 isc_vision_writer* isc_vision_writer_open(const char* name, unsigned mode, char* err, size_t err_size) {
+  return isc_vision_writer_open_group(name, mode, nullptr, err, err_size);
+}
+
+isc_vision_writer* isc_vision_writer_open_group(const char* name, unsigned mode, const char* group, char* err,
+                                                size_t err_size) {
   if (name == nullptr || name[0] != '/' || std::strlen(name) >= sizeof(isc_vision_writer::name)) {
     fail(err, err_size, name, "the name must start with '/' and be shorter than 255 characters", 0);
     return nullptr;
@@ -68,6 +74,29 @@ isc_vision_writer* isc_vision_writer_open(const char* name, unsigned mode, char*
     fail(err, err_size, name, "fchmod/ftruncate failed", errno);
     ::close(fd);
     return nullptr;
+  }
+  if (group != nullptr && group[0] != '\0') {
+    char* end = nullptr;
+    const unsigned long number = std::strtoul(group, &end, 10);
+    gid_t gid = static_cast<gid_t>(number);
+    if (end == group || *end != '\0') {
+      {
+        struct group g {};
+        struct group* found = nullptr;
+        char buffer[4096];
+        if (::getgrnam_r(group, &g, buffer, sizeof buffer, &found) != 0 || found == nullptr) {
+          fail(err, err_size, name, "no such group", 0);
+          ::close(fd);
+          return nullptr;
+        }
+        gid = found->gr_gid;
+      }
+    }
+    if (::fchown(fd, static_cast<uid_t>(-1), gid) != 0) {
+      fail(err, err_size, name, "cannot give the segment that group (is the writer a member?)", errno);
+      ::close(fd);
+      return nullptr;
+    }
   }
   void* p = ::mmap(nullptr, sizeof(vs::Record), PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
   ::close(fd);

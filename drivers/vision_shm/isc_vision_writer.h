@@ -30,6 +30,13 @@ enum isc_vision_quality { ISC_VISION_OK = 0, ISC_VISION_DEGRADED = 1, ISC_VISION
  * the reason into err (err_size bytes, may be 0). */
 isc_vision_writer* isc_vision_writer_open(const char* name, unsigned mode, char* err, size_t err_size);
 
+/* The same, and gives the segment the group `group` (a name, e.g. "isc", or a number as
+ * text; NULL or "" keeps the writer's primary group). The firmware reads a 0640 segment
+ * only when it is in that group, and accepts it only from the configured writer user and
+ * group (docs/deploy.md); the writer must be a member of the group. */
+isc_vision_writer* isc_vision_writer_open_group(const char* name, unsigned mode, const char* group, char* err,
+                                                size_t err_size);
+
 /* Publishes cMo (object in camera frame) and cMg (gripper in camera frame) captured at
  * capture_time (s, CLOCK_MONOTONIC: see isc_vision_clock_now). Returns 0, or -1 when an
  * argument is NULL, not finite, a quaternion is not unit (|q| off by > 1e-6) or a

@@ -7,59 +7,109 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 
 namespace isc::drivers {
 
 namespace vs = vision_shm;
 
-VisionShmReader::VisionShmReader(const VisionShmReaderConfig& config) : config_(config) {
-  const std::string& name = config.name;
-  if (config.maxAttempts < 1 || !(config.quaternionTolerance > 0.0)) {
-    throw std::runtime_error("vision shm " + name + ": maxAttempts must be >= 1 and quaternionTolerance > 0");
+namespace {
+
+/// Maps the segment if it is the configured writer's and large enough; throws otherwise.
+std::unique_ptr<VisionMapping> openMapping(const VisionShmReaderConfig& config) {
+  auto m = std::make_unique<VisionMapping>();
+  try {
+    m->segment = SharedMemorySegment::openReadOnly(config.name, config.writer);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string(e.what()) + " (vision: is the tracking process running as the configured writer?)");
   }
-  const int fd = ::shm_open(name.c_str(), O_RDONLY | O_CLOEXEC, 0);
-  if (fd < 0) {
-    throw std::runtime_error("vision shm " + name + ": shm_open failed: " + std::strerror(errno) +
-                             " (is the vision process running?)");
+  if (m->segment.size() < sizeof(vs::Record)) {
+    throw std::runtime_error("vision shm " + config.name + ": segment smaller than the " +
+                             std::to_string(sizeof(vs::Record)) + "-byte record");
   }
   struct stat st {};
-  if (::fstat(fd, &st) != 0 || static_cast<std::size_t>(st.st_size) < sizeof(vs::Record)) {
-    ::close(fd);
-    throw std::runtime_error("vision shm " + name + ": segment smaller than the " + std::to_string(sizeof(vs::Record)) +
-                             "-byte record");
+  const int fd = ::shm_open(config.name.c_str(), O_RDONLY | O_CLOEXEC, 0);
+  if (fd >= 0 && ::fstat(fd, &st) == 0) {
+    m->device = st.st_dev;
+    m->inode = st.st_ino;
   }
-  if ((st.st_mode & S_IWOTH) != 0) {
-    ::close(fd);
-    throw std::runtime_error("vision shm " + name + ": refusing a world-writable segment");
-  }
-  void* p = ::mmap(nullptr, sizeof(vs::Record), PROT_READ, MAP_SHARED, fd, 0);
-  ::close(fd);
-  if (p == MAP_FAILED) throw std::runtime_error("vision shm " + name + ": mmap failed: " + std::strerror(errno));
-  record_ = static_cast<const vs::Record*>(p);
+  if (fd >= 0) ::close(fd);
+  return m;
 }
 
-VisionShmReader::~VisionShmReader() {
-  if (record_ != nullptr) ::munmap(const_cast<vs::Record*>(record_), sizeof(vs::Record));
-}
-
-namespace {
 Pose toPose(const vs::PoseValues& v) noexcept {
   Pose pose;
   pose.p = Vec3(v.p[0], v.p[1], v.p[2]);
   pose.R = Quat(v.q[0], v.q[1], v.q[2], v.q[3]).normalized().toRotationMatrix();
   return pose;
 }
+
 }  // namespace
+
+VisionShmReader::VisionShmReader(const VisionShmReaderConfig& config) : config_(config) {
+  if (config.maxAttempts < 1 || !(config.quaternionTolerance > 0.0)) {
+    throw std::runtime_error("vision shm " + config.name + ": maxAttempts must be >= 1 and quaternionTolerance > 0");
+  }
+  mapping_ = openMapping(config_).release();
+  record_ = static_cast<const vs::Record*>(mapping_->segment.data());
+  current_.store(mapping_, std::memory_order_release);
+}
+
+VisionShmReader::VisionShmReader(const VisionShmReaderConfig& config, const vs::Record* record) noexcept
+    : config_(config), record_(record) {}
+
+VisionShmReader::~VisionShmReader() {
+  delete mapping_;
+  delete pending_.exchange(nullptr);
+  delete retired_.exchange(nullptr);
+}
+
+std::string VisionShmReader::maintain() {
+  delete retired_.exchange(nullptr, std::memory_order_acq_rel);  // the loop has let go of it
+  VisionMapping* current = current_.load(std::memory_order_acquire);
+  if (current == nullptr || pending_.load(std::memory_order_acquire) != nullptr) return {};
+  bool recreated = false;
+  struct stat st {};
+  const int fd = ::shm_open(config_.name.c_str(), O_RDONLY | O_CLOEXEC, 0);
+  if (fd >= 0) {
+    recreated = ::fstat(fd, &st) == 0 && (st.st_dev != current->device || st.st_ino != current->inode);
+    ::close(fd);
+  }
+  if (!recreated && !current->segment.truncated()) return {};
+  if (fd < 0) return "vision shm " + config_.name + ": gone (" + std::strerror(errno) + ")";
+  try {
+    std::unique_ptr<VisionMapping> fresh = openMapping(config_);
+    if (fresh->inode == current->inode && fresh->device == current->device && !recreated) {
+      // Same segment, truncated and not grown back yet: nothing readable to hand over.
+      if (fresh->segment.size() < sizeof(vs::Record)) return {};
+    }
+    current_.store(fresh.get(), std::memory_order_release);
+    pending_.store(fresh.release(), std::memory_order_release);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return {};
+}
 
 hal::VisionReading VisionShmReader::latest() noexcept {
   ++counters_.reads;
+  if (VisionMapping* fresh = pending_.exchange(nullptr, std::memory_order_acq_rel)) {
+    retired_.store(mapping_, std::memory_order_release);
+    mapping_ = fresh;
+    record_ = static_cast<const vs::Record*>(fresh->segment.data());
+    ++counters_.reopens;
+  }
   const bool haveSample = last_.status != hal::VisionReadStatus::noSample;
   auto result = [&](hal::VisionReadStatus status) {
     hal::VisionReading r = last_;
     r.status = (!haveSample && status == hal::VisionReadStatus::noNewSample) ? hal::VisionReadStatus::noSample : status;
     return r;
   };
+  if (mapping_ != nullptr && mapping_->segment.truncated()) {
+    ++counters_.truncated;
+    return result(hal::VisionReadStatus::untrusted);
+  }
   if (record_->header.load(std::memory_order_relaxed) != vs::kHeaderWord) {
     ++counters_.badHeader;
     return result(hal::VisionReadStatus::invalid);

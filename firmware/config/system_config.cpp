@@ -216,12 +216,21 @@ void readPspm(TomlReader& t, PspmParameters& p) {
 }
 
 void readSafety(TomlReader& t, SafetyParameters& p) {
-  p.visionFreezeAfter = t.numberOr("vision_freeze_ms", p.visionFreezeAfter * 1e3, {1.0, 10000.0}) * 1e-3;
-  p.visionStopAfter = t.numberOr("vision_stop_ms", p.visionStopAfter * 1e3, {1.0, 10000.0}) * 1e-3;
+  auto ms = [&](const char* key, double seconds, Range range) { return t.numberOr(key, seconds * 1e3, range) * 1e-3; };
+  p.visionFreezeAfter = ms("vision_freeze_ms", p.visionFreezeAfter, {1.0, 10000.0});
+  p.visionStopAfter = ms("vision_stop_ms", p.visionStopAfter, {1.0, 10000.0});
+  p.visionMaxFuture = ms("vision_max_future_ms", p.visionMaxFuture, {0.0, 100.0});
+  p.visionMaxAge = ms("vision_max_age_ms", p.visionMaxAge, {1.0, 10000.0});
   p.deadlineMissLimit = static_cast<int>(t.integerOr("deadline_miss_limit", p.deadlineMissLimit, 1, 1000));
+  p.stallLimit = ms("stall_limit_ms", p.stallLimit, {0.1, 1000.0});
   p.followingError = t.numberOr("following_error_rad", p.followingError, {1e-4, 0.999});
   p.jointLimitTolerance = t.numberOr("joint_limit_tolerance_rad", p.jointLimitTolerance, {0.0, 0.199});
-  if (t.has("device_range")) p.deviceRange = master(t.numbers<4>("device_range", {1e-3, 10.0}));
+  if (t.wants("device_range")) p.deviceRange = master(t.numbers<4>("device_range", {1e-3, 10.0}));
+  p.hapticLossStopAfter = ms("haptic_loss_stop_ms", p.hapticLossStopAfter, {1.0, 10000.0});
+  p.maxHapticRoundTrip = ms("max_haptic_round_trip_ms", p.maxHapticRoundTrip, {0.1, 1000.0});
+  p.writeFailureLimit = static_cast<int>(t.integerOr("write_failure_limit", p.writeFailureLimit, 1, 1000));
+  p.stop.quickStop = ms("quick_stop_timeout_ms", p.stop.quickStop, {1.0, 5000.0});
+  p.stop.disable = ms("disable_timeout_ms", p.stop.disable, {1.0, 5000.0});
   check(t, "", [&] { return std::string(p.validate()); });
 }
 
@@ -241,15 +250,17 @@ void readSim(TomlReader& t, SimConfig& s) {
   if (t.has("device_travel")) s.deviceTravel = master(t.numbers<4>("device_travel", {1e-3, 10.0}));
 }
 
-void readEndpoint(TomlReader& t, UdpEndpointConfig& e) {
+void readEndpoint(TomlReader& t, UdpEndpointConfig& e, const std::string& dir) {
   e.localAddress = t.stringOr("local_address", e.localAddress);
   e.localPort = static_cast<int>(t.integerOr("local_port", e.localPort, 0, 65535));
   e.peerAddress = t.string("peer_address");
   e.peerPort = static_cast<int>(t.integer("peer_port", 1, 65535));
   e.linkTimeout = t.numberOr("link_timeout_ms", e.linkTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
+  e.authKeyFile = t.stringOr("auth_key_file", "");
+  if (!e.authKeyFile.empty() && e.authKeyFile[0] != '/') e.authKeyFile = dir + "/" + e.authKeyFile;
 }
 
-void readArmBus(TomlReader& t, ArmBusConfig& b) {
+void readArmBus(TomlReader& t, ArmBusConfig& b, const std::string& dir) {
   b.transport = t.choice("transport", {"can", "udp"});
   if (b.transport == "can") {
     b.interface = t.string("interface");
@@ -259,11 +270,11 @@ void readArmBus(TomlReader& t, ArmBusConfig& b) {
       b.nodeIds[i] = static_cast<int>(ids[i]);
     }
     b.countsPerRad = t.numbers<6>("counts_per_rad", {1.0, 1e9});
-    if (t.has("offset_counts")) {
+    if (t.wants("offset_counts")) {
       const auto o = t.numbers<6>("offset_counts", {-2147483648.0, 2147483647.0});
       for (std::size_t i = 0; i < 6; ++i) b.offsetCounts[i] = static_cast<long>(o[i]);
     }
-    if (t.has("directions")) {
+    if (t.wants("directions")) {
       const auto d = t.numbers<6>("directions", {-1.0, 1.0});
       for (std::size_t i = 0; i < 6; ++i) {
         if (d[i] != 1.0 && d[i] != -1.0) t.fail("directions[" + std::to_string(i) + "]", "must be 1 or -1");
@@ -273,25 +284,28 @@ void readArmBus(TomlReader& t, ArmBusConfig& b) {
     b.heartbeatTimeout = t.numberOr("heartbeat_timeout_ms", b.heartbeatTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
   } else {
     TomlReader u = t.table("udp");
-    readEndpoint(u, b.udp);
+    readEndpoint(u, b.udp, dir);
     u.finish();
   }
 }
 
-void readHardware(TomlReader& t, HardwareConfig& h) {
+void readHardware(TomlReader& t, HardwareConfig& h, const std::string& dir) {
   TomlReader haptic = t.table("haptic");
-  readEndpoint(haptic, h.haptic);
+  readEndpoint(haptic, h.haptic, dir);
   h.maxForce = haptic.numberOr("max_force_n", h.maxForce, {0.1, 100.0});
   h.maxTorque = haptic.numberOr("max_torque_nm", h.maxTorque, {0.01, 10.0});
   haptic.finish();
   for (const char* arm : {"gripper_arm", "camera_arm"}) {
     TomlReader b = t.table(arm);
-    readArmBus(b, std::string(arm) == "gripper_arm" ? h.gripperArm : h.cameraArm);
+    readArmBus(b, std::string(arm) == "gripper_arm" ? h.gripperArm : h.cameraArm, dir);
     b.finish();
   }
   TomlReader v = t.table("vision");
   h.visionShm = v.string("shm_name");
   h.visionAttempts = static_cast<int>(v.integerOr("max_attempts", h.visionAttempts, 1, 1000));
+  // Who may write the poses the arms follow: nobody else's segment is read.
+  h.visionWriterUser = v.string("writer_user");
+  h.visionWriterGroup = v.string("writer_group");
   v.finish();
 }
 
@@ -309,11 +323,25 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   ControllerConfig& cc = c.controller;
   if (r.has("hal")) c.hal = r.choice("hal", {"sim", "hardware"});
   cc.period = r.numberOr("period_s", cc.period, {1e-4, 0.01});
-  section(r, "realtime", [&](TomlReader& t) {
+  // On the cell nothing safety-related comes from code defaults: every key of these
+  // tables is written in the file, and a missing table is an error naming it.
+  const bool cell = c.hal == "hardware";
+  const std::string noDefaults = "hal = \"hardware\" takes no default for safety, real-time and device settings";
+  for (const char* required : {"safety", "realtime", "hardware"}) {
+    if (cell && !r.has(required)) r.fail(required, std::string("missing table: ") + noDefaults);
+  }
+  auto strictSection = [&](const char* key, auto&& read) {
+    section(r, key, [&](TomlReader& t) {
+      if (cell) t.requireEveryKey(noDefaults);
+      read(t);
+    });
+  };
+  strictSection("realtime", [&](TomlReader& t) {
     c.realtime.enabled = t.booleanOr("enabled", c.realtime.enabled);
     c.realtime.priority = static_cast<int>(t.integerOr("priority", c.realtime.priority, 1, 99));
     c.realtime.cpu = static_cast<int>(t.integerOr("cpu", c.realtime.cpu, -1, 1023));
     c.realtime.requirePreemptRt = t.booleanOr("require_preempt_rt", c.realtime.requirePreemptRt);
+    c.realtime.allowRefused = t.booleanOr("allow_refused", c.realtime.allowRefused);
   });
   section(r, "gripper_arm", [&](TomlReader& t) { readGripperArm(t, dir, cc); });
   section(r, "camera_arm", [&](TomlReader& t) { readCameraArm(t, dir, cc); });
@@ -328,17 +356,17 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   section(r, "haptics", [&](TomlReader& t) { readHaptics(t, cc); });
   section(r, "cue", [&](TomlReader& t) { readCue(t, cc.cue); });
   section(r, "pspm", [&](TomlReader& t) { readPspm(t, cc.pspm); });
-  section(r, "safety", [&](TomlReader& t) { readSafety(t, c.safety); });
+  strictSection("safety", [&](TomlReader& t) { readSafety(t, c.safety); });
   section(r, "telemetry", [&](TomlReader& t) {
     c.telemetry.enabled = t.booleanOr("enabled", c.telemetry.enabled);
     c.telemetry.shmName = t.stringOr("shm_name", c.telemetry.shmName);
     c.telemetry.shmMode = static_cast<unsigned>(t.integerOr("shm_mode", c.telemetry.shmMode, 0, 0777));
     if (c.telemetry.shmMode & 0002) t.fail("shm_mode", "must not be world-writable");
+    c.telemetry.shmGroup = t.stringOr("shm_group", c.telemetry.shmGroup);
     c.telemetry.blackBoxSeconds = t.numberOr("black_box_s", c.telemetry.blackBoxSeconds, {0.1, 600.0});
   });
   section(r, "sim", [&](TomlReader& t) { readSim(t, c.sim); });
-  section(r, "hardware", [&](TomlReader& t) { readHardware(t, c.hardware); });
-  if (c.hal == "hardware" && !r.has("hardware")) r.fail("hardware", "missing: hal = \"hardware\" needs the device set");
+  strictSection("hardware", [&](TomlReader& t) { readHardware(t, c.hardware, dir); });
 
   // The passivity layer works on the master's own spring and damper, at the tick.
   cc.pspm.K_M = cc.master.K_M;

@@ -16,11 +16,15 @@ struct RealtimeConfig {
   int priority = 80;              ///< SCHED_FIFO priority
   int cpu = -1;                   ///< CPU to pin the loop to (-1: none)
   bool requirePreemptRt = false;  ///< production: refuse to start without PREEMPT_RT and limits
+  /// With hal = "hardware" and enabled, a refused mlockall, SCHED_FIFO or affinity stops the
+  /// start-up, unless this says a degraded loop is acceptable (a bench without privileges).
+  bool allowRefused = false;
 };
 
 struct TelemetryConfig {
   std::string shmName = "/isc-telemetry";
   unsigned shmMode = 0640;
+  std::string shmGroup;           ///< the ring's group (isc-record's), empty: the firmware's own
   double blackBoxSeconds = 10.0;  ///< ring capacity: the black box holds this much
   bool enabled = true;
 };
@@ -44,11 +48,12 @@ struct SimConfig {
 
 /// One UDP peer (the Virtuose link, or a joint bridge for cells without CAN).
 struct UdpEndpointConfig {
-  std::string localAddress = "0.0.0.0";
+  std::string localAddress = "127.0.0.1";  ///< the interface's address to bind to (never a wildcard by default)
   int localPort = 0;
   std::string peerAddress = "127.0.0.1";
   int peerPort = 0;
   double linkTimeout = 0.05;  ///< s
+  std::string authKeyFile;    ///< authenticated mode: the shared key (empty: CRC only)
 };
 
 /// One arm's joint bus (hal = "hardware"): CiA 402 over SocketCAN, or the UDP joint link.
@@ -72,6 +77,8 @@ struct HardwareConfig {
   ArmBusConfig cameraArm;
   std::string visionShm = "/isc_vision";
   int visionAttempts = 16;
+  std::string visionWriterUser;   ///< the only owner accepted for the vision segment (name or uid)
+  std::string visionWriterGroup;  ///< and its group (name or gid)
 };
 
 struct SystemConfig {

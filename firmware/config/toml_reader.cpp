@@ -152,7 +152,7 @@ const toml::node& TomlReader::require(std::string_view key) {
         fail(name, "unknown key (did you mean '" + std::string(key) + "'?)");
       }
     }
-    fail(key, "missing required key");
+    fail(key, strict_.empty() ? "missing required key" : "missing: " + strict_);
   }
   return *n;
 }
@@ -187,7 +187,7 @@ double TomlReader::number(std::string_view key, Range range) {
 }
 
 double TomlReader::numberOr(std::string_view key, double fallback, Range range) {
-  return has(key) ? number(key, range) : fallback;
+  return has(key) || !strict_.empty() ? number(key, range) : fallback;
 }
 
 long TomlReader::integer(std::string_view key, long min, long max) {
@@ -202,7 +202,7 @@ long TomlReader::integer(std::string_view key, long min, long max) {
 }
 
 long TomlReader::integerOr(std::string_view key, long fallback, long min, long max) {
-  return has(key) ? integer(key, min, max) : fallback;
+  return has(key) || !strict_.empty() ? integer(key, min, max) : fallback;
 }
 
 bool TomlReader::boolean(std::string_view key) {
@@ -212,7 +212,9 @@ bool TomlReader::boolean(std::string_view key) {
   return *v;
 }
 
-bool TomlReader::booleanOr(std::string_view key, bool fallback) { return has(key) ? boolean(key) : fallback; }
+bool TomlReader::booleanOr(std::string_view key, bool fallback) {
+  return has(key) || !strict_.empty() ? boolean(key) : fallback;
+}
 
 std::string TomlReader::string(std::string_view key) {
   const toml::node& n = require(key);
@@ -222,7 +224,7 @@ std::string TomlReader::string(std::string_view key) {
 }
 
 std::string TomlReader::stringOr(std::string_view key, std::string fallback) {
-  return has(key) ? string(key) : std::move(fallback);
+  return has(key) || !strict_.empty() ? string(key) : std::move(fallback);
 }
 
 std::string TomlReader::choice(std::string_view key, const std::vector<std::string>& allowed) {
@@ -262,7 +264,9 @@ TomlReader TomlReader::table(std::string_view key) {
   const toml::node& n = require(key);
   const toml::table* t = n.as_table();
   if (!t) fail(key, std::string("expected a table, found ") + typeName(n));
-  return TomlReader(root_, *t, file_, path(key));
+  TomlReader sub(root_, *t, file_, path(key));
+  sub.strict_ = strict_;
+  return sub;
 }
 
 std::vector<TomlReader> TomlReader::tables(std::string_view key) {
@@ -273,6 +277,7 @@ std::vector<TomlReader> TomlReader::tables(std::string_view key) {
   if (!arr || !arr->is_array_of_tables()) fail(key, "expected an array of tables ([[" + std::string(key) + "]])");
   for (std::size_t i = 0; i < arr->size(); ++i) {
     out.emplace_back(root_, *(*arr)[i].as_table(), file_, path(key) + "[" + std::to_string(i) + "]");
+    out.back().strict_ = strict_;
   }
   return out;
 }

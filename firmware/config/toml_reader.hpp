@@ -69,6 +69,13 @@ class TomlReader {
   /// Throws for any key of this table that was never read.
   void finish() const;
 
+  /// From now on (and in its sub-tables), every key this reader is asked for must be
+  /// written: the *Or accessors refuse their fallback and fail naming the key and `why`
+  /// (hal = "hardware" runs on nothing but what the file says).
+  void requireEveryKey(std::string why) { strict_ = std::move(why); }
+  /// Whether an optional key must be read anyway (requireEveryKey was called).
+  bool wants(std::string_view key) const { return has(key) || !strict_.empty(); }
+
   [[noreturn]] void fail(std::string_view key, const std::string& problem) const;
   const std::string& file() const noexcept { return file_; }
   std::string path(std::string_view key) const;
@@ -82,6 +89,7 @@ class TomlReader {
   std::string file_;
   std::string prefix_;
   std::set<std::string, std::less<>> used_;
+  std::string strict_;  ///< non-empty: no defaults, this is why
 };
 
 }  // namespace isc

@@ -126,7 +126,7 @@ void SharedController::commandGripper(const ControllerInputs& in, ControllerOutp
   out.gripperIkFailed = false;
   JointVector velocity = JointVector::Zero();
   if (in.allow.moveArms) {
-    const Pose target = baseToObject_ * telemetry_.gripInObject * config_.corrector.flangeToGripper.inverse();
+    const Pose target = baseToObject_ * gripTarget_ * config_.corrector.flangeToGripper.inverse();
     JointVector qDesired;
     if (solveIkNearest(gripperArm_, target, qCommand_, qDesired) == IkStatus::kOk) {
       velocity = (qDesired - qCommand_) / dt;
@@ -195,7 +195,8 @@ void SharedController::step(const ControllerInputs& in, ControllerOutputs& out, 
   haptics(in, out);
   mark(TickPhase::kCuesPspm);
   telemetry_.u = u;
-  telemetry_.gripInObject = trajectory_.pose(u);
+  gripTarget_ = trajectory_.pose(u);
+  telemetry_.gripInObject = gripTarget_;
   telemetry_.baseToObject = baseToObject_;
   commandCamera(in, out);
   mark(TickPhase::kCameraArm);

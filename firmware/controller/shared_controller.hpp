@@ -119,6 +119,7 @@ class SharedController {
   bool haveEstimate_ = false;
   Pose baseToObject_;
   Pose target_;  ///< latest accepted vision measurement of bT_o
+  Pose gripTarget_;  ///< the commanded gripper pose in the object frame, oT_g(u): what the arm is driven to
   /// Vision samples in a row that jumped beyond maxJump; after kResyncAfter the estimate follows.
   int consecutiveJumps_ = 0;
   static constexpr int kResyncAfter = 10;

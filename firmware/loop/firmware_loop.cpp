@@ -1,16 +1,17 @@
 #include "firmware/loop/firmware_loop.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace isc {
 namespace {
 
-bool anyStatus(const hal::JointDriveState& s, hal::DriveStatus status) noexcept {
-  return std::any_of(s.status.begin(), s.status.end(), [status](hal::DriveStatus d) { return d == status; });
-}
-
 std::array<double, 6> toArray(const JointVector& q) noexcept {
   return {q[0], q[1], q[2], q[3], q[4], q[5]};
+}
+
+bool poseUsable(const hal::VisionSample& s) noexcept {
+  return s.cToQuality != hal::PoseQuality::lost && s.cTgQuality != hal::PoseQuality::lost;
 }
 
 }  // namespace
@@ -31,131 +32,178 @@ FirmwareLoop::FirmwareLoop(const SystemConfig& config, Devices devices, Telemetr
 }
 
 void FirmwareLoop::start() noexcept {
-  dev_.gripperArm.enable();
-  dev_.cameraArm.enable();
   startTime_ = dev_.clock.now();
+  previousNow_ = startTime_;
   started_ = true;
 }
 
-void FirmwareLoop::stop() noexcept {
-  hal::HapticCommand zero;
-  dev_.haptic.write(zero);
-  dev_.gripperArm.quickStop();
-  dev_.cameraArm.quickStop();
-  dev_.gripperArm.disable();
-  dev_.cameraArm.disable();
+void FirmwareLoop::requestShutdown() noexcept { safety_.requestShutdown(dev_.clock.now() - startTime_); }
+
+void FirmwareLoop::finish() noexcept {
+  hal::HapticCommand off;
+  off.forcesEnabled = false;
+  checked(dev_.haptic.write(off));
   if (telemetry_) telemetry_->markStopped();
 }
 
-TickReport FirmwareLoop::tick(int consecutiveMisses) noexcept {
-  timer_.begin();
-  const double now = dev_.clock.now();
-  if (!started_) start();
-  const hal::HapticState haptic = dev_.haptic.read();
-  const hal::JointDriveState gripper = dev_.gripperArm.read();
-  const hal::JointDriveState camera = dev_.cameraArm.read();
-  const hal::VisionReading vision = dev_.vision.latest();
-  timer_.mark(TickPhase::kHalRead);
+bool FirmwareLoop::checked(hal::DriveResult r) noexcept {
+  if (r == hal::DriveResult::ok) return true;
+  writeFailedThisTick_ = true;
+  ++writeFailures_;
+  return false;
+}
 
-  bool visionNew = false;
-  if (vision.status == hal::VisionReadStatus::newSample && vision.sample.cToQuality != hal::PoseQuality::lost &&
-      vision.sample.cTgQuality != hal::PoseQuality::lost) {
-    cTo_ = vision.sample.cTo;
-    cTg_ = vision.sample.cTg;
-    lastCapture_ = vision.sample.captureTime;
-    visionUsable_ = true;
-    visionNew = true;
+bool FirmwareLoop::checked(hal::HapticWriteResult r) noexcept {
+  if (r == hal::HapticWriteResult::ok) return true;
+  writeFailedThisTick_ = true;
+  ++writeFailures_;
+  return false;
+}
+
+void FirmwareLoop::readInputs(Readings& in) noexcept {
+  in.now = dev_.clock.now();
+  in.haptic = dev_.haptic.read();
+  in.gripper = dev_.gripperArm.read();
+  in.camera = dev_.cameraArm.read();
+  const hal::VisionReading vision = dev_.vision.latest();
+  in.visionUntrusted = vision.status == hal::VisionReadStatus::untrusted;
+  if (vision.status == hal::VisionReadStatus::newSample && poseUsable(vision.sample)) {
+    // The tracker stamps its image on this host's CLOCK_MONOTONIC: a capture time ahead of
+    // now cannot be true (it would keep the age negative, and vision "fresh", for ever), and
+    // one too old describes a scene that has moved on.
+    const double capture = vision.sample.captureTime;
+    if (!(capture <= in.now + config_.safety.visionMaxFuture) || !(in.now - capture <= config_.safety.visionMaxAge)) {
+      in.visionBadTimestamp = true;
+    } else {
+      cTo_ = vision.sample.cTo;
+      cTg_ = vision.sample.cTg;
+      lastCapture_ = capture;
+      visionUsable_ = true;
+      in.visionNew = true;
+    }
   }
   // Before the first sample the watchdog counts from start-up: no vision at all within
   // the stop timeout is a vision loss too.
-  const double visionAge = visionUsable_ ? now - lastCapture_ : now - startTime_;
+  in.visionAge = visionUsable_ ? in.now - lastCapture_ : in.now - startTime_;
+}
 
-  const bool drivesEnabled = gripper.allEnabled() && camera.allEnabled();
+SafetyDecision FirmwareLoop::checkInputs(const Readings& in, const TickTiming& timing) noexcept {
+  if (timing.late) ++deadlineMisses_;
+  missedPeriods_ += timing.missedPeriods;
   SafetyInputs si;
-  si.t = now - startTime_;
-  si.hapticLinkOk = haptic.status == hal::HapticLinkStatus::ok;
-  si.deadman = haptic.buttons.deadman;
-  si.estop = haptic.buttons.estop;
-  si.y = haptic.position;
-  si.drivesEnabled = drivesEnabled;
-  si.driveFault = anyStatus(gripper, hal::DriveStatus::fault) || anyStatus(camera, hal::DriveStatus::fault);
-  si.driveLinkLost = anyStatus(gripper, hal::DriveStatus::linkLost) || anyStatus(camera, hal::DriveStatus::linkLost);
-  si.qGripper = gripper.position;
-  si.qCamera = camera.position;
+  si.t = in.now - startTime_;
+  si.hapticLinkOk = in.haptic.status == hal::HapticLinkStatus::ok;
+  si.deadman = in.haptic.buttons.deadman;
+  si.estop = in.haptic.buttons.estop;
+  si.y = in.haptic.position;
+  si.hapticRoundTrip = in.haptic.roundTripDelay;
+  si.drives.gripper = in.gripper.status;
+  si.drives.camera = in.camera.status;
+  si.qGripper = in.gripper.position;
+  si.qCamera = in.camera.position;
   si.qGripperCommanded = lastGripperCommand_;
   si.qCameraCommanded = lastCameraCommand_;
   si.commandsValid = haveCommand_;
-  si.visionAge = visionAge;
-  si.consecutiveDeadlineMisses = consecutiveMisses;
-  const ControllerPermissions allow = safety_.evaluate(si);
+  si.visionAge = in.visionAge;
+  si.visionBadTimestamp = in.visionBadTimestamp;
+  si.visionUntrusted = in.visionUntrusted;
+  si.consecutiveDeadlineMisses = timing.consecutiveMisses;
+  si.sinceLastTick = in.now - previousNow_;
+  si.consecutiveWriteFailures = consecutiveWriteFailures_;
+  si.telemetryLost = telemetry_ != nullptr && telemetry_->lost();
+  si.targetsValid = haveCommand_;
+  previousNow_ = in.now;
+  const SafetyDecision decision = safety_.evaluate(si);
   if (safety_.inputsValid()) {
-    lastGoodY_ = haptic.position;
-    lastGoodQGripper_ = gripper.position;
-    lastGoodQCamera_ = camera.position;
-  }
-  if (!haveCommand_ && safety_.inputsValid()) {
-    // First valid measurement: commands start where the arms are.
-    controller_.reset(gripper.position, camera.position, haptic.position);
-    lastGripperCommand_ = gripper.position;
-    lastCameraCommand_ = camera.position;
-    haveCommand_ = true;
-  }
-  timer_.mark(TickPhase::kInputChecks);
-
-  ControllerInputs in;
-  in.t = si.t;
-  in.y = lastGoodY_;
-  in.qGripper = lastGoodQGripper_;
-  in.qCamera = lastGoodQCamera_;
-  in.visionNew = visionNew;
-  in.visionUsable = visionUsable_ && visionAge <= config_.safety.visionFreezeAfter;
-  in.cTo = cTo_;
-  in.cTg = cTg_;
-  in.allow = haveCommand_ ? allow : ControllerPermissions{false, false, false};
-  ControllerOutputs out;
-  controller_.step(in, out, &timer_);
-
-  safety_.guardOutputs(out, lastGripperCommand_, lastCameraCommand_, maxStep_, config_.controller.master.tau_max);
-  timer_.mark(TickPhase::kOutputChecks);
-
-  const bool safeStop = safety_.quickStopRequested();
-  if (safeStop) {
-    if (!previousSafeStop_) {
-      dev_.gripperArm.quickStop();
-      dev_.cameraArm.quickStop();
+    lastGoodY_ = in.haptic.position;
+    lastGoodQGripper_ = in.gripper.position;
+    lastGoodQCamera_ = in.camera.position;
+    if (!haveCommand_) {
+      // First valid measurement: commands start where the arms are.
+      controller_.reset(in.gripper.position, in.camera.position, in.haptic.position);
+      lastGripperCommand_ = in.gripper.position;
+      lastCameraCommand_ = in.camera.position;
+      haveCommand_ = true;
     }
-    if (safety_.recoveryRequested()) {
-      dev_.gripperArm.faultReset();
-      dev_.cameraArm.faultReset();
-      dev_.gripperArm.enable();
-      dev_.cameraArm.enable();
-      ++faultResets_;
-    }
-    // Held where they stand: the next enable starts from the measured configuration.
-    out.qGripperCommand = lastGoodQGripper_;
-    out.qCameraCommand = lastGoodQCamera_;
-  } else if (previousSafeStop_) {
-    controller_.reset(lastGoodQGripper_, lastGoodQCamera_, lastGoodY_);
+  }
+  if (safety_.resumedThisTick()) controller_.reset(lastGoodQGripper_, lastGoodQCamera_, lastGoodY_);
+  return decision;
+}
+
+void FirmwareLoop::controllerInputs(const Readings& in, const SafetyDecision& decision,
+                                    ControllerInputs& ci) const noexcept {
+  ci.t = in.now - startTime_;
+  ci.y = lastGoodY_;
+  ci.qGripper = lastGoodQGripper_;
+  ci.qCamera = lastGoodQCamera_;
+  ci.visionNew = in.visionNew;
+  ci.visionUsable = visionUsable_ && in.visionAge <= config_.safety.visionFreezeAfter;
+  ci.cTo = cTo_;
+  ci.cTg = cTg_;
+  ci.allow = haveCommand_ ? decision.allow : ControllerPermissions{false, false, false};
+}
+
+void FirmwareLoop::holdOrStop(const SafetyDecision& decision, ControllerOutputs& out) noexcept {
+  if (!decision.commandsFlow || !haveCommand_) {
+    // Stopping or stopped: the drives decelerate and hold by themselves; their targets are
+    // where the arms stand, so the next enable starts from the measured configuration.
     out.qGripperCommand = lastGoodQGripper_;
     out.qCameraCommand = lastGoodQCamera_;
   }
-  previousSafeStop_ = safeStop;
-  if (haveCommand_) {
-    dev_.gripperArm.writePositionTargets(out.qGripperCommand);
-    dev_.cameraArm.writePositionTargets(out.qCameraCommand);
-    lastGripperCommand_ = out.qGripperCommand;
-    lastCameraCommand_ = out.qCameraCommand;
+  if (!decision.forcesEnabled) out.tau.setZero();
+}
+
+void FirmwareLoop::request(hal::JointDrives& arm, DriveRequest r) noexcept {
+  switch (r) {
+    case DriveRequest::kNone: return;
+    case DriveRequest::kEnable: checked(arm.enable()); return;
+    case DriveRequest::kQuickStop: checked(arm.quickStop()); return;
+    case DriveRequest::kDisable: checked(arm.disable()); return;
+    case DriveRequest::kFaultReset: checked(arm.faultReset()); return;
   }
+}
+
+void FirmwareLoop::writeOutputs(const SafetyDecision& decision, const ControllerOutputs& out) noexcept {
+  request(dev_.gripperArm, decision.drives);
+  request(dev_.cameraArm, decision.drives);
+  // Targets go out every tick, also while stopping: on CAN they carry the controlword and
+  // the SYNC that make the drives carry out the request and answer with their state.
+  checked(dev_.gripperArm.writePositionTargets(out.qGripperCommand));
+  checked(dev_.cameraArm.writePositionTargets(out.qCameraCommand));
+  lastGripperCommand_ = out.qGripperCommand;
+  lastCameraCommand_ = out.qCameraCommand;
   hal::HapticCommand force;
   force.force = out.tau;
-  dev_.haptic.write(force);
+  force.forcesEnabled = decision.forcesEnabled;
+  checked(dev_.haptic.write(force));
+  consecutiveWriteFailures_ = writeFailedThisTick_ ? consecutiveWriteFailures_ + 1 : 0;
+  writeFailedThisTick_ = false;
+}
+
+TickReport FirmwareLoop::tick(const TickTiming& timing) noexcept {
+  timer_.begin();
+  if (!started_) start();
+  Readings in;
+  readInputs(in);
+  timer_.mark(TickPhase::kHalRead);
+
+  const SafetyDecision decision = checkInputs(in, timing);
+  timer_.mark(TickPhase::kInputChecks);
+
+  ControllerInputs ci;
+  controllerInputs(in, decision, ci);
+  ControllerOutputs out;
+  controller_.step(ci, out, &timer_);
+
+  holdOrStop(decision, out);
+  safety_.guardOutputs(out, lastGripperCommand_, lastCameraCommand_, maxStep_, config_.controller.master.tau_max,
+                       decision.commandsFlow);
+  timer_.mark(TickPhase::kOutputChecks);
+
+  writeOutputs(decision, out);
   timer_.mark(TickPhase::kHalWrite);
 
-  fillRecord(in, out, visionAge);
-  if (telemetry_) {
-    telemetry_->push(record_);
-    if (safety_.stopFiredThisTick()) telemetry_->markSafetyStop(tick_);
-  }
+  publish(ci, out, in);
   timer_.mark(TickPhase::kTelemetry);
 
   TickReport report;
@@ -166,7 +214,7 @@ TickReport FirmwareLoop::tick(int consecutiveMisses) noexcept {
   return report;
 }
 
-void FirmwareLoop::fillRecord(const ControllerInputs& in, const ControllerOutputs& out, double visionAge) noexcept {
+void FirmwareLoop::publish(const ControllerInputs& in, const ControllerOutputs& out, const Readings& readings) noexcept {
   const ControllerTelemetry& c = controller_.telemetry();
   TelemetryRecord& r = record_;
   r.tick = tick_;
@@ -196,7 +244,13 @@ void FirmwareLoop::fillRecord(const ControllerInputs& in, const ControllerOutput
     for (std::size_t i = 3; i < 7; ++i) r.grip[i] = -r.grip[i];
   }
   r.fault = static_cast<std::uint16_t>(safety_.activeFault());
-  r.vision_age_ms = visionAge * 1e3;
+  r.vision_age_ms = readings.visionAge * 1e3;
+  r.deadline_misses = deadlineMisses_;
+  r.missed_periods = missedPeriods_;
+  if (telemetry_) {
+    telemetry_->push(r);
+    if (safety_.stopFiredThisTick()) telemetry_->markSafetyStop(tick_);
+  }
 }
 
 }  // namespace isc

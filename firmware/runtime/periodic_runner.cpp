@@ -15,18 +15,27 @@ timespec toTimespec(std::int64_t ns) noexcept {
 
 }  // namespace
 
-RunnerStatistics PeriodicRunner::run(const Tick& tick, std::uint64_t maxTicks, const Timing& onTiming) {
+RunnerStatistics PeriodicRunner::run(const Tick& tick, const Timing& onTiming) {
   RunnerStatistics stats;
   std::int64_t next = monotonicNanoseconds() + period_;
-  int consecutiveMisses = 0;
-  while (!stop_.load(std::memory_order_relaxed) && (maxTicks == 0 || stats.ticks < maxTicks)) {
+  TickTiming timing;
+  for (;;) {
     const timespec wake = toTimespec(next);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &wake, nullptr) == EINTR) {
-      if (stop_.load(std::memory_order_relaxed)) break;
+      // A signal (SIGTERM): the tick that follows sees it and starts the shutdown.
     }
     const std::int64_t woke = monotonicNanoseconds();
     const std::int64_t latency = woke - next;
-    const bool keepGoing = tick(consecutiveMisses);
+    // Periods that passed with no tick in them before this one (a stopped process, a
+    // preemption longer than a period): the wake-up itself is that late.
+    const std::int64_t overslept = latency / period_;
+    if (overslept > 0) {
+      timing.missedPeriods += static_cast<std::uint64_t>(overslept);
+      stats.skippedSlots += static_cast<std::uint64_t>(overslept);
+      next += overslept * period_;
+    }
+    const bool keepGoing = tick(timing);
+    timing = TickTiming{};
     const std::int64_t done = monotonicNanoseconds();
     const std::int64_t compute = done - woke;
     ++stats.ticks;
@@ -37,13 +46,17 @@ RunnerStatistics PeriodicRunner::run(const Tick& tick, std::uint64_t maxTicks, c
     const std::int64_t deadline = next + period_;
     if (done > deadline) {
       ++stats.deadlineMisses;
-      ++consecutiveMisses;
+      timing.late = true;
+      timing.consecutiveMisses = lateInARow_ + 1;
+      lateInARow_ = timing.consecutiveMisses;
       // Keep the phase: the next slot is the first one still ahead of us.
       const std::int64_t behind = (done - next) / period_;
-      stats.skippedSlots += static_cast<std::uint64_t>(behind - 1 > 0 ? behind - 1 : 0);
+      const std::int64_t skipped = behind - 1 > 0 ? behind - 1 : 0;
+      stats.skippedSlots += static_cast<std::uint64_t>(skipped);
+      timing.missedPeriods += static_cast<std::uint64_t>(skipped);
       next += behind * period_;
     } else {
-      consecutiveMisses = 0;
+      lateInARow_ = 0;
     }
     next += period_;
     if (!keepGoing) break;

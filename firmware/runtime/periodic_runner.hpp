@@ -3,11 +3,13 @@
 // TIMER_ABSTIME). The n-th wake-up is scheduled at start + n·T, so the period never
 // drifts; dt is always T (the control law runs on the nominal period, and the measured
 // wake-up latency is reported, not fed back). A tick that overruns its deadline is
-// counted; the schedule then skips the missed slots — the phase is kept, no burst of
-// catch-up ticks follows.
-#include <atomic>
+// counted, and so is every period the schedule then skips to keep the phase (a stall of
+// 300 ms is 300 missed periods, not one late tick): the next tick gets both, and the
+// safety layer decides (docs/safety.md). No burst of catch-up ticks follows.
 #include <cstdint>
 #include <functional>
+
+#include "firmware/loop/firmware_loop.hpp"
 
 namespace isc {
 
@@ -22,19 +24,19 @@ struct RunnerStatistics {
 
 class PeriodicRunner {
  public:
-  /// tick(consecutiveMisses) returns false to stop. period in ns. Stops when `stop`
-  /// becomes true (set from a signal handler) or after maxTicks (0: no limit).
-  /// onTiming(wakeupLatencyNs, computeNs) is called after each tick when set.
-  using Tick = std::function<bool(int consecutiveMisses)>;
+  /// tick(timing) returns false to stop (the caller decides: signals, duration, the end of
+  /// a shutdown sequence). onTiming(wakeupLatencyNs, computeNs) is called after each tick
+  /// when set. period in ns.
+  using Tick = std::function<bool(const TickTiming& timing)>;
   using Timing = std::function<void(std::int64_t wakeupLatencyNs, std::int64_t computeNs)>;
 
-  PeriodicRunner(std::int64_t periodNs, const std::atomic<bool>& stop) noexcept : period_(periodNs), stop_(stop) {}
+  explicit PeriodicRunner(std::int64_t periodNs) noexcept : period_(periodNs) {}
 
-  RunnerStatistics run(const Tick& tick, std::uint64_t maxTicks, const Timing& onTiming = {});
+  RunnerStatistics run(const Tick& tick, const Timing& onTiming = {});
 
  private:
   std::int64_t period_;
-  const std::atomic<bool>& stop_;
+  int lateInARow_ = 0;
 };
 
 }  // namespace isc

@@ -66,30 +66,40 @@ void flushDenormals() noexcept {
   _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 }
 
-std::vector<std::string> enterRealtime(const RealtimeConfig& config) {
+std::vector<std::string> enterRealtime(const RealtimeConfig& config, bool refusalIsError) {
   std::vector<std::string> warnings;
-  auto problem = [&](const std::string& what) {
+  auto environment = [&](const std::string& what) {
     if (config.requirePreemptRt) throw std::runtime_error("real-time start-up: " + what);
     warnings.push_back(what);
   };
+  // What config asked for and the system refused: on the cell an error (the loop would run
+  // with page faults or at the mercy of every other task), a warning elsewhere.
+  auto refused = [&](const std::string& what) {
+    if (refusalIsError || config.requirePreemptRt) {
+      throw std::runtime_error("real-time start-up: " + what +
+                               " (run with CAP_SYS_NICE and CAP_IPC_LOCK, see docs/deploy.md, or set "
+                               "[realtime] allow_refused = true to accept a degraded loop)");
+    }
+    warnings.push_back(what);
+  };
   for (const RealtimeCheck& c : checkRealtimeEnvironment(config)) {
-    if (!c.ok) problem(c.item + ": " + c.detail);
+    if (!c.ok) environment(c.item + ": " + c.detail);
   }
   flushDenormals();
   if (!config.enabled) return warnings;
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) problem(std::string("mlockall failed: ") + std::strerror(errno));
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) refused(std::string("mlockall failed: ") + std::strerror(errno));
   prefaultStack();
   sched_param sp{};
   sp.sched_priority = config.priority;
   if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0) {
-    problem("SCHED_FIFO priority " + std::to_string(config.priority) + " refused: " + std::strerror(errno));
+    refused("SCHED_FIFO priority " + std::to_string(config.priority) + " refused: " + std::strerror(errno));
   }
   if (config.cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
     CPU_SET(config.cpu, &set);
     if (sched_setaffinity(0, sizeof set, &set) != 0) {
-      problem("affinity to CPU " + std::to_string(config.cpu) + " refused: " + std::strerror(errno));
+      refused("affinity to CPU " + std::to_string(config.cpu) + " refused: " + std::strerror(errno));
     }
   }
   return warnings;

@@ -19,10 +19,11 @@ struct RealtimeCheck {
 /// PREEMPT_RT kernel, memlock and rtprio limits (or the capabilities that lift them).
 std::vector<RealtimeCheck> checkRealtimeEnvironment(const RealtimeConfig& config);
 
-/// Applies config (mlockall, stack prefault, SCHED_FIFO priority, affinity). Throws
-/// std::runtime_error naming what failed when config.requirePreemptRt; otherwise
-/// returns the warnings.
-std::vector<std::string> enterRealtime(const RealtimeConfig& config);
+/// Applies config (mlockall, stack prefault, SCHED_FIFO priority, affinity) to the calling
+/// thread. Throws std::runtime_error naming what failed when config.requirePreemptRt (any
+/// check), or when `refusalIsError` and the system refused what config asked for (the
+/// cell: hal = "hardware" without [realtime] allow_refused); otherwise returns the warnings.
+std::vector<std::string> enterRealtime(const RealtimeConfig& config, bool refusalIsError = false);
 
 /// Flush-to-zero and denormals-are-zero in this thread: a denormal costs ~100 cycles per
 /// operation on x86, a data-dependent slowdown the loop must not have.

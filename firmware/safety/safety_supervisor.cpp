@@ -6,20 +6,46 @@ namespace isc {
 namespace {
 
 constexpr std::uint32_t bit(FaultCode c) noexcept { return 1u << static_cast<unsigned>(c); }
+static_assert(kFaultCodeCount <= 32, "the condition masks are 32 bits wide");
 
 /// Most severe first: what the telemetry's single `fault` column shows.
-constexpr FaultCode kSeverity[] = {FaultCode::kEStop,          FaultCode::kDeadlineMisses, FaultCode::kDriveFault,
-                                   FaultCode::kDriveLinkLost,  FaultCode::kVisionLost,     FaultCode::kNonFiniteInput,
-                                   FaultCode::kHapticLinkLost, FaultCode::kDeadmanReleased, FaultCode::kVisionStale,
-                                   FaultCode::kOutputRejected};
+constexpr FaultCode kSeverity[] = {
+    FaultCode::kEStop,          FaultCode::kLoopStall,       FaultCode::kDeadlineMisses,
+    FaultCode::kDriveFault,     FaultCode::kDriveLinkLost,   FaultCode::kWriteFailed,
+    FaultCode::kVisionLost,     FaultCode::kHapticLinkLost,  FaultCode::kNonFiniteInput,
+    FaultCode::kHapticDelay,    FaultCode::kVisionUntrusted, FaultCode::kVisionBadTimestamp,
+    FaultCode::kDeadmanReleased, FaultCode::kVisionStale,    FaultCode::kOutputRejected,
+    FaultCode::kTelemetryLost};
 
-constexpr std::uint32_t kLatching = bit(FaultCode::kEStop) | bit(FaultCode::kDeadlineMisses) |
-                                    bit(FaultCode::kDriveFault) | bit(FaultCode::kDriveLinkLost) |
-                                    bit(FaultCode::kVisionLost);
+/// Conditions that latch whenever they appear; kWriteFailed and kHapticLinkLost latch
+/// only when they last (SafetyParameters), see evaluate().
+constexpr std::uint32_t kAlwaysLatching = bit(FaultCode::kEStop) | bit(FaultCode::kLoopStall) |
+                                          bit(FaultCode::kDeadlineMisses) | bit(FaultCode::kDriveFault) |
+                                          bit(FaultCode::kDriveLinkLost) | bit(FaultCode::kVisionLost);
+/// Causes the stop sequence itself clears (fault reset of the drives, bringing them up again).
+constexpr std::uint32_t kDriveBits = bit(FaultCode::kDriveFault) | bit(FaultCode::kDriveLinkLost);
+
+/// The drives are brought up over the first ticks (CAN nodes boot, the first state
+/// datagrams arrive): a drive not heard from yet is not lost until this long after start.
+constexpr double kDriveStartupGrace = 2.0;  // s
+/// A recovery (fault reset, enable) that has not brought every drive up by then is given
+/// up: the arms stay stopped and the operator repeats the reset gesture.
+constexpr double kRecoveryTimeout = 2.0;  // s
 
 bool within(const JointLimits& limits, const JointVector& q, double tolerance) noexcept {
   return q.allFinite() && (q.array() >= limits.lower.array() - tolerance).all() &&
          (q.array() <= limits.upper.array() + tolerance).all();
+}
+
+template <typename Pred>
+bool anyDrive(const DriveStatuses& d, Pred pred) noexcept {
+  for (const hal::DriveStatus s : d.gripper) {
+    if (pred(s)) return true;
+  }
+  for (const hal::DriveStatus s : d.camera) {
+    if (pred(s)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -29,16 +55,24 @@ const char* SafetyParameters::validate() const noexcept {
     return "vision_freeze_ms: must be > 0 and below vision_stop_ms";
   }
   if (!(visionStopAfter < 10.0)) return "vision_stop_ms: must be below 10000";
+  if (!(visionMaxFuture >= 0.0 && visionMaxFuture <= 0.1)) return "vision_max_future_ms: must be in [0, 100]";
+  if (!(visionMaxAge > 0.0 && visionMaxAge <= visionStopAfter)) return "vision_max_age_ms: must be > 0 and at most vision_stop_ms";
   if (deadlineMissLimit < 1 || deadlineMissLimit > 1000) return "deadline_miss_limit: must be in [1, 1000]";
+  if (!(stallLimit > 0.0 && stallLimit <= 1.0)) return "stall_limit_ms: must be in (0, 1000]";
   if (!(followingError > 0.0 && followingError < 1.0)) return "following_error_rad: must be in (0, 1)";
   if (!(jointLimitTolerance >= 0.0 && jointLimitTolerance < 0.2)) return "joint_limit_tolerance_rad: must be in [0, 0.2)";
   if (!deviceRange.allFinite() || (deviceRange.array() <= 0.0).any()) return "device_range: must be > 0";
+  if (!(hapticLossStopAfter > 0.0 && hapticLossStopAfter <= 10.0)) return "haptic_loss_stop_ms: must be in (0, 10000]";
+  if (!(maxHapticRoundTrip > 0.0 && maxHapticRoundTrip <= 1.0)) return "max_haptic_round_trip_ms: must be in (0, 1000]";
+  if (writeFailureLimit < 1 || writeFailureLimit > 1000) return "write_failure_limit: must be in [1, 1000]";
+  if (!(stop.quickStop > 0.0 && stop.quickStop <= 5.0)) return "quick_stop_timeout_ms: must be in (0, 5000]";
+  if (!(stop.disable > 0.0 && stop.disable <= 5.0)) return "disable_timeout_ms: must be in (0, 5000]";
   return "";
 }
 
 SafetySupervisor::SafetySupervisor(const SafetyParameters& parameters, const JointLimits& gripperLimits,
                                    const JointLimits& cameraLimits)
-    : p_(parameters), gripperLimits_(gripperLimits), cameraLimits_(cameraLimits) {}
+    : p_(parameters), gripperLimits_(gripperLimits), cameraLimits_(cameraLimits), stop_(parameters.stop) {}
 
 void SafetySupervisor::record(double t, FaultCode code) noexcept {
   if (faultCount_ - logStart_ == kFaultLogCapacity) {
@@ -53,28 +87,53 @@ const FaultEvent& SafetySupervisor::fault(int i) const noexcept {
   return log_[static_cast<std::size_t>((logStart_ + i) % kFaultLogCapacity)];
 }
 
-ControllerPermissions SafetySupervisor::evaluate(const SafetyInputs& in) noexcept {
-  stopFired_ = false;
-  recoveryRequested_ = false;
-  lastT_ = in.t;
+bool SafetySupervisor::everRaised(FaultCode code) const noexcept {
+  for (int i = 0; i < faultCount_ - logStart_; ++i) {
+    if (fault(i).code == code) return true;
+  }
+  return false;
+}
+
+void SafetySupervisor::requestShutdown(double t) noexcept { stop_.shutdown(t); }
+
+std::uint32_t SafetySupervisor::conditions(const SafetyInputs& in) noexcept {
   inputsValid_ = in.y.allFinite() && (in.y.cwiseAbs().array() <= p_.deviceRange.array()).all() &&
                  within(gripperLimits_, in.qGripper, p_.jointLimitTolerance) &&
                  within(cameraLimits_, in.qCamera, p_.jointLimitTolerance);
+  const bool drivesEnabled = !anyDrive(in.drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::enabled; });
   const bool following =
-      in.commandsValid && in.drivesEnabled &&
+      in.commandsValid && drivesEnabled && stop_.commandsFlow() &&
       ((in.qGripperCommanded - in.qGripper).cwiseAbs().maxCoeff() > p_.followingError ||
        (in.qCameraCommanded - in.qCamera).cwiseAbs().maxCoeff() > p_.followingError);
+  const bool linkLost = anyDrive(in.drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::linkLost; });
 
   std::uint32_t mask = 0;
   if (in.estop) mask |= bit(FaultCode::kEStop);
+  if (in.sinceLastTick > p_.stallLimit) mask |= bit(FaultCode::kLoopStall);
   if (in.consecutiveDeadlineMisses >= p_.deadlineMissLimit) mask |= bit(FaultCode::kDeadlineMisses);
-  if (in.driveFault || following) mask |= bit(FaultCode::kDriveFault);
-  if (in.driveLinkLost) mask |= bit(FaultCode::kDriveLinkLost);
+  if (anyDrive(in.drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::fault; }) || following) {
+    mask |= bit(FaultCode::kDriveFault);
+  }
+  if (!linkLost) drivesSeenUp_ = true;
+  if (linkLost && (drivesSeenUp_ || in.t > kDriveStartupGrace)) mask |= bit(FaultCode::kDriveLinkLost);
+  if (in.consecutiveWriteFailures > 0) mask |= bit(FaultCode::kWriteFailed);
   if (!(in.visionAge <= p_.visionStopAfter)) mask |= bit(FaultCode::kVisionLost);
   if (!(in.visionAge <= p_.visionFreezeAfter)) mask |= bit(FaultCode::kVisionStale);
+  if (in.visionBadTimestamp) mask |= bit(FaultCode::kVisionBadTimestamp);
+  if (in.visionUntrusted) mask |= bit(FaultCode::kVisionUntrusted);
   if (!inputsValid_) mask |= bit(FaultCode::kNonFiniteInput);
   if (!in.hapticLinkOk) mask |= bit(FaultCode::kHapticLinkLost);
+  if (in.hapticLinkOk && in.hapticRoundTrip > p_.maxHapticRoundTrip) mask |= bit(FaultCode::kHapticDelay);
   if (!in.deadman) mask |= bit(FaultCode::kDeadmanReleased);
+  if (in.telemetryLost) mask |= bit(FaultCode::kTelemetryLost);
+  return mask;
+}
+
+SafetyDecision SafetySupervisor::evaluate(const SafetyInputs& in) noexcept {
+  stopFired_ = false;
+  resumed_ = false;
+  lastT_ = in.t;
+  const std::uint32_t mask = conditions(in);
 
   // Log each condition when it appears.
   const std::uint32_t rising = mask & ~activeMask_;
@@ -86,27 +145,63 @@ ControllerPermissions SafetySupervisor::evaluate(const SafetyInputs& in) noexcep
   // which would push the stop's cause out of the 64-entry log.
   activeMask_ = mask | (activeMask_ & bit(FaultCode::kOutputRejected));
 
-  if (state_ == SafetyState::kNormal && (mask & kLatching)) {
+  // What latches: the always-latching conditions; a write failure that persists; a haptic
+  // link loss that lasts (the e-stop bit travels in the device's datagrams: during a long
+  // loss a pressed e-stop would go unseen, so the stop cannot wait for the link to return).
+  if (mask & bit(FaultCode::kHapticLinkLost)) {
+    if (hapticLostSince_ < 0.0) hapticLostSince_ = in.t;
+  } else {
+    hapticLostSince_ = -1.0;
+  }
+  std::uint32_t latching = mask & kAlwaysLatching;
+  if (in.consecutiveWriteFailures >= p_.writeFailureLimit) latching |= bit(FaultCode::kWriteFailed);
+  if (hapticLostSince_ >= 0.0 && in.t - hapticLostSince_ >= p_.hapticLossStopAfter) {
+    latching |= bit(FaultCode::kHapticLinkLost);
+  }
+  // While a recovery brings the drives back, their own faults are being reset: not new.
+  if (recovering_) latching &= ~kDriveBits;
+
+  if (latching != 0 && (state_ == SafetyState::kNormal || recovering_)) {
     for (const FaultCode c : kSeverity) {
-      if (mask & kLatching & bit(c)) {
+      if (latching & bit(c)) {
         latchedCause_ = c;
         break;
       }
     }
     state_ = SafetyState::kSafeStop;
     stopFired_ = true;
+    recovering_ = false;
     deadmanWasReleased_ = false;
-  } else if (state_ == SafetyState::kSafeStop) {
-    // Recovery: the causes gone, then the deadman released and pressed again; drive
-    // faults are then reset by the loop (recoveryRequested), and operation resumes once
-    // every drive is enabled again.
+    stop_.protectiveStop(in.t);
+  }
+  if (latching & bit(FaultCode::kEStop)) stop_.emergencyStop(in.t);  // category 1, also from a held stop
+
+  if (state_ == SafetyState::kSafeStop) {
+    // Recovery: the causes gone, then the deadman released and pressed again; the stop
+    // sequence then resets the drives' faults and enables them, and operation resumes
+    // once every drive is enabled again.
     if (!in.deadman) deadmanWasReleased_ = true;
-    constexpr std::uint32_t kDriveBits = bit(FaultCode::kDriveFault) | bit(FaultCode::kDriveLinkLost);
-    recoveryRequested_ = !(mask & kLatching & ~kDriveBits) && deadmanWasReleased_ && in.deadman;
-    if (recoveryRequested_ && !(mask & kLatching) && in.drivesEnabled) {
+    const bool causesGone = (latching & ~kDriveBits) == 0;
+    if (!recovering_ && causesGone && deadmanWasReleased_ && in.deadman &&
+        (stop_.phase() == StopPhase::kHolding || stop_.phase() == StopPhase::kStopped)) {
+      stop_.recover(in.t);
+      recovering_ = stop_.phase() == StopPhase::kRecovering;
+      recoveryStarted_ = in.t;
+    }
+  }
+
+  SafetyDecision d;
+  d.drives = stop_.step(in.drives, in.t, in.targetsValid);
+  if (recovering_) {
+    if (stop_.phase() == StopPhase::kRunning) {
       state_ = SafetyState::kNormal;
       latchedCause_ = FaultCode::kNone;
-      recoveryRequested_ = false;
+      recovering_ = false;
+      resumed_ = true;
+    } else if (in.t - recoveryStarted_ > kRecoveryTimeout) {
+      stop_.protectiveStop(in.t);
+      recovering_ = false;
+      deadmanWasReleased_ = false;
     }
   }
 
@@ -120,18 +215,20 @@ ControllerPermissions SafetySupervisor::evaluate(const SafetyInputs& in) noexcep
     }
   }
 
-  ControllerPermissions allow;
-  const bool normal = state_ == SafetyState::kNormal;
-  const bool operatorPresent = in.hapticLinkOk && in.deadman && inputsValid_;
-  allow.force = normal && operatorPresent;
-  allow.moveArms = normal && operatorPresent && in.drivesEnabled;
-  allow.edit = allow.moveArms && !(mask & bit(FaultCode::kVisionStale));
-  return allow;
+  const bool drivesEnabled = !anyDrive(in.drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::enabled; });
+  const bool normal = state_ == SafetyState::kNormal && stop_.commandsFlow();
+  const bool operatorPresent = in.hapticLinkOk && in.deadman && inputsValid_ && !(mask & bit(FaultCode::kHapticDelay));
+  d.allow.force = normal && operatorPresent;
+  d.allow.moveArms = normal && operatorPresent && drivesEnabled;
+  d.allow.edit = d.allow.moveArms && !(mask & bit(FaultCode::kVisionStale));
+  d.commandsFlow = stop_.commandsFlow();
+  d.forcesEnabled = d.allow.force && stop_.forcesAllowed();
+  return d;
 }
 
 void SafetySupervisor::guardOutputs(ControllerOutputs& out, const JointVector& previousGripper,
                                     const JointVector& previousCamera, const JointVector& maxStep,
-                                    const MasterVector& maxForce) noexcept {
+                                    const MasterVector& maxForce, bool armsFollow) noexcept {
   bool rejected = false;
   auto guardArm = [&](JointVector& q, const JointVector& previous, const JointLimits& limits) {
     if (!q.allFinite()) {
@@ -139,8 +236,10 @@ void SafetySupervisor::guardOutputs(ControllerOutputs& out, const JointVector& p
       rejected = true;
       return;
     }
-    const JointVector clamped =
-        limits.clampSoft(q.cwiseMax(previous - maxStep).cwiseMin(previous + maxStep));
+    // A drive that does not follow (quick stop, disabled) ignores its target: the held
+    // target (the measured joints) may differ from the last one sent by more than a step.
+    const JointVector stepped = armsFollow ? JointVector(q.cwiseMax(previous - maxStep).cwiseMin(previous + maxStep)) : q;
+    const JointVector clamped = limits.clampSoft(stepped);
     if (clamped != q) rejected = true;
     q = clamped;
   };
@@ -154,7 +253,6 @@ void SafetySupervisor::guardOutputs(ControllerOutputs& out, const JointVector& p
     if (clamped != out.tau) rejected = true;
     out.tau = clamped;
   }
-  if (state_ == SafetyState::kSafeStop) out.tau.setZero();
   if (rejected) {
     if (!(activeMask_ & bit(FaultCode::kOutputRejected))) record(lastT_, FaultCode::kOutputRejected);
     activeMask_ |= bit(FaultCode::kOutputRejected);

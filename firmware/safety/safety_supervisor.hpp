@@ -1,13 +1,16 @@
 #pragma once
 // The safety layer: watchdogs and limits from config, a fault record with time and
-// cause, and the permissions the control step runs under. Latched faults (vision lost,
-// drive faults, e-stop, deadline misses) need an explicit operator action to clear:
-// the condition gone, then the deadman released and pressed again (and drive fault
-// resets issued by the loop). Everything is noexcept and allocation-free.
+// cause, the permissions the control step runs under, and the stop sequence that takes
+// the drives to a safe state (stop_sequence.hpp). Latched faults (vision lost, drive
+// faults, e-stop, deadline misses, a stalled loop, persistent write failures, a long
+// haptic link loss) need an explicit operator action to clear: the condition gone, then
+// the deadman released and pressed again; the stop sequence then resets and re-enables
+// the drives. docs/safety.md lists every fault. Everything is noexcept and allocation-free.
 #include <array>
 #include <cstdint>
 
 #include "firmware/controller/shared_controller.hpp"
+#include "firmware/safety/stop_sequence.hpp"
 #include "firmware/telemetry/telemetry_record.hpp"
 
 namespace isc {
@@ -15,42 +18,61 @@ namespace isc {
 struct SafetyParameters {
   double visionFreezeAfter = 0.1;   ///< s without a new vision pose: edits and motion frozen
   double visionStopAfter = 0.5;     ///< s: safe stop of the arms (latched)
-  int deadlineMissLimit = 5;        ///< consecutive missed deadlines: safe stop (latched)
+  double visionMaxFuture = 0.002;   ///< s: a capture time this far ahead of now is rejected (same clock)
+  double visionMaxAge = 0.25;       ///< s: a capture time this old when it arrives is rejected
+  int deadlineMissLimit = 5;        ///< consecutive late ticks: safe stop (latched)
+  double stallLimit = 0.005;        ///< s between two ticks beyond which the loop stalled: safe stop (latched)
   double followingError = 0.1;      ///< rad: |commanded − measured| beyond which a drive is faulted
   double jointLimitTolerance = 0.01;  ///< rad: measured joints may exceed the hard limits this much (sensor noise)
   Eigen::Matrix<double, 4, 1> deviceRange = (Eigen::Matrix<double, 4, 1>() << 0.5, 0.5, 0.5, 3.2).finished();  ///< |y| bound (m, rad)
+  double hapticLossStopAfter = 0.1;  ///< s of haptic link loss after which the stop latches (an e-stop may have gone unseen)
+  double maxHapticRoundTrip = 0.02;  ///< s: a longer round trip breaks passivity's assumptions: force zero, slave held
+  int writeFailureLimit = 3;         ///< consecutive ticks with a failed HAL write: safe stop (latched)
+  StopTimeouts stop;                 ///< bounded waits of the stop sequence
 
   const char* validate() const noexcept;
 };
 
-/// One tick's view of the devices, as the loop read them.
+/// One tick's view of the devices and of the loop itself, as the loop read them.
 struct SafetyInputs {
-  double t = 0.0;  ///< s
+  double t = 0.0;  ///< s since start
   bool hapticLinkOk = false;
   bool deadman = false;
   bool estop = false;
   MasterVector y = MasterVector::Zero();
-  bool drivesEnabled = false;     ///< every drive of both arms in operation enabled
-  bool driveFault = false;        ///< a drive reports a fault or an emergency message
-  bool driveLinkLost = false;     ///< a drive's heartbeat / state stopped arriving
-  bool drivesEnabling = false;    ///< drives still being brought up (not a fault yet)
+  double hapticRoundTrip = -1.0;  ///< s, < 0 while unknown
+  DriveStatuses drives{};         ///< every drive of both arms
   JointVector qGripper = JointVector::Zero();
   JointVector qCamera = JointVector::Zero();
   JointVector qGripperCommanded = JointVector::Zero();  ///< last written targets (following error)
   JointVector qCameraCommanded = JointVector::Zero();
   bool commandsValid = false;     ///< the two above hold a written command
   double visionAge = 1e9;         ///< s since the capture of the latest valid vision sample
+  bool visionBadTimestamp = false;  ///< a sample was rejected this tick for its capture time
+  bool visionUntrusted = false;     ///< the vision source refuses its segment (owner, truncated)
   int consecutiveDeadlineMisses = 0;
+  double sinceLastTick = 0.0;       ///< s from the previous tick's start to this one's (host clock)
+  int consecutiveWriteFailures = 0;  ///< ticks in a row with a failed HAL write (up to the last tick)
+  bool telemetryLost = false;
+  bool targetsValid = false;  ///< the loop holds targets (the measured joints) the drives may be enabled with
 };
 
 enum class SafetyState : std::uint8_t {
   kNormal = 0,
-  kSafeStop = 1,  ///< latched: arms quick-stopped and held, force zero
+  kSafeStop = 1,  ///< latched: arms stopped (stop sequence), force zero
 };
 
 struct FaultEvent {
   double t = 0.0;
   FaultCode code = FaultCode::kNone;
+};
+
+/// What the loop does this tick, as the safety layer decided it.
+struct SafetyDecision {
+  ControllerPermissions allow;                ///< what the control step may do
+  DriveRequest drives = DriveRequest::kNone;  ///< the state request for both arms' drives
+  bool commandsFlow = true;                   ///< false: the arms' targets are held at the measured joints
+  bool forcesEnabled = true;                  ///< false: the haptic device applies no force at all
 };
 
 inline constexpr int kFaultLogCapacity = 64;
@@ -59,47 +81,62 @@ class SafetySupervisor {
  public:
   SafetySupervisor(const SafetyParameters& parameters, const JointLimits& gripperLimits, const JointLimits& cameraLimits);
 
-  /// Evaluates this tick's inputs: returns the permissions of the control step. Inputs
-  /// that fail validation are reported through inputsValid() and the fault code.
-  ControllerPermissions evaluate(const SafetyInputs& in) noexcept;
+  /// Evaluates this tick's inputs: returns what the loop may do. Inputs that fail
+  /// validation are reported through inputsValid() and the fault code.
+  SafetyDecision evaluate(const SafetyInputs& in) noexcept;
 
-  /// Checks and, where needed, corrects the step's outputs (after the step, before
-  /// any write): non-finite or out-of-range commands never leave. `previous*` are the
-  /// commands written last tick; maxStep the per-tick joint change allowed (rad).
+  /// Shutdown (SIGTERM, end of --duration): category 1 stop, final. The next evaluate()
+  /// calls run it; shutdownComplete() tells when it is done.
+  void requestShutdown(double t) noexcept;
+  bool shutdownComplete() const noexcept { return stop_.shutdownComplete(); }
+
+  /// Checks and, where needed, corrects the step's outputs (after the hold, before any
+  /// write): non-finite or out-of-range commands never leave. `previous*` are the
+  /// commands written last tick; maxStep the per-tick joint change allowed (rad), applied
+  /// only while the drives follow their targets (`armsFollow`).
   void guardOutputs(ControllerOutputs& out, const JointVector& previousGripper, const JointVector& previousCamera,
-                    const JointVector& maxStep, const MasterVector& maxForce) noexcept;
+                    const JointVector& maxStep, const MasterVector& maxForce, bool armsFollow) noexcept;
 
   SafetyState state() const noexcept { return state_; }
+  StopPhase stopPhase() const noexcept { return stop_.phase(); }
   bool inputsValid() const noexcept { return inputsValid_; }
   /// The most severe fault active this tick (0 = none): the telemetry's `fault` column.
   FaultCode activeFault() const noexcept { return active_; }
-  /// Whether the loop must command a quick stop this tick (entering or in safe stop).
-  bool quickStopRequested() const noexcept { return state_ == SafetyState::kSafeStop; }
-  /// In safe stop, the non-drive causes gone and the operator's reset gesture done: the
-  /// loop should now reset and enable the drives; normal operation resumes once they are.
-  bool recoveryRequested() const noexcept { return recoveryRequested_; }
+  /// The cause of the latched stop (kNone in normal operation).
+  FaultCode latchedCause() const noexcept { return latchedCause_; }
   /// True on the tick a safety stop fires (the black box is dumped for it).
   bool stopFiredThisTick() const noexcept { return stopFired_; }
+  /// True on the tick the arms are back in operation after a stop (the loop resets the
+  /// controller's commands to the measured configuration).
+  bool resumedThisTick() const noexcept { return resumed_; }
 
   /// Every fault raised so far (newest last; the oldest are dropped beyond capacity).
   int faultCount() const noexcept { return faultCount_; }
   const FaultEvent& fault(int i) const noexcept;
   /// Faults dropped from a full log.
   int droppedFaults() const noexcept { return dropped_; }
+  /// Whether `code` was ever logged (among the retained entries).
+  bool everRaised(FaultCode code) const noexcept;
 
  private:
   void record(double t, FaultCode code) noexcept;
+  std::uint32_t conditions(const SafetyInputs& in) noexcept;
 
   SafetyParameters p_;
   JointLimits gripperLimits_;
   JointLimits cameraLimits_;
+  StopSequence stop_;
   SafetyState state_ = SafetyState::kNormal;
   FaultCode latchedCause_ = FaultCode::kNone;
   FaultCode active_ = FaultCode::kNone;
   bool inputsValid_ = true;
   bool stopFired_ = false;
-  bool recoveryRequested_ = false;
+  bool resumed_ = false;
+  bool recovering_ = false;
+  double recoveryStarted_ = 0.0;     ///< s
+  bool drivesSeenUp_ = false;        ///< every drive reported in at least once since start
   bool deadmanWasReleased_ = false;  ///< since the latch: the first half of the reset gesture
+  double hapticLostSince_ = -1.0;    ///< s, < 0 while the link is up
   std::uint32_t activeMask_ = 0;     ///< conditions active last tick (bit = FaultCode), for edge logging
   double lastT_ = 0.0;
   std::array<FaultEvent, kFaultLogCapacity> log_{};

@@ -65,9 +65,12 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   state.sequence = ++hapticSequence_;
   state.status = hal::HapticLinkStatus::ok;
   state.buttons.deadman = hand_.deadman(t + dt);
-  delayed_[static_cast<std::size_t>(delayHead_)] = state;
   const int lag = static_cast<int>(std::lround(faults.hapticDelay / dt));
   const int clampedLag = lag < 0 ? 0 : (lag >= kDelayRing ? kDelayRing - 1 : lag);
+  // What the device driver would measure: the state answering a command comes back a tick
+  // later, plus the injected delay.
+  state.roundTripDelay = (clampedLag + 1) * dt;
+  delayed_[static_cast<std::size_t>(delayHead_)] = state;
   hal::HapticState seen = delayed_[static_cast<std::size_t>((delayHead_ - clampedLag + kDelayRing) % kDelayRing)];
   delayHead_ = (delayHead_ + 1) % kDelayRing;
   if (faults.hapticLinkLoss) {

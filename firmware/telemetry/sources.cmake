@@ -1,4 +1,3 @@
 target_sources(isc_firmware PRIVATE
   ${CMAKE_CURRENT_LIST_DIR}/telemetry_record.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/telemetry_ring.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/shared_memory.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/telemetry_ring.cpp)

@@ -17,6 +17,12 @@ const char* faultName(FaultCode c) noexcept {
     case FaultCode::kOutputRejected: return "output_rejected";
     case FaultCode::kDeadlineMisses: return "deadline_misses";
     case FaultCode::kEStop: return "estop";
+    case FaultCode::kLoopStall: return "loop_stall";
+    case FaultCode::kVisionBadTimestamp: return "vision_bad_timestamp";
+    case FaultCode::kHapticDelay: return "haptic_delay";
+    case FaultCode::kWriteFailed: return "write_failed";
+    case FaultCode::kVisionUntrusted: return "vision_untrusted";
+    case FaultCode::kTelemetryLost: return "telemetry_lost";
   }
   return "unknown";
 }
@@ -26,7 +32,8 @@ std::string_view telemetryCsvHeader() noexcept {
          "q_1,q_2,q_3,q_4,q_5,q_6,qcmd_1,qcmd_2,qcmd_3,qcmd_4,qcmd_5,qcmd_6,"
          "qc_1,qc_2,qc_3,qc_4,qc_5,qc_6,y_1,y_2,y_3,y_4,tau_1,tau_2,tau_3,tau_4,"
          "psi_1,psi_2,psi_3,psibar_1,psibar_2,psibar_3,tank,"
-         "grip_x,grip_y,grip_z,grip_qw,grip_qx,grip_qy,grip_qz,fault,vision_age_ms";
+         "grip_x,grip_y,grip_z,grip_qw,grip_qx,grip_qy,grip_qz,fault,vision_age_ms,"
+         "deadline_misses,missed_periods";
 }
 
 namespace {
@@ -74,6 +81,8 @@ std::size_t formatTelemetryCsv(const TelemetryRecord& r, char* buf, std::size_t 
   w.numbers(r.grip);
   w.number(static_cast<double>(r.fault));
   w.number(r.vision_age_ms);
+  w.number(static_cast<double>(r.deadline_misses));
+  w.number(static_cast<double>(r.missed_periods));
   if (!w.ok || w.used + 2 > size) return 0;
   buf[w.used++] = '\n';
   buf[w.used] = '\0';

@@ -21,7 +21,14 @@ enum class FaultCode : std::uint16_t {
   kOutputRejected = 8,     ///< a command beyond limits or a jump: clamped or held
   kDeadlineMisses = 9,     ///< too many consecutive missed deadlines: safe stop
   kEStop = 10,             ///< e-stop input: safe stop until an explicit reset
+  kLoopStall = 11,         ///< the loop did not run for longer than stall_limit_ms: safe stop
+  kVisionBadTimestamp = 12,  ///< a vision capture time in the future or too old: sample rejected
+  kHapticDelay = 13,       ///< the haptic link's round-trip delay beyond its bound: force zeroed, slave held
+  kWriteFailed = 14,       ///< a HAL write or state request failed; persistent: safe stop
+  kVisionUntrusted = 15,   ///< the vision segment is not the configured writer's, or was truncated
+  kTelemetryLost = 16,     ///< the telemetry ring became unusable (truncated under the firmware)
 };
+inline constexpr int kFaultCodeCount = 17;
 
 /// The fault's name in docs/telemetry.md and summary.json ("vision_stale", …).
 const char* faultName(FaultCode code) noexcept;
@@ -45,6 +52,8 @@ struct TelemetryRecord {
   std::array<double, 7> grip{};                ///< commanded gripper pose in the object frame: x y z (m) qw qx qy qz
   std::uint16_t fault = 0;                     ///< FaultCode of the most severe active fault
   double vision_age_ms = 0.0;
+  std::uint64_t deadline_misses = 0;           ///< ticks that started after their period (since start)
+  std::uint64_t missed_periods = 0;            ///< periods no tick ran in (skipped slots, stalls; since start)
 };
 
 /// The CSV header line (without newline), columns in the record's order.

@@ -17,7 +17,8 @@ std::size_t telemetryRingBytes(std::uint32_t capacity) noexcept {
   return headerBytes() + static_cast<std::size_t>(capacity) * sizeof(TelemetrySlot);
 }
 
-TelemetryWriter::TelemetryWriter(void* memory, std::uint32_t capacity) noexcept {
+TelemetryWriter::TelemetryWriter(void* memory, std::uint32_t capacity, const std::atomic<bool>* lost) noexcept
+    : capacity_(capacity), lost_(lost) {
   auto* bytes = static_cast<unsigned char*>(memory);
   header_ = new (bytes) TelemetryRingHeader();
   slots_ = reinterpret_cast<TelemetrySlot*>(bytes + headerBytes());
@@ -32,9 +33,9 @@ TelemetryWriter::TelemetryWriter(void* memory, std::uint32_t capacity) noexcept 
 }
 
 void TelemetryWriter::push(const TelemetryRecord& record) noexcept {
-  if (!header_) return;
+  if (!header_ || capacity_ == 0) return;
   const std::uint64_t i = header_->written.load(std::memory_order_relaxed);
-  TelemetrySlot& slot = slots_[i % header_->capacity];
+  TelemetrySlot& slot = slots_[i % capacity_];
   slot.stamp.store(2 * i + 1, std::memory_order_relaxed);
   std::atomic_thread_fence(std::memory_order_release);
   std::memcpy(static_cast<void*>(&slot.record), &record, sizeof record);
@@ -73,13 +74,15 @@ bool TelemetryReader::attach(const void* memory, std::size_t bytes, const char**
   std::atomic_thread_fence(std::memory_order_acquire);
   header_ = h;
   slots_ = reinterpret_cast<const TelemetrySlot*>(static_cast<const unsigned char*>(memory) + headerBytes());
+  capacity_ = h->capacity;
   next_ = 0;
   lost_ = 0;
+  broken_ = false;
   return true;
 }
 
 bool TelemetryReader::readSlot(std::uint64_t index, TelemetryRecord& out) const noexcept {
-  const TelemetrySlot& slot = slots_[index % header_->capacity];
+  const TelemetrySlot& slot = slots_[index % capacity_];
   const std::uint64_t expected = 2 * index + 2;
   if (slot.stamp.load(std::memory_order_acquire) != expected) return false;
   std::memcpy(&out, static_cast<const void*>(&slot.record), sizeof out);
@@ -88,11 +91,15 @@ bool TelemetryReader::readSlot(std::uint64_t index, TelemetryRecord& out) const 
 }
 
 std::size_t TelemetryReader::drain(TelemetryRecord* out, std::size_t max) noexcept {
-  if (!header_) return 0;
+  if (!header_ || broken_) return 0;
   const std::uint64_t written = header_->written.load(std::memory_order_acquire);
-  if (written - next_ > header_->capacity) {
-    lost_ += written - next_ - header_->capacity;
-    next_ = written - header_->capacity;
+  if (written < next_ || header_->magic != kTelemetryMagic || header_->capacity != capacity_) {
+    broken_ = true;  // not the ring that was attached any more
+    return 0;
+  }
+  if (written - next_ > capacity_) {
+    lost_ += written - next_ - capacity_;
+    next_ = written - capacity_;
   }
   std::size_t n = 0;
   while (next_ < written && n < max) {
@@ -109,7 +116,7 @@ std::size_t TelemetryReader::drain(TelemetryRecord* out, std::size_t max) noexce
 std::size_t TelemetryReader::snapshot(TelemetryRecord* out, std::size_t max) const noexcept {
   if (!header_) return 0;
   const std::uint64_t written = header_->written.load(std::memory_order_acquire);
-  const std::uint64_t count = written < header_->capacity ? written : header_->capacity;
+  const std::uint64_t count = written < capacity_ ? written : capacity_;
   std::size_t n = 0;
   for (std::uint64_t i = written - count; i < written && n < max; ++i) {
     if (readSlot(i, out[n])) ++n;

@@ -13,7 +13,7 @@
 namespace isc {
 
 inline constexpr std::uint32_t kTelemetryMagic = 0x54435349;  // "ISCT"
-inline constexpr std::uint32_t kTelemetryVersion = 1;
+inline constexpr std::uint32_t kTelemetryVersion = 2;  // 2: deadline_misses, missed_periods
 
 struct TelemetrySlot {
   std::atomic<std::uint64_t> stamp{0};  ///< 2i+1 while record i is written, 2i+2 once complete
@@ -40,16 +40,22 @@ std::size_t telemetryRingBytes(std::uint32_t capacity) noexcept;
 class TelemetryWriter {
  public:
   TelemetryWriter() = default;
-  TelemetryWriter(void* memory, std::uint32_t capacity) noexcept;
+  /// `lost` (optional): raised by the shared-memory mapping's guard when the segment was
+  /// truncated under the firmware (drivers/common/mapping_guard.hpp): the ring's memory is
+  /// then private zero pages and nothing reaches a reader any more.
+  TelemetryWriter(void* memory, std::uint32_t capacity, const std::atomic<bool>* lost = nullptr) noexcept;
 
   void push(const TelemetryRecord& record) noexcept;
   void markSafetyStop(std::uint64_t tick) noexcept;
   void markStopped() noexcept;
   std::uint64_t written() const noexcept { return header_ ? header_->written.load(std::memory_order_relaxed) : 0; }
+  bool lost() const noexcept { return lost_ != nullptr && lost_->load(std::memory_order_relaxed); }
 
  private:
   TelemetryRingHeader* header_ = nullptr;
   TelemetrySlot* slots_ = nullptr;
+  std::uint32_t capacity_ = 0;  ///< kept here: a header in zero pages must not divide by zero
+  const std::atomic<bool>* lost_ = nullptr;
 };
 
 /// Reader side. Validates the header before use (another process wrote it).
@@ -67,11 +73,14 @@ class TelemetryReader {
   std::size_t snapshot(TelemetryRecord* out, std::size_t max) const noexcept;
 
   std::uint64_t lost() const noexcept { return lost_; }
+  /// The ring went backwards (its count fell below what was read: the segment was
+  /// truncated or re-created under the reader): drain() returns nothing any more.
+  bool broken() const noexcept { return broken_; }
   std::uint64_t safetyStops() const noexcept;
   std::uint64_t safetyStopTick() const noexcept;
   bool writerAlive() const noexcept;
   std::uint64_t written() const noexcept;
-  std::uint32_t capacity() const noexcept { return header_ ? header_->capacity : 0; }
+  std::uint32_t capacity() const noexcept { return capacity_; }
   /// Skip everything written so far (a reader that starts late).
   void skipToNow() noexcept { next_ = written(); }
 
@@ -80,8 +89,10 @@ class TelemetryReader {
 
   const TelemetryRingHeader* header_ = nullptr;
   const TelemetrySlot* slots_ = nullptr;
+  std::uint32_t capacity_ = 0;  ///< as validated at attach: the header is another process's memory
   std::uint64_t next_ = 0;
   std::uint64_t lost_ = 0;
+  bool broken_ = false;
 };
 
 }  // namespace isc

@@ -14,6 +14,7 @@ class SimHapticDevice final : public HapticDevice {
   HapticWriteResult write(const HapticCommand& command) noexcept override {
     if (!command.force.allFinite()) return HapticWriteResult::rejected;
     lastCommand_ = command;
+    if (!command.forcesEnabled) lastCommand_.force.setZero();  // what the device applies
     ++writes_;
     return HapticWriteResult::ok;
   }

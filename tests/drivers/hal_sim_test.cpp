@@ -20,11 +20,11 @@ using ::testing::Return;
 
 TEST(SimJointDrives, GivenEnabledWhenSteppedThenFollowsTargetWithinVelocityLimit) {
   SimJointDrives drives({0.02, 1.0});
-  drives.enable();
+  EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
   drives.step(0.001);
   ASSERT_TRUE(drives.read().allEnabled());
   JointVector target = JointVector::Constant(0.5);
-  drives.writePositionTargets(target);
+  EXPECT_EQ(drives.writePositionTargets(target), hal::DriveResult::ok);
   test::NoAllocGuard guard;
   double maxSpeed = 0.0;
   for (int k = 0; k < 2000; ++k) {
@@ -38,7 +38,7 @@ TEST(SimJointDrives, GivenEnabledWhenSteppedThenFollowsTargetWithinVelocityLimit
 
 TEST(SimJointDrives, GivenDisabledWhenTargetWrittenThenHolds) {
   SimJointDrives drives;
-  drives.writePositionTargets(JointVector::Constant(1.0));
+  EXPECT_EQ(drives.writePositionTargets(JointVector::Constant(1.0)), hal::DriveResult::ok);
   for (int k = 0; k < 100; ++k) drives.step(0.001);
   EXPECT_EQ(drives.read().position, JointVector::Zero());
   EXPECT_EQ(drives.writePositionTargets(JointVector::Constant(std::nan(""))), DriveResult::rejected);
@@ -46,16 +46,16 @@ TEST(SimJointDrives, GivenDisabledWhenTargetWrittenThenHolds) {
 
 TEST(SimJointDrives, FaultNeedsResetThenEnable) {
   SimJointDrives drives;
-  drives.enable();
+  EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
   drives.step(0.001);
   drives.injectFault(2);
-  drives.enable();
+  EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
   drives.step(0.001);
   EXPECT_EQ(drives.read().status[2], DriveStatus::fault);
-  drives.faultReset();
+  EXPECT_EQ(drives.faultReset(), hal::DriveResult::ok);
   drives.step(0.001);
   EXPECT_EQ(drives.read().status[2], DriveStatus::disabled);
-  drives.quickStop();
+  EXPECT_EQ(drives.quickStop(), hal::DriveResult::ok);
   drives.step(0.001);
   EXPECT_EQ(drives.read().status[0], DriveStatus::quickStop);
   drives.setLinkLost(true);

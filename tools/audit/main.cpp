@@ -108,8 +108,6 @@ constexpr unsigned char kPaint = 0xA5;
   return kStackProbe - untouched;
 }
 
-std::atomic<bool> g_stop{false};
-
 std::string joined(const std::vector<std::string>& items) {
   std::string s;
   for (const std::string& i : items) s += (s.empty() ? "" : ", ") + i;
@@ -180,10 +178,10 @@ int main(int argc, char** argv) {
     }
     // The runner's callbacks are built before counting: std::function may allocate.
     std::size_t k = 0;
-    const isc::PeriodicRunner::Tick tickOnce = [&](int consecutive) {
-      loop.tick(consecutive);
+    const isc::PeriodicRunner::Tick tickOnce = [&](const isc::TickTiming& timing) {
+      loop.tick(timing);
       cell.advance(none);
-      return true;
+      return k + 1 < n;  // k counts the ticks recorded so far (the timing callback advances it)
     };
     const isc::PeriodicRunner::Timing record = [&](std::int64_t latency, std::int64_t) {
       total[k] = static_cast<double>(loop.phases().total()) / 1e3;
@@ -192,13 +190,13 @@ int main(int argc, char** argv) {
       ++k;
     };
     const auto period = static_cast<std::int64_t>(config.controller.period * 1e9 + 0.5);
-    isc::PeriodicRunner runner(period, g_stop);
+    isc::PeriodicRunner runner(period);
     paintStack();
     const unsigned long long alloc0 = isc::heap::allocations();
     const long faults0 = pageFaults();
     std::uint64_t misses = 0;
     if (realtime) {
-      const isc::RunnerStatistics s = runner.run(tickOnce, static_cast<std::uint64_t>(n), record);
+      const isc::RunnerStatistics s = runner.run(tickOnce, record);
       misses = s.deadlineMisses;
     } else {
       for (; k < n; ++k) {
@@ -278,7 +276,7 @@ int main(int argc, char** argv) {
       }
       std::printf("\n");
     }
-    loop.stop();
+    loop.finish();
     if (!goalsMet) {
       std::fprintf(stderr, "isc-audit: audited goal%s failed: %s%s\n", failedGoals.size() > 1 ? "s" : "",
                    joined(failedGoals).c_str(), noGate ? " (--no-gate: reported only)" : "");

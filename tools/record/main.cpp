@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "firmware/telemetry/shared_memory.hpp"
+#include "drivers/common/shared_memory.hpp"
 #include "firmware/telemetry/telemetry_ring.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/output_file.hpp"
@@ -84,12 +84,12 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, onSignal);
 
   // The firmware creates the segment, then initialises the ring: wait a little for both.
-  isc::SharedMemorySegment segment;
+  isc::drivers::SharedMemorySegment segment;
   isc::TelemetryReader reader;
   std::string problem;
   for (int attempt = 0; attempt < 200; ++attempt) {
     try {
-      segment = isc::SharedMemorySegment::openReadOnly(name);
+      segment = isc::drivers::SharedMemorySegment::openReadOnly(name);
       const char* why = nullptr;
       if (reader.attach(segment.data(), segment.size(), &why)) {
         problem.clear();

@@ -44,7 +44,7 @@ class Cia402BusTest : public ::testing::Test {
   /// One cycle: read → write (RPDOs + SYNC) → the bus time advances by kDt.
   hal::JointDriveState tick(const JointVector& target) {
     const hal::JointDriveState s = bus.read();
-    bus.writePositionTargets(target);
+    EXPECT_EQ(bus.writePositionTargets(target), hal::DriveResult::ok);
     transport.advance(kDt);
     clock.advance(kDt);
     return s;
@@ -53,7 +53,7 @@ class Cia402BusTest : public ::testing::Test {
     EXPECT_EQ(bus.start(), hal::DriveResult::ok);
     hal::JointDriveState s;
     for (int k = 0; k < 15; ++k) s = tick(hold);
-    bus.enable();
+    EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
     for (int k = 0; k < 6; ++k) s = tick(hold);
     return s;
   }
@@ -79,7 +79,7 @@ TEST_F(Cia402BusTest, BringUpReachesOperationEnabledWithoutMoving) {
   EXPECT_NEAR(s.position[3], 0.15, 1e-12);
   EXPECT_NEAR(s.position[1], -0.05, 1e-12);  // direction -1
   hold = s.position;
-  bus.enable();
+  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
   for (int k = 0; k < 6; ++k) s = tick(hold);
   ASSERT_TRUE(s.allEnabled());
   for (std::size_t j = 0; j < 6; ++j) {
@@ -90,9 +90,9 @@ TEST_F(Cia402BusTest, BringUpReachesOperationEnabledWithoutMoving) {
 
 TEST_F(Cia402BusTest, CyclicTargetIsFollowed) {
   hold = JointVector::Zero();
-  bus.start();
+  EXPECT_EQ(bus.start(), hal::DriveResult::ok);
   for (int k = 0; k < 15; ++k) hold = tick(hold).position;
-  bus.enable();
+  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
   hal::JointDriveState s;
   for (int k = 0; k < 6; ++k) s = tick(hold);
   ASSERT_TRUE(s.allEnabled());
@@ -118,14 +118,14 @@ TEST_F(Cia402BusTest, EmcyReportsFaultUntilResetThenReenables) {
   EXPECT_EQ(bus.lastEmcyCode(2), 0x2310);
   EXPECT_EQ(s.status[0], hal::DriveStatus::enabled);
   EXPECT_EQ(bus.counters().emcyReceived, 1u);
-  bus.enable();  // enabling does not clear a fault
+  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);  // enabling does not clear a fault
   for (int k = 0; k < 5; ++k) s = tick(hold);
   EXPECT_EQ(s.status[2], hal::DriveStatus::fault);
-  bus.faultReset();
+  EXPECT_EQ(bus.faultReset(), hal::DriveResult::ok);
   for (int k = 0; k < 6; ++k) s = tick(hold);
   EXPECT_EQ(s.status[2], hal::DriveStatus::disabled);
   EXPECT_EQ(bus.lastEmcyCode(2), 0);
-  bus.enable();
+  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
   for (int k = 0; k < 6; ++k) s = tick(hold);
   EXPECT_TRUE(s.allEnabled());
 }
@@ -171,13 +171,13 @@ TEST_F(Cia402BusTest, RebootedNodeIsRestartedAndReenabled) {
 
 TEST_F(Cia402BusTest, QuickStopHolds) {
   hal::JointDriveState s = bringUp();
-  bus.quickStop();
+  EXPECT_EQ(bus.quickStop(), hal::DriveResult::ok);
   for (int k = 0; k < 3; ++k) s = tick(s.position);
   for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::quickStop);
   const JointVector q = s.position;
   for (int k = 0; k < 50; ++k) s = tick(q + JointVector::Constant(0.1));
   EXPECT_LT((s.position - q).cwiseAbs().maxCoeff(), 1e-9);
-  bus.disable();
+  EXPECT_EQ(bus.disable(), hal::DriveResult::ok);
   for (int k = 0; k < 3; ++k) s = tick(q);
   for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::disabled);
 }

@@ -9,6 +9,7 @@
 
 #include "drivers/common/crc32.hpp"
 #include "drivers/common/datagram.hpp"
+#include "drivers/common/link_acceptor.hpp"
 #include "drivers/common/little_endian.hpp"
 #include "drivers/joint_udp/joint_udp_wire.hpp"
 #include "drivers/virtuose/virtuose_wire.hpp"
@@ -48,27 +49,43 @@ TEST(LittleEndian, WritesLeastSignificantByteFirstAndRoundTrips) {
 }
 
 constexpr datagram::FrameSpec kSpec{0x11223344u, 7, 8};
+constexpr std::size_t kFrame = 60;  // 48 header + 8 payload + 4 CRC
+static_assert(kSpec.datagramSize() == kFrame);
+static_assert(kSpec.datagramSize(true) == 72);  // 16-byte MAC
 
-std::array<std::uint8_t, 44> goodFrame() {
+datagram::Header headerFor(std::uint64_t sequence) {
+  datagram::Header h;
+  h.sequence = sequence;
+  h.timestampNs = 123456789;
+  h.echoTimestampNs = 987654321;
+  h.echoHoldNs = 4321;
+  h.session = 0xC0FFEEu;
+  return h;
+}
+
+std::array<std::uint8_t, kFrame> goodFrame() {
   std::array<std::uint8_t, 8> payload{1, 2, 3, 4, 5, 6, 7, 8};
-  std::array<std::uint8_t, 44> f{};
-  datagram::encodeFrame(kSpec, 42, 123456789, payload.data(), f.data());
+  std::array<std::uint8_t, kFrame> f{};
+  datagram::encodeFrame(kSpec, headerFor(42), payload.data(), f.data());
   return f;
 }
 
-void reseal(std::array<std::uint8_t, 44>& f) {
-  le::Writer t(f.data() + 40);
-  t.u32(crc32(f.data(), 40));
+void reseal(std::array<std::uint8_t, kFrame>& f) {
+  le::Writer t(f.data() + 56);
+  t.u32(crc32(f.data(), 56));
 }
 
 TEST(Datagram, RoundTripsHeaderAndPayload) {
-  static_assert(kSpec.datagramSize() == 44);
   auto f = goodFrame();
   datagram::Header h;
   ASSERT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h), datagram::FrameError::none);
   EXPECT_EQ(h.sequence, 42u);
   EXPECT_EQ(h.timestampNs, 123456789u);
+  EXPECT_EQ(h.echoTimestampNs, 987654321u);
+  EXPECT_EQ(h.echoHoldNs, 4321u);
+  EXPECT_EQ(h.session, 0xC0FFEEu);
   EXPECT_EQ(h.version, datagram::kVersion);
+  EXPECT_EQ(h.flags, 0);
   EXPECT_EQ(f[datagram::kHeaderSize + 7], 8);
 }
 
@@ -77,7 +94,7 @@ TEST(Datagram, RejectsEveryMalformedForm) {
   auto f = goodFrame();
   EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size() - 1, h), datagram::FrameError::badSize);
   EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), 0, h), datagram::FrameError::badSize);
-  std::array<std::uint8_t, 45> longer{};
+  std::array<std::uint8_t, kFrame + 1> longer{};
   std::memcpy(longer.data(), f.data(), f.size());
   EXPECT_EQ(datagram::decodeFrame(kSpec, longer.data(), longer.size(), h), datagram::FrameError::badSize);
 
@@ -93,7 +110,7 @@ TEST(Datagram, RejectsEveryMalformedForm) {
   }
 
   auto version = goodFrame();
-  version[4] = 2;
+  version[4] = 1;  // the protocol before sessions and echoes
   reseal(version);
   EXPECT_EQ(datagram::decodeFrame(kSpec, version.data(), version.size(), h), datagram::FrameError::badVersion);
 
@@ -103,9 +120,74 @@ TEST(Datagram, RejectsEveryMalformedForm) {
   EXPECT_EQ(datagram::decodeFrame(kSpec, type.data(), type.size(), h), datagram::FrameError::badType);
 
   auto size = goodFrame();
-  size[24] = 9;  // payloadSize field disagrees with the type's size
+  size[40] = 9;  // payloadSize field disagrees with the type's size
   reseal(size);
   EXPECT_EQ(datagram::decodeFrame(kSpec, size.data(), size.size(), h), datagram::FrameError::badType);
+
+  auto flagged = goodFrame();
+  flagged[42] = 1;  // claims a MAC it does not carry
+  reseal(flagged);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, flagged.data(), flagged.size(), h), datagram::FrameError::badAuth);
+}
+
+TEST(Datagram, AuthenticatedFramesNeedTheKeyAndAnyChangeBreaksTheMac) {
+  datagram::Key key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(3 * i + 1);
+  datagram::Key other = key;
+  other[7] ^= 1;
+  std::array<std::uint8_t, 8> payload{1, 2, 3, 4, 5, 6, 7, 8};
+  std::array<std::uint8_t, 72> f{};
+  datagram::encodeFrame(kSpec, headerFor(5), payload.data(), f.data(), &key);
+  datagram::Header h;
+  ASSERT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h, &key), datagram::FrameError::none);
+  EXPECT_EQ(h.flags, datagram::kFlagAuthenticated);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h, &other), datagram::FrameError::badAuth);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h), datagram::FrameError::badSize);  // plain receiver
+  for (std::size_t byte = 4; byte < f.size(); ++byte) {
+    auto c = f;
+    c[byte] ^= 0x01;
+    EXPECT_EQ(datagram::decodeFrame(kSpec, c.data(), c.size(), h, &key), datagram::FrameError::badAuth) << byte;
+  }
+  auto plain = goodFrame();  // a CRC frame can never pass for an authenticated one
+  EXPECT_EQ(datagram::decodeFrame(kSpec, plain.data(), plain.size(), h, &key), datagram::FrameError::badSize);
+}
+
+TEST(LinkAcceptor, SequencesIncreaseWithinASessionAndAJumpFarAheadIsRefused) {
+  LinkAcceptor a(0.05, 1000);
+  EXPECT_EQ(a.offer(7, 1, 0.0), LinkAcceptor::Verdict::acceptFirst);
+  EXPECT_EQ(a.offer(7, 2, 0.001), LinkAcceptor::Verdict::accept);
+  EXPECT_EQ(a.offer(7, 2, 0.002), LinkAcceptor::Verdict::stale);
+  EXPECT_EQ(a.offer(7, 1, 0.002), LinkAcceptor::Verdict::stale);
+  EXPECT_EQ(a.offer(7, ~std::uint64_t{0}, 0.003), LinkAcceptor::Verdict::tooFarAhead);  // forged 2^64 - 1
+  EXPECT_EQ(a.offer(7, 3, 0.004), LinkAcceptor::Verdict::accept);  // the genuine sender is not locked out
+  EXPECT_EQ(a.offer(7, 1003, 0.005), LinkAcceptor::Verdict::accept);  // a jump within the bound (lost datagrams)
+  EXPECT_EQ(a.lastSequence(), 1003u);
+}
+
+TEST(LinkAcceptor, AnotherSessionTakesOverOnlyAfterTheCurrentOneFellSilent) {
+  LinkAcceptor a(0.05, 1000);
+  a.offer(7, 100, 0.0);
+  EXPECT_EQ(a.offer(9, 1, 0.01), LinkAcceptor::Verdict::otherSession);  // a stranger, the link alive
+  EXPECT_EQ(a.offer(7, 101, 0.02), LinkAcceptor::Verdict::accept);
+  // The device reboots: its old session stops, the new one starts from 1.
+  EXPECT_EQ(a.offer(9, 1, 0.06), LinkAcceptor::Verdict::otherSession);
+  EXPECT_TRUE(a.up(0.06));
+  EXPECT_FALSE(a.up(0.0705));
+  EXPECT_EQ(a.offer(9, 2, 0.071), LinkAcceptor::Verdict::acceptResync);
+  EXPECT_EQ(a.session(), 9u);
+  EXPECT_EQ(a.offer(9, 3, 0.072), LinkAcceptor::Verdict::accept);
+  EXPECT_EQ(a.offer(7, 102, 0.073), LinkAcceptor::Verdict::otherSession);  // the old one is gone for good
+}
+
+TEST(LinkAcceptor, AForgedDatagramCannotHoldTheLinkLongerThanOneTimeout) {
+  LinkAcceptor a(0.05, 1000);
+  a.offer(7, 10, 0.0);
+  // A silence lets a forger in, with the genuine session id and a huge sequence...
+  EXPECT_EQ(a.offer(7, 500000, 0.06), LinkAcceptor::Verdict::acceptResync);
+  // ...the genuine sender's next datagrams are stale for one timeout, then taken again.
+  EXPECT_EQ(a.offer(7, 11, 0.07), LinkAcceptor::Verdict::stale);
+  EXPECT_EQ(a.offer(7, 60, 0.111), LinkAcceptor::Verdict::acceptResync);
+  EXPECT_EQ(a.offer(7, 61, 0.112), LinkAcceptor::Verdict::accept);
 }
 
 TEST(VirtuoseWire, StateAndCommandRoundTripAndRejectBadValues) {

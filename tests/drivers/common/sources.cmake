@@ -1,1 +1,3 @@
-target_sources(${name} PRIVATE ${CMAKE_CURRENT_LIST_DIR}/datagram_test.cpp)
+target_sources(${name} PRIVATE
+  ${CMAKE_CURRENT_LIST_DIR}/datagram_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/shared_memory_test.cpp)

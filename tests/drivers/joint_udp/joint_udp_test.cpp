@@ -33,7 +33,7 @@ class JointUdpLink : public ::testing::Test {
   /// One 1 kHz cycle: read → (step) → write on the PC, then the drives' cycle.
   hal::JointDriveState tick(const JointVector& target) {
     const hal::JointDriveState s = drives->read();
-    drives->writePositionTargets(target);
+    EXPECT_EQ(drives->writePositionTargets(target), hal::DriveResult::ok);
     proxy.pump();
     sim->step(kDt);
     proxy.pump(1);
@@ -60,7 +60,7 @@ TEST_F(JointUdpLink, BringUpThenTargetIsFollowed) {
   hal::JointDriveState s;
   for (int k = 0; k < 5; ++k) s = tick(target);
   EXPECT_TRUE(all(s, hal::DriveStatus::disabled));
-  drives->enable();
+  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
   for (int k = 0; k < 5; ++k) s = tick(target);
   ASSERT_TRUE(s.allEnabled());
   target << 0.1, -0.2, 0.3, -0.1, 0.05, 0.2;
@@ -70,7 +70,7 @@ TEST_F(JointUdpLink, BringUpThenTargetIsFollowed) {
 }
 
 TEST_F(JointUdpLink, FaultThenResetThenEnable) {
-  drives->enable();
+  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
   JointVector q = JointVector::Zero();
   for (int k = 0; k < 5; ++k) tick(q);
   sim->drives().injectFault(4);
@@ -78,19 +78,19 @@ TEST_F(JointUdpLink, FaultThenResetThenEnable) {
   for (int k = 0; k < 3; ++k) s = tick(q);
   EXPECT_EQ(s.status[4], hal::DriveStatus::fault);
   EXPECT_EQ(s.status[0], hal::DriveStatus::enabled);
-  drives->faultReset();
+  EXPECT_EQ(drives->faultReset(), hal::DriveResult::ok);
   for (int k = 0; k < 3; ++k) s = tick(q);
   EXPECT_TRUE(all(s, hal::DriveStatus::disabled));
-  drives->enable();
+  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
   for (int k = 0; k < 3; ++k) s = tick(q);
   EXPECT_TRUE(s.allEnabled());
-  drives->quickStop();
+  EXPECT_EQ(drives->quickStop(), hal::DriveResult::ok);
   for (int k = 0; k < 3; ++k) s = tick(q);
   EXPECT_TRUE(all(s, hal::DriveStatus::quickStop));
 }
 
 TEST_F(JointUdpLink, LinkLossIsReportedAndTheDrivesQuickStopThemselves) {
-  drives->enable();
+  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
   JointVector q = JointVector::Zero();
   for (int k = 0; k < 5; ++k) tick(q);
   proxy.setBlackhole(true);  // drive → PC lost
@@ -116,7 +116,7 @@ TEST_F(JointUdpLink, LinkLossIsReportedAndTheDrivesQuickStopThemselves) {
 }
 
 TEST_F(JointUdpLink, FaultyStatePathNeverAppliesBadData) {
-  drives->enable();
+  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
   JointVector q = JointVector::Zero();
   for (int k = 0; k < 5; ++k) tick(q);
   const std::uint64_t before = drives->counters().accepted;
@@ -135,7 +135,7 @@ TEST_F(JointUdpLink, FaultyStatePathNeverAppliesBadData) {
 }
 
 TEST_F(JointUdpLink, TicksDoNotAllocate) {
-  drives->enable();
+  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
   JointVector q = JointVector::Constant(0.01);
   test::NoAllocGuard guard;
   for (int k = 0; k < 200; ++k) tick(q);

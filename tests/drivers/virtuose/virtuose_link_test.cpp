@@ -24,6 +24,17 @@ namespace w = virtuose::wire;
 
 constexpr double kTimeout = 0.05;
 
+/// A state datagram as a sender of session `session` would frame it.
+template <std::size_t N>
+void frame(const datagram::FrameSpec& spec, std::uint64_t sequence, const std::uint8_t* payload,
+           std::array<std::uint8_t, N>& out, std::uint32_t session = 77) {
+  datagram::Header h;
+  h.sequence = sequence;
+  h.timestampNs = 1;
+  h.session = session;
+  datagram::encodeFrame(spec, h, payload, out.data());
+}
+
 class VirtuoseLink : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -144,9 +155,9 @@ TEST_F(VirtuoseLink, ForeignSenderIsIgnoredAndCannotAdvanceTheSequence) {
   w::StatePayload p{{0.9, 0, 0, 0}, {0, 0, 0, 0}, w::kButtonDeadman, w::kDeviceOk, {}};
   std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
   w::encodeState(p, payload.data());
-  std::array<std::uint8_t, w::kStateFrame.datagramSize()> frame{};
-  datagram::encodeFrame(w::kStateFrame, 1000000, 0, payload.data(), frame.data());
-  ASSERT_TRUE(foreign.sendTo(makeAddress("127.0.0.1", driver->localPort()), frame.data(), frame.size()));
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> forged{};
+  frame(w::kStateFrame, 1000000, payload.data(), forged);
+  ASSERT_TRUE(foreign.sendTo(makeAddress("127.0.0.1", driver->localPort()), forged.data(), forged.size()));
   test::readUntil([&] { return driver->read(); },
                   [&](const hal::HapticState&) { return driver->counters().received >= 1; });
   EXPECT_EQ(driver->counters().wrongPeer, 1u);
@@ -159,7 +170,7 @@ TEST_F(VirtuoseLink, MalformedDatagramsFromThePeerAreCountedByKind) {
   std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
   w::encodeState(p, payload.data());
   std::array<std::uint8_t, 1024> big{};
-  datagram::encodeFrame(w::kStateFrame, 5, 0, payload.data(), big.data());
+  frame(w::kStateFrame, 5, payload.data(), big);
   const std::size_t size = w::kStateFrame.datagramSize();
 
   proxy.injectToDriver(big.data(), size - 1);  // short
@@ -167,22 +178,22 @@ TEST_F(VirtuoseLink, MalformedDatagramsFromThePeerAreCountedByKind) {
   datagram::FrameSpec wrongMagic = w::kStateFrame;
   wrongMagic.magic = 0x4A435349u;
   std::array<std::uint8_t, 1024> other{};
-  datagram::encodeFrame(wrongMagic, 6, 0, payload.data(), other.data());
+  frame(wrongMagic, 6, payload.data(), other);
   proxy.injectToDriver(other.data(), size);
   datagram::FrameSpec wrongType = w::kStateFrame;
   wrongType.type = w::kCommand;
-  datagram::encodeFrame(wrongType, 7, 0, payload.data(), other.data());
+  frame(wrongType, 7, payload.data(), other);
   proxy.injectToDriver(other.data(), size);
-  datagram::encodeFrame(w::kStateFrame, 9, 0, payload.data(), other.data());
-  other[4] = 2;  // version 2, CRC made valid again
+  frame(w::kStateFrame, 9, payload.data(), other);
+  other[4] = 1;  // version 1 (before sessions), CRC made valid again
   const std::uint32_t crc = crc32(other.data(), size - 4);
   for (std::size_t i = 0; i < 4; ++i) other[size - 4 + i] = static_cast<std::uint8_t>(crc >> (8 * i));
   proxy.injectToDriver(other.data(), size);
-  other[4] = 1;  // back to version 1, CRC now wrong
+  other[4] = 3;  // another version, CRC now wrong
   proxy.injectToDriver(other.data(), size);
   p.position[1] = std::numeric_limits<double>::infinity();
   w::encodeState(p, payload.data());
-  datagram::encodeFrame(w::kStateFrame, 8, 0, payload.data(), other.data());
+  frame(w::kStateFrame, 8, payload.data(), other);
   proxy.injectToDriver(other.data(), size);
 
   const hal::HapticState s = test::readUntil([&] { return driver->read(); },
@@ -198,24 +209,140 @@ TEST_F(VirtuoseLink, MalformedDatagramsFromThePeerAreCountedByKind) {
   EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);
 }
 
-TEST_F(VirtuoseLink, AFloodIsDrainedAtMostEightPerTick) {
+TEST_F(VirtuoseLink, AQueueOfStatesIsDrainedInOneTickAndTheNewestTaken) {
   w::StatePayload p{{0.1, 0, 0, 0}, {0, 0, 0, 0}, 0, w::kDeviceOk, {}};
   std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
-  w::encodeState(p, payload.data());
-  std::array<std::uint8_t, w::kStateFrame.datagramSize()> frame{};
-  for (std::uint64_t seq = 1; seq <= 20; ++seq) {
-    datagram::encodeFrame(w::kStateFrame, seq, 0, payload.data(), frame.data());
-    proxy.injectToDriver(frame.data(), frame.size());
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> out{};
+  for (std::uint64_t seq = 1; seq <= 20; ++seq) {  // 20 ms of states behind a stalled reader
+    p.position[0] = 0.001 * static_cast<double>(seq);
+    w::encodeState(p, payload.data());
+    frame(w::kStateFrame, seq, payload.data(), out);
+    proxy.injectToDriver(out.data(), out.size());
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  driver->read();
-  EXPECT_EQ(driver->counters().received, 8u);  // UdpLinkConfig::maxDatagramsPerTick
-  EXPECT_EQ(driver->counters().accepted, 1u);
-  EXPECT_EQ(driver->counters().superseded, 7u);
-  driver->read();
-  driver->read();
+  const hal::HapticState s = driver->read();
   EXPECT_EQ(driver->counters().received, 20u);
-  EXPECT_EQ(driver->read().sequence, 20u);
+  EXPECT_EQ(driver->counters().accepted, 1u);
+  EXPECT_EQ(driver->counters().superseded, 19u);
+  EXPECT_EQ(s.sequence, 20u);
+  EXPECT_DOUBLE_EQ(s.position[0], 0.020);  // the newest, not a state 19 datagrams old
+  EXPECT_EQ(driver->counters().floods, 0u);
+}
+
+TEST_F(VirtuoseLink, UnderAFloodEveryTickTakesTheNewestStateOfThatTick) {
+  w::StatePayload p{{0.0, 0, 0, 0}, {0, 0, 0, 0}, w::kButtonDeadman, w::kDeviceOk, {}};
+  std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> out{};
+  std::uint64_t seq = 0;
+  for (int tick = 0; tick < 10; ++tick) {
+    const std::uint64_t firstOfTick = seq + 1;
+    for (int k = 0; k < 50; ++k) {  // 50 datagrams a tick, as in the review's probe
+      p.position[0] = static_cast<double>(++seq);
+      w::encodeState(p, payload.data());
+      frame(w::kStateFrame, seq, payload.data(), out);
+      proxy.injectToDriver(out.data(), out.size());
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    const hal::HapticState s = driver->read();
+    // Whatever the kernel kept of the burst, the state used is from this tick's burst,
+    // never one left over from earlier ticks (the old 8-per-tick drain ran 36 behind).
+    EXPECT_GE(s.sequence, firstOfTick) << "tick " << tick;
+    clock.advance(0.001);
+  }
+  const LinkCounters& c = driver->counters();
+  EXPECT_EQ(c.accepted, 10u);
+  EXPECT_EQ(c.received, c.accepted + c.superseded);  // nothing left unexplained
+}
+
+TEST(VirtuoseLinkFlood, ReachingThePerTickCapMeansTheStateIsNotTrustedThatTick) {
+  hal::SimulatedClock clock{1.0};
+  test::UdpProxy proxy;
+  UdpLinkConfig pc;
+  pc.peerPort = proxy.driverFacingPort();
+  pc.maxDatagramsPerTick = 8;
+  pc.receiveBufferBytes = 1 << 18;  // larger than the cap, so a backlog can form
+  VirtuoseUdpConfig config;
+  config.link = pc;
+  VirtuoseUdpDevice driver(config, clock);
+  UdpLinkConfig dev;
+  dev.peerPort = proxy.deviceFacingPort();
+  VirtuoseDeviceSimulator device(dev, clock);
+  proxy.connect(device.localPort(), driver.localPort());
+  w::StatePayload p{{0.2, 0, 0, 0}, {0, 0, 0, 0}, w::kButtonDeadman, w::kDeviceOk, {}};
+  std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
+  w::encodeState(p, payload.data());
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> out{};
+  for (std::uint64_t seq = 1; seq <= 50; ++seq) {
+    frame(w::kStateFrame, seq, payload.data(), out);
+    proxy.injectToDriver(out.data(), out.size());
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  const hal::HapticState s = driver.read();
+  EXPECT_EQ(driver.counters().received, 8u);
+  EXPECT_EQ(driver.counters().floods, 1u);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);  // more is waiting: this is not the newest
+}
+
+TEST_F(VirtuoseLink, ASequenceOf2To64MinusOneCannotLockTheLinkOut) {
+  publish(0.01);
+  ASSERT_EQ(readAccepted(1).sequence, 1u);
+  w::StatePayload p{{0.9, 0, 0, 0}, {0, 0, 0, 0}, w::kButtonDeadman, w::kDeviceOk, {}};
+  std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
+  w::encodeState(p, payload.data());
+  std::array<std::uint8_t, w::kStateFrame.datagramSize()> out{};
+  // Forged from the peer's address, in the device's own session: refused as too far ahead.
+  datagram::Header h;
+  h.sequence = std::numeric_limits<std::uint64_t>::max();
+  h.session = device->session();
+  h.timestampNs = 1;
+  datagram::encodeFrame(w::kStateFrame, h, payload.data(), out.data());
+  proxy.injectToDriver(out.data(), out.size());
+  test::readUntil([&] { return driver->read(); },
+                  [&](const hal::HapticState&) { return driver->counters().tooFarAhead >= 1; });
+  publish(0.02);
+  const hal::HapticState s = readAccepted(2);
+  EXPECT_DOUBLE_EQ(s.position[0], 0.02);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+}
+
+TEST_F(VirtuoseLink, ARebootedDeviceIsTakenBackAfterOneLinkTimeout) {
+  publish(0.01);
+  readAccepted(1);
+  for (int k = 0; k < 5; ++k) {
+    clock.advance(0.001);
+    publish(0.01);
+  }
+  readAccepted(2);
+  // The device reboots: a new simulator is a new session, counting from 1 again.
+  UdpLinkConfig dev;
+  dev.peerPort = proxy.deviceFacingPort();
+  dev.linkTimeout = kTimeout;
+  device.reset();
+  device = std::make_unique<VirtuoseDeviceSimulator>(dev, clock);
+  proxy.connect(device->localPort(), driver->localPort());
+  publish(0.03);
+  test::readUntil([&] { return driver->read(); },
+                  [&](const hal::HapticState&) { return driver->counters().otherSession >= 1; });
+  clock.advance(kTimeout + 0.001);  // the old session's silence
+  publish(0.04);
+  const hal::HapticState s = readAccepted(3);
+  EXPECT_DOUBLE_EQ(s.position[0], 0.04);
+  EXPECT_EQ(driver->counters().restarts, 1u);
+}
+
+TEST_F(VirtuoseLink, TheRoundTripIsMeasuredFromTheDevicesEchoOfOurSendTimes) {
+  publish(0.01);
+  EXPECT_LT(readAccepted(1).roundTripDelay, 0.0);  // nothing measured yet
+  hal::HapticCommand c;
+  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::ok);  // sent at T
+  proxy.pump(0);
+  clock.advance(0.0025);  // on the wire to the device
+  test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
+  clock.advance(0.0005);  // the device's own turn-around, which the echo reports and the round trip leaves out
+  publish(0.01);
+  clock.advance(0.0015);  // on the wire back
+  const hal::HapticState s = readAccepted(2);
+  EXPECT_NEAR(s.roundTripDelay, 0.004, 1e-6);
 }
 
 TEST(VirtuoseUdpDeviceConfig, IsValidatedAtStartUp) {
@@ -242,7 +369,7 @@ TEST_F(VirtuoseLink, LinkLostAfterTimeoutThenRecovers) {
   EXPECT_EQ(driver->counters().linkLostEvents, 1u);
   hal::HapticCommand c;
   c.force << 1.0, 0.0, 0.0, 0.0;
-  driver->write(c);  // link lost: sent with forces disabled
+  EXPECT_EQ(driver->write(c), hal::HapticWriteResult::ok);  // link lost: sent with forces disabled
   proxy.pump();
   test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
   EXPECT_EQ(device->appliedForce(), hal::HapticVector::Zero());
@@ -272,7 +399,7 @@ TEST_F(VirtuoseLink, ReadAndWriteDoNotAllocate) {
     device->publish(hal::HapticVector::Constant(0.001 * k), hal::HapticVector::Zero(), {true, false}, false);
     proxy.pump();
     const hal::HapticState s = driver->read();
-    driver->write(c);
+    EXPECT_EQ(driver->write(c), hal::HapticWriteResult::ok);
     proxy.pump();
     device->poll();
     clock.advance(0.001);

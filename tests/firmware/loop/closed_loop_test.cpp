@@ -109,13 +109,18 @@ TEST(ClosedLoop, GivenTheHapticLinkIsLostThenTheForceIsZeroAndTheSlaveHolds) {
   run.build();
   run.runFor(2.0);
   run.faults.hapticLinkLoss = true;
-  run.runFor(0.05);
+  run.runFor(0.01);
   const TelemetryRecord held = run.records.back();
-  run.runFor(0.5);
-  const TelemetryRecord& last = run.records.back();
-  EXPECT_EQ(last.fault, static_cast<int>(FaultCode::kHapticLinkLost));
-  for (const double t : last.tau) EXPECT_EQ(t, 0.0);
-  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(last.qcmd[j], held.qcmd[j]);
+  run.runFor(0.05);  // a short loss: the slave holds its command, nothing latches
+  const TelemetryRecord& shortLoss = run.records.back();
+  EXPECT_EQ(shortLoss.fault, static_cast<int>(FaultCode::kHapticLinkLost));
+  for (const double t : shortLoss.tau) EXPECT_EQ(t, 0.0);
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(shortLoss.qcmd[j], held.qcmd[j]);
+  EXPECT_EQ(run.loop->safety().state(), SafetyState::kNormal);
+  run.runFor(0.5);  // longer than haptic_loss_stop_ms: an e-stop could have gone unseen, so it latches
+  EXPECT_EQ(run.loop->safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(run.loop->safety().latchedCause(), FaultCode::kHapticLinkLost);
+  for (const double t : run.records.back().tau) EXPECT_EQ(t, 0.0);
 }
 
 TEST(ClosedLoop, GivenADriveFaultThenEveryDriveQuickStops) {

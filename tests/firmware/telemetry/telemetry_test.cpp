@@ -1,5 +1,5 @@
 #include <gtest/gtest.h>
-
+#include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -8,7 +8,6 @@
 #include <thread>
 #include <vector>
 
-#include "firmware/telemetry/shared_memory.hpp"
 #include "firmware/telemetry/telemetry_ring.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -132,10 +131,12 @@ TEST(TelemetryRing, PushDoesNotAllocate) {
 }
 
 TEST(TelemetryRing, ConcurrentWriterProcessNeverYieldsATornRecord) {
-  const std::string name = "/isc-test-telemetry-" + std::to_string(getpid());
   constexpr std::uint32_t kCapacity = 64;
-  SharedMemorySegment segment = SharedMemorySegment::create(name, telemetryRingBytes(kCapacity), 0600);
-  TelemetryWriter writer(segment.data(), kCapacity);
+  // Memory shared with the forked writer, as a shm segment would be (drivers/common has those).
+  const std::size_t bytes = telemetryRingBytes(kCapacity);
+  void* shared = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(shared, MAP_FAILED);
+  TelemetryWriter writer(shared, kCapacity);
   constexpr std::uint64_t kRecords = 400000;
   int go[2];
   ASSERT_EQ(pipe(go), 0);
@@ -148,9 +149,8 @@ TEST(TelemetryRing, ConcurrentWriterProcessNeverYieldsATornRecord) {
     writer.markStopped();
     _exit(0);
   }
-  SharedMemorySegment view = SharedMemorySegment::openReadOnly(name);
   TelemetryReader reader;
-  ASSERT_TRUE(reader.attach(view.data(), view.size(), nullptr));
+  ASSERT_TRUE(reader.attach(shared, bytes, nullptr));
   ASSERT_EQ(write(go[1], "g", 1), 1);
   std::vector<TelemetryRecord> out(kCapacity);
   std::uint64_t received = 0, torn = 0, last = 0;
@@ -171,19 +171,13 @@ TEST(TelemetryRing, ConcurrentWriterProcessNeverYieldsATornRecord) {
   }
   int status = 0;
   waitpid(child, &status, 0);
-  segment.unlink();
+  munmap(shared, bytes);
   EXPECT_EQ(torn, 0u);
   EXPECT_TRUE(ordered);
   EXPECT_EQ(received + reader.lost(), kRecords) << "written " << reader.written() << " received " << received << " lost " << reader.lost();
   EXPECT_GT(received, 0u);
   close(go[0]);
   close(go[1]);
-}
-
-TEST(SharedMemory, RefusesWorldWritableModesAndBadNames) {
-  EXPECT_THROW(SharedMemorySegment::create("/isc-test-ww", 64, 0666), std::runtime_error);
-  EXPECT_THROW(SharedMemorySegment::create("no-slash", 64, 0600), std::runtime_error);
-  EXPECT_THROW(SharedMemorySegment::openReadOnly("/isc-test-does-not-exist"), std::runtime_error);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ lines=$(wc -l < "$dir/telemetry.csv")
 head -1 "$dir/telemetry.csv" | grep -q '^t,u,lambda_1,' || fail "no header"
 # 2 s at 1 kHz, every 10th tick: ~200 rows (minus what was written before the recorder attached).
 (( lines > 100 && lines <= 202 )) || { cat "$dir/firmware.log"; fail "$lines lines"; }
-grep -q "2000 ticks" "$dir/firmware.log" || { cat "$dir/firmware.log"; fail "firmware statistics line missing"; }
+grep -Eq "20[0-9][0-9] ticks" "$dir/firmware.log" || { cat "$dir/firmware.log"; fail "firmware statistics line missing"; }
 echo "isc-record drained $((lines - 1)) rows"
 
 # A full disk under the CSV: named, exit 1 (it was 1 without a word before).

@@ -104,6 +104,7 @@ def main():
     fnorm = [math.sqrt(a * a + b * b + c * c) for a, b, c in f]
     lam = list(zip(d["lambda_1"], d["lambda_2"], d["lambda_3"]))
     kinds = [e["kind"] for e in s["faults"]]
+    safety = system.get("safety", {})
 
     def window(a, b):
         return [k for k in range(n) if a <= t[k] <= b]
@@ -216,9 +217,19 @@ def main():
                 check(len(rows) > 0 and "haptic_link_lost" in kinds, f"haptic_link_lost in {len(rows)} rows and in the summary ({kinds})")
                 if rows:
                     check(a <= t[rows[0]] <= b, f"it starts inside the loss ({t[rows[0]]:.3f} s)")
-                    held = all(d[f"qcmd_{j + 1}"][k] == d[f"qcmd_{j + 1}"][rows[0]] for j in range(6) for k in rows)
-                    check(held, "qcmd constant (slave held) while the link is lost")
                     check(all(d[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in rows), "tau = 0 while the link is lost")
+                    # docs/safety.md: the slave holds its command while the loss is short, and a loss
+                    # longer than haptic_loss_stop_ms latches a safe stop (an e-stop pressed meanwhile
+                    # would have gone unseen): the arms stop where they stand, to the end of the run.
+                    stop_after = safety.get("haptic_loss_stop_ms", 100.0) * 1e-3
+                    short = [k for k in rows if t[k] < t[rows[0]] + stop_after - 0.002]
+                    held = all(d[f"qcmd_{j + 1}"][k] == d[f"qcmd_{j + 1}"][short[0]] for j in range(6) for k in short)
+                    check(held, f"qcmd constant (slave held) for the first {stop_after * 1e3:.0f} ms of the loss")
+                    if b - a > stop_after:
+                        check(rows[-1] == n - 1, "a loss longer than haptic_loss_stop_ms latches: the stop lasts to the end")
+                        settle = [k for k in rows if t[k] >= t[rows[0]] + stop_after + 0.005]
+                        still = all(d[f"q_{j + 1}"][k] == d[f"q_{j + 1}"][settle[0]] for j in range(6) for k in settle)
+                        check(still, "the gripper arm's measured joints constant once the stop latched")
                     before = window(a - 0.5, a)
                     check(any(d[f"qcmd_{j + 1}"][before[-1]] != d[f"qcmd_{j + 1}"][before[0]] for j in range(6)),
                           "qcmd was moving before the loss (the hold is real)")

@@ -1,0 +1,110 @@
+// Shared-memory segments: permissions, owners, space reservation, and the guard that keeps
+// a truncation by another process from killing the mapping's user with SIGBUS.
+#include "drivers/common/shared_memory.hpp"
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <string>
+
+namespace isc::drivers {
+namespace {
+
+std::string uniqueName(const char* what) { return "/isc-test-" + std::string(what) + "-" + std::to_string(getpid()); }
+
+TEST(SharedMemory, RefusesWorldWritableModesAndBadNames) {
+  EXPECT_THROW(SharedMemorySegment::create("/isc-test-ww", 64, 0666), std::runtime_error);
+  EXPECT_THROW(SharedMemorySegment::create("no-slash", 64, 0600), std::runtime_error);
+  EXPECT_THROW(SharedMemorySegment::openReadOnly("/isc-test-does-not-exist"), std::runtime_error);
+}
+
+TEST(SharedMemory, AReaderChecksTheOwnerItWasToldToExpect) {
+  const std::string name = uniqueName("owner");
+  SharedMemorySegment segment = SharedMemorySegment::create(name, 4096, 0640);
+  EXPECT_NO_THROW(SharedMemorySegment::openReadOnly(name, {getuid(), getgid()}));
+  try {
+    SharedMemorySegment::openReadOnly(name, {getuid() + 1, static_cast<gid_t>(-1)});
+    ADD_FAILURE() << "accepted a segment of another owner";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("owned by uid"), std::string::npos) << e.what();
+  }
+  try {
+    SharedMemorySegment::openReadOnly(name, {static_cast<uid_t>(-1), getgid() + 1});
+    ADD_FAILURE() << "accepted a segment of another group";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("group"), std::string::npos) << e.what();
+  }
+  segment.unlink();
+}
+
+TEST(SharedMemory, MoreThanTheFileSystemHoldsIsAClearErrorNotASigbusLater) {
+  const long long free = sharedMemoryAvailable();
+  ASSERT_GT(free, 0);
+  const std::string name = uniqueName("huge");
+  try {
+    SharedMemorySegment::create(name, static_cast<std::size_t>(free) + (64ull << 20), 0600);
+    ADD_FAILURE() << "reserved more than /dev/shm has";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot reserve"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(shm_open(name.c_str(), O_RDONLY, 0), -1) << "the failed segment was left behind";
+}
+
+/// GIVEN a segment mapped by a reader and by a writer WHEN another process truncates it
+/// THEN neither dies of SIGBUS: reads see zeros, writes land in private memory, and both
+/// mappings' flags tell what happened. Run in a child, so a SIGBUS fails the test only.
+TEST(SharedMemory, TruncationUnderTheMappingIsSurvivedAndReported) {
+  const std::string name = uniqueName("truncate");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    SharedMemorySegment writer = SharedMemorySegment::create(name, 3 * 4096, 0600);
+    std::memset(writer.data(), 0x5A, writer.size());
+    SharedMemorySegment reader = SharedMemorySegment::openReadOnly(name);
+    const auto* bytes = static_cast<const volatile unsigned char*>(reader.data());
+    if (bytes[8191] != 0x5A || reader.truncated() || writer.truncated()) _exit(2);
+    const int fd = shm_open(name.c_str(), O_RDWR, 0);
+    if (fd < 0 || ftruncate(fd, 0) != 0) _exit(3);
+    close(fd);
+    if (bytes[8191] != 0) _exit(4);  // would be SIGBUS without the guard
+    if (!reader.truncated()) _exit(5);
+    static_cast<unsigned char*>(writer.data())[4096] = 1;  // so would this
+    if (!writer.truncated()) _exit(6);
+    writer.unlink();
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  shm_unlink(name.c_str());
+}
+
+TEST(SharedMemory, ASigbusOutsideEveryGuardedMappingStillKills) {
+  const std::string name = uniqueName("unguarded");
+  SharedMemorySegment guarded = SharedMemorySegment::create(name, 4096, 0600);  // installs the handler
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string other = name + "-raw";
+    const int fd = shm_open(other.c_str(), O_CREAT | O_RDWR, 0600);
+    if (fd < 0 || ftruncate(fd, 4096) != 0) _exit(3);
+    auto* p = static_cast<volatile unsigned char*>(mmap(nullptr, 4096, PROT_READ, MAP_SHARED, fd, 0));
+    if (ftruncate(fd, 0) != 0) _exit(4);
+    shm_unlink(other.c_str());
+    const unsigned char v = p[0];  // not registered: SIGBUS, default action
+    _exit(v == 0 ? 5 : 6);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGBUS) << "status " << status;
+  shm_unlink((name + "-raw").c_str());
+  guarded.unlink();
+}
+
+}  // namespace
+}  // namespace isc::drivers
