@@ -199,7 +199,8 @@ std::uint16_t Cia402Bus::controlwordFor(Node& n) noexcept {
         default: return cw::kDisableVoltage;  // quick stop active, not ready: pass through switch-on disabled
       }
     case Mode::quickStop: return cw::kQuickStop;
-    case Mode::disable: return n.state == State::quickStopActive ? cw::kDisableVoltage : cw::kShutdown;
+    // Disable is power off (switch-on disabled), from any state: a category 1 stop ends there.
+    case Mode::disable: return cw::kDisableVoltage;
   }
   return cw::kDisableVoltage;
 }

@@ -114,7 +114,16 @@ SafetyDecision FirmwareLoop::checkInputs(const Readings& in, const TickTiming& t
   si.targetsValid = haveCommand_;
   previousNow_ = in.now;
   const SafetyDecision decision = safety_.evaluate(si);
-  if (safety_.inputsValid()) {
+  // A joint position is a measurement only from a drive that reports: before its first
+  // state (booting, link lost) the driver's value is a placeholder, and commands must never
+  // start from it (enabling a drive at the measured joints is what keeps it from jumping).
+  auto reporting = [](const hal::JointDriveState& s) {
+    for (const hal::DriveStatus d : s.status) {
+      if (d == hal::DriveStatus::linkLost) return false;
+    }
+    return true;
+  };
+  if (safety_.inputsValid() && reporting(in.gripper) && reporting(in.camera)) {
     lastGoodY_ = in.haptic.position;
     lastGoodQGripper_ = in.gripper.position;
     lastGoodQCamera_ = in.camera.position;

@@ -1,0 +1,191 @@
+// Stopping reaches the drives: the firmware's own loop on the real drivers — CiA 402 over
+// the in-process CAN bus with simulated nodes for the gripper arm, the joint interface over
+// UDP (loopback) to its drive simulator for the camera arm — and what the drives themselves
+// go through, tick by tick, when the firmware shuts down or latches a stop
+// (docs/safety.md, "Stopping"). Stated time: every drive acknowledges the quick stop and
+// then the disable within 20 ticks (20 ms) of the request.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "drivers/can/cia402_bus.hpp"
+#include "drivers/can/inprocess_can_transport.hpp"
+#include "drivers/joint_udp/joint_udp_drives.hpp"
+#include "firmware/loop/firmware_loop.hpp"
+#include "hal/sim/sim_haptic_device.hpp"
+#include "hal/sim/sim_vision_pose_source.hpp"
+#include "hal/sim/simulated_clock.hpp"
+#include "tests/drivers/support/udp_proxy.hpp"
+
+namespace isc {
+namespace {
+
+constexpr double kDt = 0.001;
+constexpr double kCountsPerRad = 100000.0;
+constexpr int kStatedTicks = 20;
+
+using drivers::cia402::State;
+
+struct Bench {
+  Bench() : transport(nodeParams()), bus(busConfig(), transport, clock) {
+    config = defaultSystemConfig();
+    config.telemetry.enabled = false;
+    drivers::UdpLinkConfig pc;
+    pc.peerPort = proxy.driverFacingPort();
+    pc.linkTimeout = 0.05;
+    cameraDrives = std::make_unique<drivers::JointUdpDrives>(pc, clock);
+    drivers::UdpLinkConfig dev;
+    dev.peerPort = proxy.deviceFacingPort();
+    dev.linkTimeout = 0.05;
+    cameraSim = std::make_unique<drivers::JointUdpDriveSimulator>(dev, clock, hal::SimJointDrivesParams{0.01, 2.0},
+                                                                  config.sim.cameraQ0);
+    proxy.connect(cameraSim->localPort(), cameraDrives->localPort());
+    hal::HapticState h;
+    h.status = hal::HapticLinkStatus::ok;
+    h.buttons.deadman = true;
+    h.roundTripDelay = 0.001;
+    haptic.setState(h);
+    EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+    loop = std::make_unique<FirmwareLoop>(config, Devices{haptic, bus, *cameraDrives, vision, clock}, nullptr);
+    loop->start();
+  }
+
+  static drivers::Cia402BusConfig busConfig() {
+    drivers::Cia402BusConfig c;
+    for (auto& s : c.scaling) s = {kCountsPerRad, 0, 1};
+    c.heartbeatTimeout = 0.05;
+    c.cyclePeriod = kDt;
+    return c;
+  }
+  static std::array<drivers::Cia402SimNodeParams, 6> nodeParams() {
+    const JointVector q0 = defaultSystemConfig().sim.gripperQ0;
+    std::array<drivers::Cia402SimNodeParams, 6> p{};
+    for (std::size_t j = 0; j < 6; ++j) {
+      p[j].nodeId = static_cast<std::uint8_t>(j + 1);
+      p[j].heartbeatPeriod = 0.01;
+      p[j].initialPosition = static_cast<std::int32_t>(q0[static_cast<Eigen::Index>(j)] * kCountsPerRad);
+    }
+    return p;
+  }
+
+  /// One 1 kHz cycle of the whole bench: the firmware's tick, then every device's.
+  void tick() {
+    hal::VisionSample v;  // the camera keeps seeing the object and the gripper
+    v.cTo.p = Vec3(0.0, 0.0, 0.6);
+    v.cTg.p = Vec3(-0.05, 0.03, 0.45);
+    v.cToQuality = v.cTgQuality = hal::PoseQuality::ok;
+    v.captureTime = clock.now();
+    v.sequence = ++visionSequence;
+    vision.publish(v);
+    loop->tick();
+    transport.advance(kDt);
+    proxy.pump();
+    cameraSim->step(kDt);
+    proxy.pump(1);
+    clock.advance(kDt);
+    ++ticks;
+    for (std::size_t j = 0; j < 6; ++j) {
+      const State s = transport.node(j).state();
+      if (canStates[j].empty() || canStates[j].back().first != s) canStates[j].push_back({s, ticks});
+      const hal::DriveStatus u = cameraSim->drives().read().status[j];
+      if (udpStates[j].empty() || udpStates[j].back().first != u) udpStates[j].push_back({u, ticks});
+    }
+  }
+
+  bool everyDriveEnabled() {
+    for (std::size_t j = 0; j < 6; ++j) {
+      if (transport.node(j).state() != State::operationEnabled) return false;
+      if (cameraSim->drives().read().status[j] != hal::DriveStatus::enabled) return false;
+    }
+    return true;
+  }
+
+  /// The states a drive went through from tick `from` on, with the tick each began.
+  template <typename S>
+  static std::vector<std::pair<S, int>> since(const std::vector<std::pair<S, int>>& history, int from) {
+    std::vector<std::pair<S, int>> out;
+    for (const auto& e : history) {
+      if (e.second >= from) out.push_back(e);
+    }
+    return out;
+  }
+
+  SystemConfig config;
+  hal::SimulatedClock clock{10.0};
+  drivers::InProcessCanTransport transport;
+  drivers::Cia402Bus bus;
+  test::UdpProxy proxy;
+  std::unique_ptr<drivers::JointUdpDrives> cameraDrives;
+  std::unique_ptr<drivers::JointUdpDriveSimulator> cameraSim;
+  hal::SimHapticDevice haptic;
+  hal::SimVisionPoseSource vision;
+  std::uint64_t visionSequence = 0;
+  std::unique_ptr<FirmwareLoop> loop;
+  int ticks = 0;
+  std::array<std::vector<std::pair<State, int>>, 6> canStates;
+  std::array<std::vector<std::pair<hal::DriveStatus, int>>, 6> udpStates;
+};
+
+TEST(StopAtTheDrives, GivenRunningDrivesWhenTheFirmwareShutsDownThenEveryDriveQuickStopsThenDisables) {
+  Bench b;
+  for (int k = 0; k < 400 && !b.everyDriveEnabled(); ++k) b.tick();
+  ASSERT_TRUE(b.everyDriveEnabled()) << "the drives never came up";
+  for (int k = 0; k < 50; ++k) b.tick();
+  ASSERT_TRUE(b.everyDriveEnabled()) << "fault " << faultName(b.loop->safety().activeFault());
+  const int requested = b.ticks;
+  b.loop->requestShutdown();
+  for (int k = 0; k < 200 && !b.loop->shutdownComplete(); ++k) b.tick();
+  ASSERT_TRUE(b.loop->shutdownComplete());
+  EXPECT_LE(b.ticks - requested, 2 * kStatedTicks);
+  for (std::size_t j = 0; j < 6; ++j) {
+    const auto can = Bench::since(b.canStates[j], requested + 1);
+    ASSERT_EQ(can.size(), 2u) << "CiA 402 node " << j + 1;
+    EXPECT_EQ(can[0].first, State::quickStopActive) << "node " << j + 1;
+    EXPECT_EQ(can[1].first, State::switchOnDisabled) << "node " << j + 1;
+    EXPECT_LE(can[0].second - requested, kStatedTicks);
+    EXPECT_LE(can[1].second - requested, kStatedTicks);
+    const auto udp = Bench::since(b.udpStates[j], requested + 1);
+    ASSERT_EQ(udp.size(), 2u) << "UDP drive " << j + 1;
+    EXPECT_EQ(udp[0].first, hal::DriveStatus::quickStop);
+    EXPECT_EQ(udp[1].first, hal::DriveStatus::disabled);
+    EXPECT_LE(udp[1].second - requested, kStatedTicks);
+  }
+  EXPECT_FALSE(b.haptic.lastCommand().forcesEnabled);
+  EXPECT_EQ(b.haptic.lastCommand().force, MasterVector::Zero());
+  EXPECT_EQ(b.loop->writeFailures(), 0u);
+}
+
+TEST(StopAtTheDrives, GivenADriveFaultThenEveryDriveQuickStopsAndHoldsUntilTheResetGesture) {
+  Bench b;
+  for (int k = 0; k < 400 && !b.everyDriveEnabled(); ++k) b.tick();
+  ASSERT_TRUE(b.everyDriveEnabled());
+  const int injected = b.ticks;
+  b.transport.injectFault(2, 0x2310);  // over-current on the gripper arm's joint 3: EMCY, fault
+  for (int k = 0; k < 40; ++k) b.tick();
+  EXPECT_EQ(b.loop->safety().latchedCause(), FaultCode::kDriveFault);
+  for (std::size_t j = 0; j < 6; ++j) {
+    const State expected = j == 2 ? State::fault : State::quickStopActive;
+    EXPECT_EQ(b.transport.node(j).state(), expected) << "node " << j + 1;
+    EXPECT_EQ(b.cameraSim->drives().read().status[j], hal::DriveStatus::quickStop) << "UDP drive " << j + 1;
+    if (j != 2) {
+      const auto can = Bench::since(b.canStates[j], injected + 1);
+      ASSERT_FALSE(can.empty());
+      EXPECT_LE(can[0].second - injected, kStatedTicks);
+    }
+  }
+  // The reset gesture: deadman released, pressed again. The fault is reset, every drive enabled.
+  hal::HapticState h = b.haptic.state();
+  h.buttons.deadman = false;
+  b.haptic.setState(h);
+  for (int k = 0; k < 5; ++k) b.tick();
+  h.buttons.deadman = true;
+  b.haptic.setState(h);
+  for (int k = 0; k < 300 && b.loop->safety().state() != SafetyState::kNormal; ++k) b.tick();
+  EXPECT_EQ(b.loop->safety().state(), SafetyState::kNormal);
+  EXPECT_TRUE(b.everyDriveEnabled());
+}
+
+}  // namespace
+}  // namespace isc
