@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
       if (!shuttingDown && (g_stop.load(std::memory_order_relaxed) || (maxTicks > 0 && loop.ticks() >= maxTicks))) {
         shuttingDown = true;
         loop.requestShutdown();
-        isc::service::stopping();
+        housekeeper.shuttingDown();
       }
       const isc::TickReport r = loop.tick(timing);
       progress.store(r.tick + 1, std::memory_order_relaxed);
@@ -144,6 +144,17 @@ int main(int argc, char** argv) {
         static_cast<double>(stats.maxComputeNs) / 1e3, static_cast<double>(stats.maxWakeupLatencyNs) / 1e3,
         static_cast<unsigned long long>(stops), safety.faultCount(),
         static_cast<unsigned long long>(loop.writeFailures()));
+    if (safety.faultCount() > 0) {
+      std::string log;
+      for (int i = 0; i < safety.faultCount() - safety.droppedFaults(); ++i) {
+        char entry[64];
+        std::snprintf(entry, sizeof entry, "%s%s at %.3f s", log.empty() ? "" : ", ", isc::faultName(safety.fault(i).code),
+                      safety.fault(i).t);
+        log += entry;
+      }
+      std::fprintf(stderr, "isc-firmware: faults: %s%s\n", log.c_str(),
+                   safety.droppedFaults() > 0 ? " (older ones dropped)" : "");
+    }
     if (!loop.shutdownComplete()) {
       std::fprintf(stderr, "isc-firmware: the drives did not acknowledge the stop within %llu ticks\n",
                    static_cast<unsigned long long>(shutdownBound));

@@ -76,6 +76,9 @@ if(ISC_BUILD_TESTS)
   add_test(NAME IscFirmware.ExitCodes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_exit_test.sh
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)
+  add_test(NAME IscFirmware.SignalsStallsWatchdogAndSharedMemory
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_process_test.py
+                   $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)
   add_test(NAME IscAudit.ExitCodeFollowsTheGate
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/audit/isc_audit_gate_test.sh $<TARGET_FILE:isc-audit>)
   if(NOT ISC_SANITIZE)

@@ -99,6 +99,7 @@ hal::VisionReading VisionShmReader::latest() noexcept {
     mapping_ = fresh;
     record_ = static_cast<const vs::Record*>(fresh->segment.data());
     ++counters_.reopens;
+    reopened_ = true;  // a new segment counts its samples from 1 again
   }
   const bool haveSample = last_.status != hal::VisionReadStatus::noSample;
   auto result = [&](hal::VisionReadStatus status) {
@@ -106,24 +107,34 @@ hal::VisionReading VisionShmReader::latest() noexcept {
     r.status = (!haveSample && status == hal::VisionReadStatus::noNewSample) ? hal::VisionReadStatus::noSample : status;
     return r;
   };
-  if (mapping_ != nullptr && mapping_->segment.truncated()) {
+  // Truncated under us: the mapping is zero pages now (the first touch after the truncation
+  // raised the flag, so look again after reading, before believing what was read).
+  auto truncated = [this] { return mapping_ != nullptr && mapping_->segment.truncated(); };
+  if (truncated()) {
     ++counters_.truncated;
     return result(hal::VisionReadStatus::untrusted);
   }
-  if (record_->header.load(std::memory_order_relaxed) != vs::kHeaderWord) {
-    ++counters_.badHeader;
-    return result(hal::VisionReadStatus::invalid);
-  }
+  const std::uint64_t header = record_->header.load(std::memory_order_relaxed);
   vs::Words words{};
   int attempts = 0;
   const vs::ReadResult rr = vs::readRecord(*record_, words, config_.maxAttempts, attempts);
+  if (truncated()) {
+    ++counters_.truncated;
+    return result(hal::VisionReadStatus::untrusted);
+  }
+  if (header != vs::kHeaderWord) {
+    ++counters_.badHeader;
+    return result(hal::VisionReadStatus::invalid);
+  }
   counters_.retries += static_cast<std::uint64_t>(attempts - 1);
   if (rr == vs::ReadResult::busy) {
     ++counters_.busy;
     return result(hal::VisionReadStatus::inconsistent);
   }
   if (words[vs::kSequence] == 0) return result(hal::VisionReadStatus::noNewSample);  // nothing published yet
-  if (haveSample && words[vs::kSequence] == last_.sample.sequence) return result(hal::VisionReadStatus::noNewSample);
+  if (haveSample && !reopened_ && words[vs::kSequence] == last_.sample.sequence) {
+    return result(hal::VisionReadStatus::noNewSample);
+  }
   vs::Values v;
   switch (vs::unpack(words, config_.quaternionTolerance, v)) {
     case vs::Validation::ok: break;
@@ -134,7 +145,8 @@ hal::VisionReading VisionShmReader::latest() noexcept {
       return result(hal::VisionReadStatus::invalid);
     case vs::Validation::badQuality: ++counters_.badQuality; return result(hal::VisionReadStatus::invalid);
   }
-  if (haveSample && v.sequence < last_.sample.sequence) ++counters_.writerRestarts;
+  if (haveSample && (reopened_ || v.sequence < last_.sample.sequence)) ++counters_.writerRestarts;
+  reopened_ = false;
   ++counters_.newSamples;
   last_.status = hal::VisionReadStatus::newSample;
   last_.sample.cTo = toPose(v.cTo);

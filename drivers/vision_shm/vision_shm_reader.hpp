@@ -74,6 +74,7 @@ class VisionShmReader final : public hal::VisionPoseSource {
   std::atomic<VisionMapping*> retired_{nullptr};       ///< latest() → maintain(): the one to unmap
   std::atomic<VisionMapping*> current_{nullptr};       ///< what maintain() compares against
   hal::VisionReading last_{};
+  bool reopened_ = false;
   VisionShmCounters counters_{};
 };
 

@@ -108,7 +108,11 @@ SafetyDecision FirmwareLoop::checkInputs(const Readings& in, const TickTiming& t
   si.visionBadTimestamp = in.visionBadTimestamp;
   si.visionUntrusted = in.visionUntrusted;
   si.consecutiveDeadlineMisses = timing.consecutiveMisses;
-  si.sinceLastTick = in.now - previousNow_;
+  // Time between ticks, on the devices' clock and as the runner counted it: a simulated
+  // cell's clock advances by one period a tick whatever the host does, the runner sees the
+  // periods that passed with no tick in them (a stopped process, a long preemption).
+  si.sinceLastTick = std::max(in.now - previousNow_,
+                              static_cast<double>(timing.missedPeriods + 1) * config_.controller.period);
   si.consecutiveWriteFailures = consecutiveWriteFailures_;
   si.telemetryLost = telemetry_ != nullptr && telemetry_->lost();
   si.targetsValid = haveCommand_;

@@ -47,8 +47,13 @@ void Housekeeper::run() {
   std::uint64_t lastTicks = ticks_.load(std::memory_order_relaxed);
   std::string lastMessage;
   const timespec nap{static_cast<time_t>(period_), static_cast<long>((period_ - static_cast<double>(static_cast<time_t>(period_))) * 1e9)};
+  bool toldStopping = false;
   while (!stop_.load(std::memory_order_relaxed)) {
     nanosleep(&nap, nullptr);
+    if (!toldStopping && shuttingDown_.load(std::memory_order_relaxed)) {
+      service::stopping();
+      toldStopping = true;
+    }
     sincePing += period_;
     if (pingEvery > 0.0 && sincePing >= pingEvery) {
       const std::uint64_t now = ticks_.load(std::memory_order_relaxed);

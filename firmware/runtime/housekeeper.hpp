@@ -38,6 +38,9 @@ class Housekeeper {
 
   /// Watchdog pings sent so far.
   std::uint64_t pings() const noexcept { return pings_.load(std::memory_order_relaxed); }
+  /// From the loop's thread when the shutdown starts: this thread tells the service manager
+  /// (a notification is a system call that can block; the loop makes none).
+  void shuttingDown() noexcept { shuttingDown_.store(true, std::memory_order_relaxed); }
 
  private:
   void run();
@@ -47,6 +50,7 @@ class Housekeeper {
   int loopCpu_;
   double period_;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> shuttingDown_{false};
   std::atomic<std::uint64_t> pings_{0};
   std::thread thread_;
 };

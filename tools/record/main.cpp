@@ -3,10 +3,15 @@
 // file whenever the firmware flags a safety stop. Exits when the firmware stops.
 // Every write is checked: a failure names the file and the reason and makes the exit
 // code non-zero (docs/telemetry.md).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,9 +26,44 @@ volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
 const char* const kFooter =
+    "An existing --out with the same columns is appended to; one with other columns (another version) is\n"
+    "moved aside to FILE.<UTC time> first, as --rotate always does. Nothing recorded is truncated.\n"
     "Exit codes: 0 the firmware stopped (or --duration elapsed) and everything was written; 1 the ring\n"
-    "could not be attached, or a write failed (telemetry CSV or black box: the file and the reason on\n"
-    "stderr; draining stops at a telemetry write error); 2 bad arguments.";
+    "could not be attached or went away under the recorder, the black-box directory is not a writable\n"
+    "directory, or a write failed (telemetry CSV or black box: the file and the reason on stderr;\n"
+    "draining stops at a telemetry write error); 2 bad arguments.";
+
+/// How --out is opened: appended to when it already holds this build's columns, else the
+/// old file is moved aside (FILE.<UTC time>) so a restart never truncates a record.
+std::string prepareOut(const std::string& out, bool rotate, bool& writeHeader) {
+  writeHeader = true;
+  // Only a regular file is a recording to continue: a device or a pipe is written as it is.
+  struct stat st {};
+  if (out == "-" || ::stat(out.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return "w";
+  std::FILE* existing = std::fopen(out.c_str(), "r");
+  if (existing == nullptr) return "w";
+  char line[isc::kTelemetryCsvLineMax] = {};
+  const bool hasLine = std::fgets(line, sizeof line, existing) != nullptr;
+  std::fclose(existing);
+  std::string first = hasLine ? line : "";
+  while (!first.empty() && (first.back() == '\n' || first.back() == '\r')) first.pop_back();
+  if (!rotate && (!hasLine || first == isc::telemetryCsvHeader())) {
+    writeHeader = !hasLine;
+    return "a";
+  }
+  std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+  const std::string aside = out + "." + stamp;
+  if (std::rename(out.c_str(), aside.c_str()) != 0) {
+    throw std::runtime_error(out + ": cannot move the previous recording aside to " + aside + ": " + std::strerror(errno));
+  }
+  std::fprintf(stderr, "isc-record: the previous %s (%s) is now %s\n", out.c_str(),
+               first == isc::telemetryCsvHeader() ? "--rotate" : "other columns", aside.c_str());
+  return "w";
+}
 
 /// Appends records as CSV lines; false once a write failed (the file holds the reason).
 bool writeCsv(isc::tools::OutputFile& f, const isc::TelemetryRecord* records, std::size_t n) {
@@ -75,6 +115,8 @@ int main(int argc, char** argv) {
   app.add_option("--blackbox", blackbox, "Directory for black-box dumps on safety stops (default: next to --out)");
   app.add_option("--duration", duration, "Stop after S seconds even if the firmware still runs")
       ->check(isc::cli::positive());
+  bool rotate = false;
+  app.add_flag("--rotate", rotate, "Move an existing --out aside (FILE.<UTC time>) instead of appending to it");
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
   if (blackbox.empty()) {
     const auto slash = out.find_last_of('/');
@@ -82,6 +124,16 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  // The black boxes matter most on the day something goes wrong: check where they go now.
+  struct stat box {};
+  const char* unusable = ::stat(blackbox.c_str(), &box) != 0           ? std::strerror(errno)
+                         : !S_ISDIR(box.st_mode)                        ? "not a directory"
+                         : ::access(blackbox.c_str(), W_OK | X_OK) != 0 ? "not writable by this user"
+                                                                        : nullptr;
+  if (unusable != nullptr) {
+    std::fprintf(stderr, "isc-record: black-box directory %s: %s\n", blackbox.c_str(), unusable);
+    return isc::cli::kExitFailure;
+  }
 
   // The firmware creates the segment, then initialises the ring: wait a little for both.
   isc::drivers::SharedMemorySegment segment;
@@ -107,7 +159,9 @@ int main(int argc, char** argv) {
     return isc::cli::kExitFailure;
   }
   try {
-    isc::tools::OutputFile csv(out);
+    bool header = true;
+    const std::string mode = prepareOut(out, rotate, header);
+    isc::tools::OutputFile csv(out, mode.c_str());
     bool blackBoxesComplete = true;
     std::vector<isc::TelemetryRecord> batch(reader.capacity());
     std::vector<isc::TelemetryRecord> kept;
@@ -115,10 +169,15 @@ int main(int argc, char** argv) {
     std::uint64_t seenStops = reader.safetyStops();
     timespec start{};
     clock_gettime(CLOCK_MONOTONIC, &start);
-    bool ok = writeHeader(csv);
+    bool ok = !header || writeHeader(csv);
+    bool ringGone = false;
     while (ok) {
       const bool alive = reader.writerAlive();
       const std::size_t n = reader.drain(batch.data(), batch.size());
+      if (segment.truncated() || reader.broken()) {
+        ringGone = true;  // truncated or re-created under us: what it holds now is not the firmware's record
+        break;
+      }
       kept.clear();
       for (std::size_t i = 0; i < n; ++i) {
         if (batch[i].tick % static_cast<std::uint64_t>(every) == 0) kept.push_back(batch[i]);
@@ -146,6 +205,11 @@ int main(int argc, char** argv) {
     }
     if (!ok) {
       std::fprintf(stderr, "isc-record: telemetry not recorded: %s\n", csv.error().c_str());
+      return isc::cli::kExitFailure;
+    }
+    if (ringGone) {
+      std::fprintf(stderr, "isc-record: the telemetry ring %s was truncated or re-created under the recorder; "
+                           "what was drained before is in %s\n", name.c_str(), out.c_str());
       return isc::cli::kExitFailure;
     }
     return blackBoxesComplete ? isc::cli::kExitOk : isc::cli::kExitFailure;

@@ -9,6 +9,8 @@
 #include "drivers/can/cia402.hpp"
 #include "drivers/can/inprocess_can_transport.hpp"
 #include "drivers/can/socketcan_transport.hpp"
+
+#include <linux/can/error.h>
 #include "hal/sim/simulated_clock.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -86,6 +88,40 @@ TEST(SocketCanTransport, OpeningFailsWithAMessageNamingTheInterface) {
     std::printf("[ info     ] %s\n", what.c_str());
   }
   EXPECT_THROW(SocketCanTransport(""), std::runtime_error);
+}
+
+TEST(SocketCanFrames, DataFramesPassErrorAndRemoteFramesDoNot) {
+  CanFrame out;
+  can_frame data{};
+  data.can_id = 0x181;
+  data.can_dlc = 6;
+  data.data[0] = 0x37;
+  EXPECT_EQ(fromKernelFrame(data, sizeof(can_frame), out), CanIo::ok);
+  EXPECT_EQ(out.id, 0x181u);
+  EXPECT_EQ(out.dlc, 6);
+  EXPECT_EQ(out.data[0], 0x37);
+  EXPECT_FALSE(out.extended);
+  can_frame ext = data;
+  ext.can_id = 0x1234567u | CAN_EFF_FLAG;
+  EXPECT_EQ(fromKernelFrame(ext, sizeof(can_frame), out), CanIo::ok);
+  EXPECT_TRUE(out.extended);
+  EXPECT_EQ(out.id, 0x1234567u);
+  can_frame rtr = data;
+  rtr.can_id |= CAN_RTR_FLAG;
+  EXPECT_EQ(fromKernelFrame(rtr, sizeof(can_frame), out), CanIo::ignored);
+  can_frame busOff{};
+  busOff.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
+  EXPECT_EQ(fromKernelFrame(busOff, sizeof(can_frame), out), CanIo::busOff);
+  can_frame warning{};
+  warning.can_id = CAN_ERR_FLAG | CAN_ERR_CRTL;
+  EXPECT_EQ(fromKernelFrame(warning, sizeof(can_frame), out), CanIo::ignored);
+  EXPECT_EQ(fromKernelFrame(data, 8, out), CanIo::ignored);  // a short read is no frame
+  CanFrame plain;
+  ASSERT_EQ(fromKernelFrame(data, sizeof(can_frame), plain), CanIo::ok);
+  const can_frame back = toKernelFrame(plain);
+  EXPECT_EQ(back.can_id, 0x181u);
+  EXPECT_EQ(back.can_dlc, 6);
+  EXPECT_EQ(toKernelFrame(out).can_id, 0x1234567u | CAN_EFF_FLAG);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "drivers/can/cia402_bus.hpp"
 #include "drivers/can/inprocess_can_transport.hpp"
@@ -272,6 +274,65 @@ TEST(Cia402BusConfig, IsValidatedAtStartUp) {
   c = busConfig();
   c.scaling[3].direction = 2;
   EXPECT_THROW(Cia402Bus(c, transport, clock), std::invalid_argument);
+}
+
+/// A transport that hands out a script of results (and frames), then nothing.
+struct Scripted : CanTransport {
+  CanIo send(const CanFrame&) noexcept override { return sendResult; }
+  CanIo receive(CanFrame& f) noexcept override {
+    if (n >= script.size()) return CanIo::wouldBlock;
+    const auto& [io, frame] = script[n++];
+    if (io == CanIo::ok) f = frame;
+    return io;
+  }
+  std::vector<std::pair<CanIo, CanFrame>> script;
+  std::size_t n = 0;
+  CanIo sendResult = CanIo::ok;
+};
+
+TEST(Cia402BusTransport, RemoteRequestsAndErrorFramesDoNotEndATicksReading) {
+  hal::SimulatedClock clock(1.0);
+  Scripted t;
+  // Before: one RTR or error frame ended the tick's receive loop and every frame behind it
+  // waited a tick (or was lost in a burst).
+  for (std::uint8_t id = 11; id <= 16; ++id) {
+    t.script.push_back({CanIo::ignored, {}});
+    t.script.push_back({CanIo::ok, cia402::makeHeartbeat(id, cia402::kNmtOperational)});
+    t.script.push_back({CanIo::ignored, {}});
+    t.script.push_back({CanIo::ok, cia402::makeTpdo1(id, {cia402::statuswordOf(cia402::State::operationEnabled), 1000})});
+  }
+  Cia402Bus bus(busConfig(), t, clock);
+  const hal::JointDriveState s = bus.read();
+  EXPECT_EQ(bus.counters().ignoredFrames, 12u);
+  EXPECT_EQ(bus.counters().tpdoReceived, 6u);
+  EXPECT_EQ(bus.counters().heartbeatsReceived, 6u);
+  EXPECT_TRUE(s.allEnabled());
+}
+
+TEST(Cia402BusTransport, BusOffIsReportedAsEveryDriveLostUntilFramesArriveAgain) {
+  hal::SimulatedClock clock(1.0);
+  Scripted t;
+  auto upAgain = [&] {
+    for (std::uint8_t id = 11; id <= 16; ++id) {
+      t.script.push_back({CanIo::ok, cia402::makeHeartbeat(id, cia402::kNmtOperational)});
+      t.script.push_back({CanIo::ok, cia402::makeTpdo1(id, {cia402::statuswordOf(cia402::State::operationEnabled), 0})});
+    }
+  };
+  upAgain();
+  Cia402Bus bus(busConfig(), t, clock);
+  ASSERT_TRUE(bus.read().allEnabled());
+  t.script.push_back({CanIo::busOff, {}});
+  const hal::JointDriveState off = bus.read();
+  for (const hal::DriveStatus d : off.status) EXPECT_EQ(d, hal::DriveStatus::linkLost);
+  EXPECT_TRUE(bus.busOff());
+  EXPECT_EQ(bus.counters().busOffEvents, 1u);
+  t.sendResult = CanIo::busOff;
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Zero()), hal::DriveResult::ioError);  // a result, not silence
+  EXPECT_EQ(bus.counters().busOffEvents, 1u);  // the same event
+  t.sendResult = CanIo::ok;
+  upAgain();  // the controller restarted: frames again
+  EXPECT_TRUE(bus.read().allEnabled());
+  EXPECT_FALSE(bus.busOff());
 }
 
 }  // namespace

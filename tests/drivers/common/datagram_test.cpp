@@ -1,6 +1,11 @@
 // CRC-32, little-endian codec and the datagram framing: round trips and every
 // rejection.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
 
 #include <array>
 #include <cmath>
@@ -9,6 +14,7 @@
 
 #include "drivers/common/crc32.hpp"
 #include "drivers/common/datagram.hpp"
+#include "drivers/common/datagram_link.hpp"
 #include "drivers/common/link_acceptor.hpp"
 #include "drivers/common/little_endian.hpp"
 #include "drivers/joint_udp/joint_udp_wire.hpp"
@@ -256,6 +262,46 @@ TEST(JointUdpWire, StateAndCommandRoundTripAndRejectBadValues) {
   c.target[2] = -std::numeric_limits<double>::infinity();
   w::encodeCommand(c, cb.data());
   EXPECT_FALSE(w::decodeCommand(cb.data(), cback));
+}
+
+TEST(LinkKey, IsReadOnlyFromAPrivateFileOfTheRightLength) {
+  char dirTemplate[] = "/tmp/isc-key-test-XXXXXX";
+  ASSERT_NE(mkdtemp(dirTemplate), nullptr);
+  const std::string dir = dirTemplate;
+  auto write = [&](const std::string& name, const std::string& bytes, mode_t mode) {
+    const std::string path = dir + "/" + name;
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fwrite(bytes.data(), 1, bytes.size(), f);
+    std::fclose(f);
+    chmod(path.c_str(), mode);
+    return path;
+  };
+  const std::string hex = "00112233445566778899aabbccddeeff00112233445566778899aabbccddeeff";
+  const datagram::Key fromHex = loadLinkKey(write("hex.key", hex + "\n", 0600));
+  EXPECT_EQ(fromHex[1], 0x11);
+  EXPECT_EQ(fromHex[31], 0xff);
+  const datagram::Key raw = loadLinkKey(write("raw.key", std::string(32, '\x7f'), 0400));
+  EXPECT_EQ(raw[0], 0x7f);
+  const struct {
+    std::string path;
+    const char* says;
+  } bad[] = {
+      {write("group.key", hex, 0640), "readable or writable by others"},
+      {write("short.key", hex.substr(0, 40), 0600), "exactly 32 bytes"},
+      {write("nothex.key", std::string(64, 'z'), 0600), "exactly 32 bytes"},
+      {dir, "not a regular file"},
+      {dir + "/absent.key", "cannot open"},
+  };
+  for (const auto& b : bad) {
+    try {
+      loadLinkKey(b.path);
+      ADD_FAILURE() << "accepted " << b.path;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(b.says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(b.path), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -409,5 +409,41 @@ TEST_F(VirtuoseLink, ReadAndWriteDoNotAllocate) {
   EXPECT_GT(driver->counters().accepted, 100u);
 }
 
+TEST(VirtuoseLinkAuthenticated, OnlyDatagramsUnderTheSharedKeyAreTaken) {
+  hal::SimulatedClock clock{1.0};
+  datagram::Key key{};
+  for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(0xA5 ^ i);
+  datagram::Key wrong = key;
+  wrong[0] ^= 0xFF;
+  auto run = [&](const datagram::Key& deviceKey) {
+    test::UdpProxy proxy;
+    UdpLinkConfig pc;
+    pc.peerPort = proxy.driverFacingPort();
+    pc.key = key;
+    VirtuoseUdpConfig config;
+    config.link = pc;
+    VirtuoseUdpDevice driver(config, clock);
+    UdpLinkConfig dev;
+    dev.peerPort = proxy.deviceFacingPort();
+    dev.key = deviceKey;
+    VirtuoseDeviceSimulator device(dev, clock);
+    proxy.connect(device.localPort(), driver.localPort());
+    hal::HapticVector y = hal::HapticVector::Zero();
+    y[0] = 0.03;
+    EXPECT_TRUE(device.publish(y, hal::HapticVector::Zero(), {true, false}, false));
+    proxy.pump(1);
+    const hal::HapticState s =
+        test::readUntil([&] { return driver.read(); }, [&](const hal::HapticState&) { return driver.counters().received >= 1; });
+    return std::make_pair(s, driver.counters());
+  };
+  const auto [good, goodCounters] = run(key);
+  EXPECT_EQ(good.status, hal::HapticLinkStatus::ok);
+  EXPECT_DOUBLE_EQ(good.position[0], 0.03);
+  const auto [bad, badCounters] = run(wrong);
+  EXPECT_EQ(bad.status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(badCounters.badAuth, 1u);
+  EXPECT_EQ(badCounters.accepted, 0u);
+}
+
 }  // namespace
 }  // namespace isc::drivers

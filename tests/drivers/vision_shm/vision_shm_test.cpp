@@ -334,5 +334,118 @@ TEST(VisionShm, LatestDoesNotAllocate) {
   EXPECT_EQ(guard.allocations(), 0u);
 }
 
+isc_vision_pose poseAt(double z) {
+  isc_vision_pose p{};
+  p.p[2] = z;
+  p.q[0] = 1.0;
+  return p;
+}
+
+TEST(VisionShm, OnlyTheConfiguredWritersSegmentIsRead) {
+  Writer writer(uniqueName("owner"));
+  ASSERT_NE(writer.w, nullptr) << writer.err;
+  VisionShmReaderConfig config;
+  config.name = writer.name;
+  config.writer = {::getuid(), ::getgid()};
+  EXPECT_NO_THROW(VisionShmReader{config});
+  config.writer = {::getuid() + 1000, static_cast<gid_t>(-1)};  // a pre-created segment of someone else
+  try {
+    VisionShmReader reader(config);
+    ADD_FAILURE() << "read a segment of another user";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("owned by uid"), std::string::npos) << e.what();
+  }
+  config.writer = {static_cast<uid_t>(-1), ::getgid() + 1000};
+  EXPECT_THROW(VisionShmReader{config}, std::runtime_error);
+}
+
+TEST(VisionShm, TheWriterGivesTheSegmentTheGroupItIsAsked) {
+  const std::string name = uniqueName("group");
+  ::shm_unlink(name.c_str());
+  char err[256] = {};
+  const std::string gid = std::to_string(::getgid());
+  isc_vision_writer* w = isc_vision_writer_open_group(name.c_str(), 0640, gid.c_str(), err, sizeof err);
+  ASSERT_NE(w, nullptr) << err;
+  struct stat st {};
+  const int fd = ::shm_open(name.c_str(), O_RDONLY, 0);
+  ASSERT_EQ(::fstat(fd, &st), 0);
+  ::close(fd);
+  EXPECT_EQ(st.st_gid, ::getgid());
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  isc_vision_writer_close(w, 1);
+  EXPECT_EQ(isc_vision_writer_open_group(name.c_str(), 0640, "no-such-group-isc", err, sizeof err), nullptr);
+  EXPECT_NE(std::string(err).find("no such group"), std::string::npos) << err;
+  ::shm_unlink(name.c_str());
+}
+
+/// GIVEN a reader mapping the segment WHEN another process truncates it THEN latest() reads
+/// no garbage and does not die (SIGBUS), it says the segment cannot be trusted; once the
+/// writer re-creates the segment, maintain() (outside the loop) re-opens it, checking its
+/// owner again, and samples flow. In a child process: a SIGBUS fails the test only.
+TEST(VisionShm, ATruncatedSegmentIsSurvivedAndReopenedWhenTheWriterRecreatesIt) {
+  const std::string name = uniqueName("truncate");
+  ::shm_unlink(name.c_str());
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    char err[256] = {};
+    isc_vision_writer* w = isc_vision_writer_open(name.c_str(), 0640, err, sizeof err);
+    if (w == nullptr) _exit(2);
+    VisionShmReaderConfig config;
+    config.name = name;
+    config.writer = {::getuid(), ::getgid()};
+    VisionShmReader reader(config);
+    const isc_vision_pose o = poseAt(0.6), g = poseAt(0.4);
+    if (isc_vision_writer_publish(w, &o, ISC_VISION_OK, &g, ISC_VISION_OK, 1.0) != 0) _exit(3);
+    if (reader.latest().status != hal::VisionReadStatus::newSample) _exit(4);
+    const int fd = ::shm_open(name.c_str(), O_RDWR, 0);
+    if (fd < 0 || ::ftruncate(fd, 0) != 0) _exit(5);
+    ::close(fd);
+    if (reader.latest().status != hal::VisionReadStatus::untrusted) _exit(6);  // would be SIGBUS
+    if (reader.maintain().find("empty") == std::string::npos) _exit(7);  // still truncated: said, nothing handed over
+    if (reader.latest().status != hal::VisionReadStatus::untrusted) _exit(8);
+    // The writer starts again: a new segment under the same name.
+    isc_vision_writer_close(w, 1);
+    w = isc_vision_writer_open(name.c_str(), 0640, err, sizeof err);
+    if (w == nullptr) _exit(9);
+    const isc_vision_pose o2 = poseAt(0.7);
+    if (isc_vision_writer_publish(w, &o2, ISC_VISION_OK, &g, ISC_VISION_OK, 2.0) != 0) _exit(10);
+    if (!reader.maintain().empty()) _exit(11);
+    const hal::VisionReading r = reader.latest();
+    if (r.status != hal::VisionReadStatus::newSample || std::fabs(r.sample.cTo.p.z() - 0.7) > 1e-12) _exit(12);
+    if (reader.counters().reopens != 1 || reader.counters().truncated < 2) _exit(13);
+    reader.maintain();  // releases the old mapping
+    isc_vision_writer_close(w, 1);
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  ::shm_unlink(name.c_str());
+}
+
+TEST(VisionShm, AReopenIsRefusedWhenTheNewSegmentIsNotTheWritersAnyMore) {
+  const std::string name = uniqueName("reopen_owner");
+  Writer writer(name);
+  ASSERT_NE(writer.w, nullptr) << writer.err;
+  VisionShmReaderConfig config;
+  config.name = name;
+  config.writer = {::getuid(), ::getgid()};
+  VisionShmReader reader(config);
+  // Someone re-creates the name with a segment of another group: refused on re-open.
+  ::shm_unlink(name.c_str());
+  const int fd = ::shm_open(name.c_str(), O_CREAT | O_RDWR, 0640);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::ftruncate(fd, sizeof(vs::Record)), 0);
+  if (::getuid() == 0) {
+    ASSERT_EQ(::fchown(fd, static_cast<uid_t>(-1), ::getgid() + 1), 0);
+    const std::string why = reader.maintain();
+    EXPECT_NE(why.find("group"), std::string::npos) << why;
+    EXPECT_EQ(reader.counters().reopens, 0u);
+  }
+  ::close(fd);
+}
+
 }  // namespace
 }  // namespace isc::drivers

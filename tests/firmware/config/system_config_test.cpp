@@ -131,12 +131,125 @@ TEST(ConfigFile, OnlyARegularFileWithSettingsIsAConfig) {
   rmdir(dir.c_str());
 }
 
+/// A complete cell config: config/sim.toml with hal = "hardware" and every device table.
+std::string cellConfig() {
+  std::string text = shippedSim();
+  text.replace(text.find("\nhal = \"sim\""), 12, "\nhal = \"hardware\"");
+  text += R"(
+[hardware.haptic]
+local_address = "127.0.0.1"
+local_port = 5000
+peer_address = "127.0.0.1"
+peer_port = 5001
+link_timeout_ms = 50.0
+auth_key_file = ""
+max_force_n = 30.0
+max_torque_nm = 3.0
+
+[hardware.gripper_arm]
+transport = "can"
+interface = "can0"
+node_ids = [1, 2, 3, 4, 5, 6]
+counts_per_rad = [1e5, 1e5, 1e5, 1e5, 1e5, 1e5]
+offset_counts = [0, 0, 0, 0, 0, 0]
+directions = [1, 1, 1, 1, 1, 1]
+heartbeat_timeout_ms = 50.0
+
+[hardware.camera_arm]
+transport = "udp"
+[hardware.camera_arm.udp]
+local_address = "127.0.0.1"
+local_port = 6000
+peer_address = "127.0.0.1"
+peer_port = 6001
+link_timeout_ms = 50.0
+auth_key_file = ""
+
+[hardware.vision]
+shm_name = "/isc_vision"
+max_attempts = 16
+writer_user = "isc-vision"
+writer_group = "isc"
+)";
+  return text;
+}
+
+/// Removes the line that starts with `key =` inside table `[table]` (the first such table).
+std::string without(std::string text, const std::string& table, const std::string& key) {
+  std::size_t at = text.find("[" + table + "]");
+  at = text.find("\n" + key + " ", at);
+  if (at == std::string::npos) return text;
+  const std::size_t end = text.find('\n', at + 1);
+  text.erase(at, end - at);
+  return text;
+}
+
+TEST(CellConfig, ACompleteCellConfigLoads) {
+  const SystemConfig c = parseSystemConfig(cellConfig(), "cell.toml", ".");
+  EXPECT_EQ(c.hal, "hardware");
+  EXPECT_EQ(c.hardware.visionWriterUser, "isc-vision");
+  EXPECT_EQ(c.hardware.haptic.localAddress, "127.0.0.1");
+}
+
+/// GIVEN hal = "hardware" WHEN any key of [safety], [realtime] or [hardware] is left out THEN
+/// the error names it: on the cell nothing safety-related comes from a code default.
+TEST(CellConfig, EveryKeyOfSafetyRealtimeAndHardwareMustBeWritten) {
+  const struct {
+    const char* table;
+    const char* key;
+  } keys[] = {{"safety", "vision_freeze_ms"},       {"safety", "vision_stop_ms"},
+              {"safety", "vision_max_future_ms"},   {"safety", "vision_max_age_ms"},
+              {"safety", "deadline_miss_limit"},    {"safety", "stall_limit_ms"},
+              {"safety", "following_error_rad"},    {"safety", "joint_limit_tolerance_rad"},
+              {"safety", "haptic_loss_stop_ms"},    {"safety", "max_haptic_round_trip_ms"},
+              {"safety", "write_failure_limit"},    {"safety", "quick_stop_timeout_ms"},
+              {"safety", "disable_timeout_ms"},     {"realtime", "enabled"},
+              {"realtime", "priority"},             {"realtime", "cpu"},
+              {"realtime", "require_preempt_rt"},   {"hardware.haptic", "local_address"},
+              {"hardware.haptic", "link_timeout_ms"}, {"hardware.haptic", "auth_key_file"},
+              {"hardware.gripper_arm", "offset_counts"}, {"hardware.vision", "writer_user"}};
+  for (const auto& k : keys) {
+    try {
+      parseSystemConfig(without(cellConfig(), k.table, k.key), "cell.toml", ".");
+      ADD_FAILURE() << "accepted a cell config without " << k.table << "." << k.key;
+    } catch (const ConfigError& e) {
+      EXPECT_EQ(e.key(), std::string(k.table) + "." + k.key) << e.what();
+      EXPECT_NE(std::string(e.what()).find("no default"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(CellConfig, ARemovedSafetyTableIsNamed) {
+  for (const char* table : {"safety", "realtime"}) {
+    std::string text = cellConfig();
+    const std::size_t at = text.find(std::string("[") + table + "]");
+    text.replace(at, std::string(table).size() + 2, std::string("[") + table + "_removed]");
+    try {
+      parseSystemConfig(text, "cell.toml", ".");
+      ADD_FAILURE() << "accepted a cell config without [" << table << "]";
+    } catch (const ConfigError& e) {
+      // The renamed table is reported as unknown or the missing one as missing: both name it.
+      EXPECT_NE(std::string(e.what()).find(table), std::string::npos) << e.what();
+    }
+  }
+  std::string text = cellConfig();
+  const std::size_t at = text.find("[safety]");
+  const std::size_t end = text.find("\n[", at + 1);
+  text.erase(at, end - at);
+  try {
+    parseSystemConfig(text, "cell.toml", ".");
+    ADD_FAILURE() << "accepted a cell config without [safety]";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "safety") << e.what();
+    EXPECT_NE(std::string(e.what()).find("missing table"), std::string::npos) << e.what();
+  }
+}
+
 /// GIVEN a misspelt key where a required one is expected THEN the error names the key that
 /// is in the file (and suggests the right one), not the one that is missing.
-TEST(ConfigFile, AMisspeltKeyIsNamedRatherThanTheMissingOne) {
-  std::string text = shippedSim();
-  text.replace(text.find("hal = \"sim\""), 11, "hal = \"hardware\"");
-  text += "\n[hardware.haptic]\npeer_adress = \"127.0.0.1\"\npeer_port = 5000\n";
+TEST(CellConfig, AMisspeltKeyIsNamedRatherThanTheMissingOne) {
+  std::string text = cellConfig();
+  text.replace(text.find("peer_address"), 12, "peer_adress");
   try {
     parseSystemConfig(text, "cell.toml", ".");
     FAIL() << "accepted a misspelt peer_address";
@@ -144,6 +257,11 @@ TEST(ConfigFile, AMisspeltKeyIsNamedRatherThanTheMissingOne) {
     EXPECT_EQ(e.key(), "hardware.haptic.peer_adress") << e.what();
     EXPECT_NE(std::string(e.what()).find("did you mean 'peer_address'"), std::string::npos) << e.what();
   }
+}
+
+TEST(CellConfig, TheSimulatorStillHasItsDefaults) {
+  const SystemConfig c = parseSystemConfig(without(shippedSim(), "safety", "stall_limit_ms"), "sim.toml", ".");
+  EXPECT_EQ(c.safety.stallLimit, SafetyParameters{}.stallLimit);
 }
 
 }  // namespace

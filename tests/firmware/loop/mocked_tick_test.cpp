@@ -115,5 +115,75 @@ TEST_F(MockedTick, GivenTheDeadmanReleasedThenTheForceIsZero) {
   EXPECT_EQ(loop.safety().activeFault(), FaultCode::kDeadmanReleased);
 }
 
+TEST_F(MockedTick, GivenAVisionSampleStampedInTheFutureThenItIsRejectedAndVisionIsLostOnTime) {
+  // The review's probe: one pose stamped 1e6 s ahead, then silence. Its age must not stay
+  // negative for ever: it is refused, and without a valid pose vision is lost on time.
+  bool first = true;
+  ON_CALL(vision, latest()).WillByDefault([this, &first]() {
+    hal::VisionReading r;
+    r.status = first ? hal::VisionReadStatus::newSample : hal::VisionReadStatus::noNewSample;
+    r.sample.cToQuality = r.sample.cTgQuality = hal::PoseQuality::ok;
+    r.sample.cTo.p = Vec3(0.0, 0.2, 0.9);
+    r.sample.cTg.p = Vec3(0.1, -0.2, 0.8);
+    r.sample.captureTime = clock.now() + 1e6;
+    r.sample.sequence = 1;
+    first = false;
+    return r;
+  });
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 1);
+  EXPECT_EQ(loop.safety().activeFault(), FaultCode::kVisionBadTimestamp);
+  ticks(loop, 450);
+  EXPECT_EQ(loop.safety().state(), SafetyState::kNormal);
+  ticks(loop, 100);  // vision_stop_ms = 500 from start-up: no valid pose ever arrived
+  EXPECT_EQ(loop.safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(loop.safety().latchedCause(), FaultCode::kVisionLost);
+  EXPECT_TRUE(loop.safety().everRaised(FaultCode::kVisionBadTimestamp));
+}
+
+TEST_F(MockedTick, GivenAFailingWriteThenItIsAFaultAndAPersistentOneAStop) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 50);
+  ASSERT_EQ(loop.safety().state(), SafetyState::kNormal);
+  ON_CALL(gripper, writePositionTargets(_)).WillByDefault(Return(hal::DriveResult::ioError));
+  ticks(loop, 2);
+  EXPECT_EQ(loop.safety().activeFault(), FaultCode::kWriteFailed);
+  EXPECT_EQ(loop.safety().state(), SafetyState::kNormal);
+  ticks(loop, config.safety.writeFailureLimit);
+  EXPECT_EQ(loop.safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(loop.safety().latchedCause(), FaultCode::kWriteFailed);
+  EXPECT_GE(loop.writeFailures(), static_cast<std::uint64_t>(config.safety.writeFailureLimit));
+}
+
+TEST_F(MockedTick, GivenAShutdownThenBothArmsAreAskedToQuickStopThenToDisableAndTheForceIsOff) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 20);
+  hal::JointDriveState stopped = enabledAt(config.sim.gripperQ0);
+  stopped.status.fill(hal::DriveStatus::quickStop);
+  hal::JointDriveState disabled = stopped;
+  disabled.status.fill(hal::DriveStatus::disabled);
+  {
+    ::testing::InSequence order;
+    EXPECT_CALL(gripper, quickStop()).Times(1);
+    EXPECT_CALL(gripper, disable()).Times(1);
+  }
+  EXPECT_CALL(camera, quickStop()).Times(1);
+  EXPECT_CALL(camera, disable()).Times(1);
+  EXPECT_CALL(haptic, write(Truly([](const hal::HapticCommand& c) { return !c.forcesEnabled && c.force.isZero(); })))
+      .Times(::testing::AtLeast(2));
+  loop.requestShutdown();
+  ticks(loop, 1);  // quick stop asked
+  ON_CALL(gripper, read()).WillByDefault(Return(stopped));
+  ON_CALL(camera, read()).WillByDefault(Return(stopped));
+  ticks(loop, 1);  // acknowledged: disable asked
+  ON_CALL(gripper, read()).WillByDefault(Return(disabled));
+  ON_CALL(camera, read()).WillByDefault(Return(disabled));
+  ticks(loop, 1);
+  EXPECT_TRUE(loop.shutdownComplete());
+}
+
 }  // namespace
 }  // namespace isc

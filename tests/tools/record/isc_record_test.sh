@@ -56,3 +56,53 @@ wait "$fw" || true
 grep -q "black box incomplete: $dir/box/blackbox-[0-9]*.csv: write failed: File too large" "$dir/record.err" ||
   fail "$(cat "$dir/record.err")"
 echo "ok   an incomplete black box is reported: $(grep incomplete "$dir/record.err")"
+
+# A restart appends to a recording with the same columns, and moves one with other columns
+# (another version) aside; nothing recorded is truncated.
+before=$(wc -l < "$dir/telemetry.csv")
+"$firmware" --config "$dir/cell.toml" --duration 1 > "$dir/firmware.log" 2>&1 &
+fw=$!
+wait_for_ring
+"$record" --name "$name" --out "$dir/telemetry.csv" --every 10
+wait "$fw"
+after=$(wc -l < "$dir/telemetry.csv")
+(( after > before + 50 )) || fail "a restart did not append ($before -> $after lines)"
+[[ $(grep -c '^t,u,lambda_1,' "$dir/telemetry.csv") -eq 1 ]] || fail "the header was written twice"
+echo "ok   a restart appends ($before -> $after lines, one header)"
+printf 'old,columns\n1,2\n' > "$dir/old.csv"
+"$firmware" --config "$dir/cell.toml" --duration 0.5 > "$dir/firmware.log" 2>&1 &
+fw=$!
+wait_for_ring
+"$record" --name "$name" --out "$dir/old.csv" --every 10 2> "$dir/record.err"
+wait "$fw"
+aside=$(ls "$dir"/old.csv.* 2>/dev/null | head -1)
+[[ -n $aside && $(head -1 "$aside") == "old,columns" ]] || fail "the old recording was not moved aside: $(cat "$dir/record.err")"
+head -1 "$dir/old.csv" | grep -q '^t,u,lambda_1,' || fail "no new recording"
+echo "ok   other columns are moved aside to $(basename "$aside")"
+
+# The black-box directory is checked before anything is recorded.
+set +e
+"$record" --name "$name" --out "$dir/x.csv" --blackbox "$dir/no-such-dir" 2> "$dir/record.err"
+rc=$?
+set -e
+[[ $rc -eq 1 ]] && grep -q "black-box directory $dir/no-such-dir: No such file or directory" "$dir/record.err" ||
+  fail "a missing black-box directory: exit $rc, $(cat "$dir/record.err")"
+echo "ok   a missing black-box directory is refused at start-up"
+
+# The ring truncated under the recorder: no SIGBUS, reported, exit 1.
+"$firmware" --config "$dir/cell.toml" --duration 3 > "$dir/firmware.log" 2>&1 &
+fw=$!
+wait_for_ring
+"$record" --name "$name" --out "$dir/trunc.csv" 2> "$dir/record.err" &
+rec=$!
+sleep 0.5
+truncate -s 0 "/dev/shm/${name#/}"
+set +e
+wait "$rec"
+rc=$?
+set -e
+wait "$fw" || true
+[[ $rc -eq 1 ]] || fail "the recorder exited $rc after the ring was truncated: $(cat "$dir/record.err")"
+grep -q "truncated or re-created under the recorder" "$dir/record.err" || fail "$(cat "$dir/record.err")"
+(( $(wc -l < "$dir/trunc.csv") > 100 )) || fail "what was drained before the truncation is lost"
+echo "ok   a truncated ring is survived and reported"
