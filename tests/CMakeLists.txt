@@ -65,6 +65,18 @@ if(ISC_BUILD_TESTS)
              COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_${kind}.toml
                      fault:${kind}:2.0:2.3 safety energy)
   endforeach()
+  add_test(NAME IscSim.Fault.loop_stall
+           COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_loop_stall.toml
+                   fault:loop_stall:1.5:1.8 safety energy)
+  # The service units stay hardened: systemd's own rating, OK (< 5.0) or better.
+  find_program(ISC_SYSTEMD_ANALYZE systemd-analyze)
+  if(ISC_SYSTEMD_ANALYZE)
+    foreach(unit isc-firmware isc-record)
+      add_test(NAME Systemd.${unit}.RatedOkOrBetter
+               COMMAND ${ISC_SYSTEMD_ANALYZE} security --offline=true --threshold=49
+                       ${PROJECT_SOURCE_DIR}/config/systemd/${unit}.service)
+    endforeach()
+  endif()
 endif()
 
 if(ISC_BUILD_TESTS)

@@ -97,7 +97,6 @@ class DatagramLink {
   bool poll() noexcept {
     bool fresh = false;
     const double now = clock_.now();
-    const datagram::Key* key = config_.key ? &*config_.key : nullptr;
     int taken = 0;
     for (; taken < config_.maxDatagramsPerTick; ++taken) {
       std::size_t size = 0;
@@ -108,32 +107,10 @@ class DatagramLink {
         ++counters_.receiveErrors;
         break;
       }
-      ++counters_.received;
-      if (!sameEndpoint(from, peer_)) {
-        ++counters_.wrongPeer;
-        continue;
+      if (offer(buffer_.data(), size, sameEndpoint(from, peer_), now)) {
+        if (fresh) ++counters_.superseded;
+        fresh = true;
       }
-      datagram::Header h;
-      const datagram::FrameError e = datagram::decodeFrame(rx_, buffer_.data(), size, h, key);
-      if (e != datagram::FrameError::none) {
-        countFrameError(e, counters_);
-        continue;
-      }
-      Payload p{};
-      if (!decode_(buffer_.data() + datagram::kHeaderSize, p)) {
-        ++counters_.badValue;
-        continue;
-      }
-      const LinkAcceptor::Verdict v = acceptor_.offer(h.session, h.sequence, now);
-      countVerdict(v, counters_);
-      if (!LinkAcceptor::accepted(v)) continue;
-      if (fresh) ++counters_.superseded;
-      latest_ = p;
-      peerTimestampNs_ = h.timestampNs;
-      peerReceivedAt_ = now;
-      if (h.echoTimestampNs != 0) noteRoundTrip(now - static_cast<double>(h.echoTimestampNs) * 1e-9 -
-                                                static_cast<double>(h.echoHoldNs) * 1e-9);
-      fresh = true;
     }
     flooded_ = taken >= config_.maxDatagramsPerTick;
     if (flooded_) ++counters_.floods;
@@ -142,6 +119,39 @@ class DatagramLink {
     if (wasUp_ && !up) ++counters_.linkLostEvents;
     wasUp_ = up;
     return fresh;
+  }
+
+  /// One received datagram (`size` bytes, of which at most kMaxDatagramSize at data) from the
+  /// configured peer or not, at `now`: validated, judged by session and sequence, and taken as
+  /// the newest when it passes. poll()'s step per datagram (public for the fuzz harness).
+  bool offer(const std::uint8_t* data, std::size_t size, bool fromPeer, double now) noexcept {
+    ++counters_.received;
+    if (!fromPeer) {
+      ++counters_.wrongPeer;
+      return false;
+    }
+    const datagram::Key* key = config_.key ? &*config_.key : nullptr;
+    datagram::Header h;
+    const datagram::FrameError e = datagram::decodeFrame(rx_, data, size, h, key);
+    if (e != datagram::FrameError::none) {
+      countFrameError(e, counters_);
+      return false;
+    }
+    Payload p{};
+    if (!decode_(data + datagram::kHeaderSize, p)) {
+      ++counters_.badValue;
+      return false;
+    }
+    const LinkAcceptor::Verdict v = acceptor_.offer(h.session, h.sequence, now);
+    countVerdict(v, counters_);
+    if (!LinkAcceptor::accepted(v)) return false;
+    latest_ = p;
+    peerTimestampNs_ = h.timestampNs;
+    peerReceivedAt_ = now;
+    if (h.echoTimestampNs != 0) {
+      noteRoundTrip(now - static_cast<double>(h.echoTimestampNs) * 1e-9 - static_cast<double>(h.echoHoldNs) * 1e-9);
+    }
+    return true;
   }
 
   /// Encodes and sends one datagram to the peer (sequence incremented per call), echoing

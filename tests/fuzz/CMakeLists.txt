@@ -25,13 +25,16 @@ isc_fuzz_target(virtuose_datagram LIBS isc::drivers)
 isc_fuzz_target(joint_udp_datagram LIBS isc::drivers)
 isc_fuzz_target(cia402_bus LIBS isc::drivers)
 isc_fuzz_target(vision_shm_record LIBS isc::drivers)
+isc_fuzz_target(datagram_link LIBS isc::drivers)
+isc_fuzz_target(vision_shm_reader LIBS isc::drivers)
+isc_fuzz_target(telemetry_reader LIBS isc::firmware)
 isc_fuzz_target(system_config LIBS isc::firmware)
 isc_fuzz_target(robot_config LIBS isc::firmware)
 isc_fuzz_target(scenario LIBS isc_scenario)
 
 # Seed generator for the binary formats (plain program, no libFuzzer main).
 add_executable(isc_fuzz_make_seeds make_seeds.cpp)
-target_link_libraries(isc_fuzz_make_seeds PRIVATE isc::drivers isc_warnings)
+target_link_libraries(isc_fuzz_make_seeds PRIVATE isc::drivers isc::firmware isc_warnings)
 target_include_directories(isc_fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
 
 get_property(isc_fuzz_targets GLOBAL PROPERTY ISC_FUZZ_TARGETS)

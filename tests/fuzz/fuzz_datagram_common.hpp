@@ -34,7 +34,7 @@ void decodeWithSpec(const dg::FrameSpec& spec, bool isCommand, const std::uint8_
   std::vector<std::uint8_t> buf(data, data + size);
   dg::Header h{};
   const dg::FrameError e = dg::decodeFrame(spec, buf.data(), buf.size(), h);
-  ISC_FUZZ_CHECK(e <= dg::FrameError::badType);
+  ISC_FUZZ_CHECK(e <= dg::FrameError::badAuth);
   if (e != dg::FrameError::none) return;
   ISC_FUZZ_CHECK(size == spec.datagramSize());
   ISC_FUZZ_CHECK(h.magic == spec.magic && h.type == spec.type && h.payloadSize == spec.payloadSize &&
@@ -50,7 +50,7 @@ void decodeWithSpec(const dg::FrameSpec& spec, bool isCommand, const std::uint8_
     typename Codec::Command c2{};
     ISC_FUZZ_CHECK(Codec::decodeCommand(enc.data(), c2));
     ISC_FUZZ_CHECK(Codec::sameCommand(c, c2));
-    dg::encodeFrame(spec, h.sequence, h.timestampNs, enc.data(), frame.data());
+    dg::encodeFrame(spec, h, enc.data(), frame.data());
   } else {
     typename Codec::State s{};
     if (!Codec::decodeState(payload.data(), s)) return;
@@ -59,12 +59,13 @@ void decodeWithSpec(const dg::FrameSpec& spec, bool isCommand, const std::uint8_
     typename Codec::State s2{};
     ISC_FUZZ_CHECK(Codec::decodeState(enc.data(), s2));
     ISC_FUZZ_CHECK(Codec::sameState(s, s2));
-    dg::encodeFrame(spec, h.sequence, h.timestampNs, enc.data(), frame.data());
+    dg::encodeFrame(spec, h, enc.data(), frame.data());
   }
   // A re-encoded frame always decodes, with the same header.
   dg::Header h2{};
   ISC_FUZZ_CHECK(dg::decodeFrame(spec, frame.data(), frame.size(), h2) == dg::FrameError::none);
-  ISC_FUZZ_CHECK(h2.sequence == h.sequence && h2.timestampNs == h.timestampNs);
+  ISC_FUZZ_CHECK(h2.sequence == h.sequence && h2.timestampNs == h.timestampNs && h2.session == h.session &&
+                 h2.echoTimestampNs == h.echoTimestampNs && h2.echoHoldNs == h.echoHoldNs);
 }
 
 template <class Codec>
@@ -83,13 +84,14 @@ int fuzzDatagram(const std::uint8_t* data, std::size_t size) {
     const dg::FrameSpec spec = isCommand ? Codec::kCommandFrame : Codec::kStateFrame;
     std::vector<std::uint8_t> fixed(spec.datagramSize(), 0);
     std::memcpy(fixed.data(), body, n < fixed.size() ? n : fixed.size());
-    // Keep the sequence and timestamp from the input; make everything else valid.
+    // Keep the sequence, timestamps and session from the input; make everything else valid.
     isc::drivers::le::Writer w(fixed.data());
     w.u32(spec.magic);
     w.u16(dg::kVersion);
     w.u16(spec.type);
-    isc::drivers::le::Writer p(fixed.data() + 24);
+    isc::drivers::le::Writer p(fixed.data() + 40);
     p.u16(spec.payloadSize);
+    p.u16(0);  // flags: plain (CRC) mode
     const std::size_t covered = dg::kHeaderSize + spec.payloadSize;
     isc::drivers::le::Writer t(fixed.data() + covered);
     t.u32(isc::drivers::crc32(fixed.data(), covered));

@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "firmware/telemetry/telemetry_ring.hpp"
 #include "drivers/common/datagram.hpp"
 #include "drivers/can/cia402.hpp"
 #include "drivers/joint_udp/joint_udp_wire.hpp"
 #include "drivers/virtuose/virtuose_wire.hpp"
 #include "drivers/vision_shm/vision_shm_record.hpp"
+#include "firmware/telemetry/telemetry_ring.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -31,7 +33,11 @@ void write(const fs::path& dir, const std::string& name, const Bytes& b) {
 
 Bytes frame(const dg::FrameSpec& spec, std::uint64_t seq, const Bytes& payload) {
   Bytes out(spec.datagramSize());
-  dg::encodeFrame(spec, seq, 123456789u * seq, payload.data(), out.data());
+  dg::Header h;
+  h.sequence = seq;
+  h.timestampNs = 123456789u * seq;
+  h.session = 0x5EED;
+  dg::encodeFrame(spec, h, payload.data(), out.data());
   return out;
 }
 
@@ -210,6 +216,90 @@ void visionSeeds(const fs::path& dir) {
   bad[vs::kCaptureTime] = std::bit_cast<std::uint64_t>(std::numeric_limits<double>::infinity());
   write(dir, "non_finite", record(3, vs::kHeaderWord, 4, bad));
 }
+
+/// The reader harness takes a mode byte and then whole records, one per latest() call:
+/// a valid sample, the same again, a newer one, a torn one.
+void visionReaderSeeds(const fs::path& dir) {
+  namespace vs = isc::drivers::vision_shm;
+  auto words = [](std::uint64_t sequence, double z) {
+    vs::Values v{};
+    v.cTo.p = {0.1, -0.2, z};
+    v.cTg.p = {0.0, 0.05, 0.4};
+    v.captureTime = 1.0 + static_cast<double>(sequence);
+    v.sequence = sequence;
+    v.cToQuality = v.cTgQuality = 0;
+    vs::Words w{};
+    vs::pack(v, w);
+    return w;
+  };
+  auto state = [](Bytes& b, std::uint64_t seqlock, const vs::Words& w) {
+    put64(b, vs::kHeaderWord);
+    put64(b, seqlock);
+    for (const std::uint64_t x : w) put64(b, x);
+  };
+  Bytes b{0};
+  state(b, 2, words(1, 0.6));
+  state(b, 2, words(1, 0.6));
+  state(b, 4, words(2, 0.61));
+  state(b, 5, words(3, 0.62));  // odd: a write in progress
+  write(dir, "sequence", b);
+  Bytes restart{1};
+  state(restart, 2, words(9, 0.6));
+  state(restart, 4, words(1, 0.6));  // a new writer session
+  write(dir, "restart", restart);
+}
+
+/// A stream of datagram records [flags][dt][length][bytes] for the link harness.
+void linkSeeds(const fs::path& dir) {
+  auto record = [](Bytes& b, std::uint8_t flags, std::uint16_t dtUs, const Bytes& bytes) {
+    b.push_back(flags);
+    b.push_back(static_cast<std::uint8_t>(dtUs));
+    b.push_back(static_cast<std::uint8_t>(dtUs >> 8));
+    b.push_back(static_cast<std::uint8_t>(bytes.size()));
+    b.push_back(static_cast<std::uint8_t>(bytes.size() >> 8));
+    b.insert(b.end(), bytes.begin(), bytes.end());
+  };
+  auto repairBytes = [](std::uint64_t sequence, std::uint32_t session) {
+    Bytes b(88, 0);
+    b[64] = 1;  // deadman button in the payload's buttons word
+    for (int i = 0; i < 8; ++i) b[72 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(sequence >> (8 * i));
+    for (int i = 0; i < 4; ++i) b[80 + static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(session >> (8 * i));
+    return b;
+  };
+  Bytes normal;
+  for (std::uint64_t seq = 1; seq <= 5; ++seq) record(normal, 3 | 4, 1000, repairBytes(seq, 1));
+  record(normal, 3 | 4, 1000, repairBytes(3, 1));                     // stale
+  record(normal, 3 | 4, 1000, repairBytes(~std::uint64_t{0}, 1));     // forged, far ahead
+  record(normal, 2 | 4, 1000, repairBytes(6, 1));                     // from another address
+  record(normal, 3, 1000, repairBytes(1, 0xBEEF));                    // another session, link alive
+  record(normal, 3, 60000, repairBytes(2, 0xBEEF));                   // after a silence: resync
+  write(dir, "sessions", normal);
+}
+
+/// Rings as isc-record finds them: a written one, an empty one.
+void telemetrySeeds(const fs::path& dir) {
+  constexpr std::uint32_t kCapacity = 4;
+  const std::size_t bytes = isc::telemetryRingBytes(kCapacity);
+  std::vector<unsigned char> ring(bytes);
+  isc::TelemetryWriter writer(ring.data(), kCapacity);
+  for (std::uint64_t i = 0; i < 6; ++i) {
+    isc::TelemetryRecord r;
+    r.tick = i;
+    r.t = 0.001 * static_cast<double>(i);
+    writer.push(r);
+  }
+  // The harness's segment size is byte0 * sizeof(slot) / 4 + byte1: pick the pair that gives `bytes`.
+  std::size_t d0 = 0;
+  while (d0 < 255 && bytes - (d0 + 1) * sizeof(isc::TelemetrySlot) / 4 <= bytes &&
+         (d0 + 1) * sizeof(isc::TelemetrySlot) / 4 <= bytes)
+    ++d0;
+  const std::size_t d1 = bytes - d0 * sizeof(isc::TelemetrySlot) / 4;
+  if (d1 > 255) std::fprintf(stderr, "make_seeds: the telemetry seed's size does not fit the harness's encoding\n");
+  Bytes b{static_cast<std::uint8_t>(d0), static_cast<std::uint8_t>(d1)};
+  b.insert(b.end(), ring.begin(), ring.end());
+  for (std::uint64_t written : {6ull, 7ull, 3ull, 100ull}) put64(b, written);
+  write(dir, "written", b);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -222,5 +312,8 @@ int main(int argc, char** argv) {
   jointSeeds(root / "joint_udp_datagram");
   cia402Seeds(root / "cia402_bus");
   visionSeeds(root / "vision_shm_record");
+  visionReaderSeeds(root / "vision_shm_reader");
+  linkSeeds(root / "datagram_link");
+  telemetrySeeds(root / "telemetry_reader");
   return 0;
 }

@@ -4,6 +4,7 @@
 // DIR/scene.json, DIR/plan_costs.csv and, through plot_run.py, the plots. Same scenario
 // and config: byte-identical telemetry (summary.json differs only in started_utc).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -138,9 +139,26 @@ int main(int argc, char** argv) {
     const std::uint64_t snapEvery = ticks / 4 > 0 ? ticks / 4 : 1;
     char line[isc::kTelemetryCsvLineMax];
     loop.start();
+    std::uint64_t overPeriod = 0;
+    double maxComputeUs = 0.0;
+    const double periodUs = cc.period * 1e6;
     for (std::uint64_t k = 0; k < ticks; ++k) {
+      isc::TickTiming timing;
+      if (const double stall = isc::stallStartingAt(scenario.faults, cell.time(), cc.period); stall > 0.0) {
+        // The firmware's process stopped: the world goes on without a tick, and the next tick
+        // is told how many periods it missed, as the real-time runner would.
+        const auto missed = static_cast<std::uint64_t>(std::llround(stall / cc.period));
+        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) cell.advance(isc::faultsAt(scenario.faults, cell.time()));
+        if (k >= ticks) break;
+        timing.missedPeriods = missed;
+      }
       const double t = cell.time();
-      loop.tick();
+      const auto computeStart = std::chrono::steady_clock::now();
+      loop.tick(timing);
+      const double computeUs =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - computeStart).count();
+      maxComputeUs = std::max(maxComputeUs, computeUs);
+      overPeriod += computeUs > periodUs ? 1 : 0;
       const isc::TelemetryRecord& r = loop.lastRecord();
       if (k % static_cast<std::uint64_t>(every) == 0) {
         const std::size_t n = isc::formatTelemetryCsv(r, line, sizeof line);
@@ -208,7 +226,13 @@ int main(int argc, char** argv) {
     summary["min_tank_J"] = minTank.json();
     summary["energy_to_operator_J"] = cell.actuatorWork();
     summary["energy_dissipated_J"] = cell.dissipated();
-    summary["deadline_misses"] = 0;
+    // Lock-step has no deadline: the loop's own count (late ticks, as telemetry shows it) is
+    // 0 by construction; stalls injected by the scenario show in missed_periods. What the
+    // host took per tick is measured (and is the one thing here that differs between runs).
+    summary["deadline_misses"] = loop.deadlineMisses();
+    summary["missed_periods"] = loop.missedPeriods();
+    summary["compute_over_period_ticks"] = overPeriod;
+    summary["max_tick_compute_us"] = maxComputeUs;
     summary["faults"] = std::move(faults);
     summary["faults_dropped"] = loop.safety().droppedFaults();
     summary["object_position_m"] = point(o.p);

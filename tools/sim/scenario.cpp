@@ -80,10 +80,12 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     FaultWindow w;
     w.at = f.number("at_s", {0.0, 86400.0});
     w.duration = f.number("duration_s", {0.0, 86400.0});
-    const std::string kind = f.choice("kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "drive_fault"});
+    const std::string kind =
+        f.choice("kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "drive_fault", "loop_stall"});
     w.kind = kind == "vision_dropout"     ? FaultKind::kVisionDropout
              : kind == "haptic_link_loss" ? FaultKind::kHapticLinkLoss
              : kind == "haptic_delay"     ? FaultKind::kHapticDelay
+             : kind == "loop_stall"       ? FaultKind::kLoopStall
                                           : FaultKind::kDriveFault;
     if (w.kind == FaultKind::kHapticDelay) {
       w.delay = f.number("delay_ms", {0.0, 250.0}) * 1e-3;
@@ -131,9 +133,17 @@ SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept {
       case FaultKind::kHapticLinkLoss: f.hapticLinkLoss = true; break;
       case FaultKind::kHapticDelay: f.hapticDelay = w.delay; break;
       case FaultKind::kDriveFault: f.driveFault = true; break;
+      case FaultKind::kLoopStall: break;  // not a device condition: stallStartingAt
     }
   }
   return f;
+}
+
+double stallStartingAt(const std::vector<FaultWindow>& faults, double t, double period) noexcept {
+  for (const FaultWindow& w : faults) {
+    if (w.kind == FaultKind::kLoopStall && w.at <= t && t < w.at + period) return w.duration;
+  }
+  return 0.0;
 }
 
 }  // namespace isc

@@ -18,7 +18,7 @@ struct HandWindow {
   double lambdaU = 0.0;        ///< fraction of travel on the fourth DOF
 };
 
-enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kDriveFault };
+enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kDriveFault, kLoopStall };
 
 struct FaultWindow {
   double at = 0.0;        ///< s
@@ -54,5 +54,9 @@ class ScriptedHand final : public HandScript {
 
 /// The faults active at time t.
 SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept;
+
+/// The loop stall that starts at time t (s of world time with no tick), 0 if none: the
+/// firmware's process stopped while the cell goes on (docs/simulation.md).
+double stallStartingAt(const std::vector<FaultWindow>& faults, double t, double period) noexcept;
 
 }  // namespace isc

@@ -16,8 +16,8 @@ Checks (each prints what it measured; any failure exits 1):
   no-jump               per tick, the commanded gripper pose moves at most max_speed_m_s * T and turns at
                         most max_angular_speed_rad_s * T; qcmd moves at most max_joint_velocity * T
   fault:KIND:FROM:TO    the fault injected over FROM..TO s is visible in the `fault` column and in the
-                        summary, and does what docs/telemetry.md says (KIND: vision_dropout,
-                        haptic_link_loss, drive_fault)
+                        summary, and does what docs/safety.md says (KIND: vision_dropout,
+                        haptic_link_loss, drive_fault, loop_stall)
 Reads the scenario's system config (or config/sim.toml, the embedded default) for the limits and gains.
 """
 import csv
@@ -31,7 +31,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 DEG = math.pi / 180.0
 
-FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_fault": 5}
+FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_fault": 5, "loop_stall": 11}
 
 failures = []
 
@@ -246,6 +246,17 @@ def main():
                     before = window(a - 0.5, a)
                     check(any(d[f"{arm}_{j + 1}"][before[-1]] != d[f"{arm}_{j + 1}"][before[0]] for arm in ("q", "qc") for j in range(6)),
                           "the arms were moving before the fault (the stop is real)")
+            elif kind == "loop_stall":
+                rows = [k for k in range(n) if codes[k] == FAULT["loop_stall"]]
+                check(len(rows) > 0 and "loop_stall" in kinds, f"loop_stall in {len(rows)} rows and in the summary ({kinds})")
+                gap = max(t[k] - t[k - 1] for k in range(1, n))
+                check(abs(gap - (b - a) - period) < 1e-6, f"no tick ran during the stall (a {gap * 1e3:.0f} ms gap)")
+                if rows:
+                    check(abs(t[rows[0]] - b) < 2 * period, f"the stop fires on the first tick after it ({t[rows[0]]:.3f} s)")
+                    check(rows[-1] == n - 1, "latched to the end of the run")
+                    check(all(d[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in rows), "tau = 0 from then on")
+                missed = d["missed_periods"][-1]
+                check(abs(missed - (b - a) / period) <= 1, f"missed_periods = {missed:.0f} in telemetry (and {s['missed_periods']} in the summary)")
             else:
                 check(False, f"unknown fault kind {kind}")
         else:

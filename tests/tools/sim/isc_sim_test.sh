@@ -14,8 +14,10 @@ fail() { echo "FAIL: $*"; exit 1; }
 for f in telemetry.csv scene.json plan_costs.csv; do
   cmp "$out/a/$f" "$out/b/$f" || fail "$f differs between two runs"
 done
-cmp <(grep -v '"started_utc"' "$out/a/summary.json") <(grep -v '"started_utc"' "$out/b/summary.json") ||
-  fail "summary.json differs between two runs beyond started_utc"
+# The host's own timing (compute per tick) and the start time are the only keys that vary.
+varying='"started_utc"|"compute_over_period_ticks"|"max_tick_compute_us"'
+cmp <(grep -Ev "$varying" "$out/a/summary.json") <(grep -Ev "$varying" "$out/b/summary.json") ||
+  fail "summary.json differs between two runs beyond started_utc and the compute timing"
 lines=$(wc -l < "$out/a/telemetry.csv")
 [[ $lines -eq 3001 ]] || fail "expected 3001 telemetry lines, got $lines"
 grep -q '"kind": "vision_stale"' "$out/a/summary.json" || fail "the injected dropout is not in the summary"
