@@ -60,7 +60,7 @@ if(ISC_BUILD_TESTS)
                      final safety energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump)
     set_tests_properties(IscSim.Experiment1 IscSim.Experiment2 PROPERTIES LABELS experiment TIMEOUT 300)
   endif()
-  foreach(kind vision_dropout haptic_link_loss drive_fault)
+  foreach(kind vision_dropout haptic_link_loss haptic_delay drive_fault)
     add_test(NAME IscSim.Fault.${kind}
              COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_${kind}.toml
                      fault:${kind}:2.0:2.3 safety energy)

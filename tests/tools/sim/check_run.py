@@ -17,7 +17,7 @@ Checks (each prints what it measured; any failure exits 1):
                         most max_angular_speed_rad_s * T; qcmd moves at most max_joint_velocity * T
   fault:KIND:FROM:TO    the fault injected over FROM..TO s is visible in the `fault` column and in the
                         summary, and does what docs/safety.md says (KIND: vision_dropout,
-                        haptic_link_loss, drive_fault, loop_stall)
+                        haptic_link_loss, haptic_delay, drive_fault, loop_stall)
 Reads the scenario's system config (or config/sim.toml, the embedded default) for the limits and gains.
 """
 import csv
@@ -31,7 +31,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
 DEG = math.pi / 180.0
 
-FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_fault": 5, "loop_stall": 11}
+FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_fault": 5, "loop_stall": 11,
+         "haptic_delay": 13}
 
 failures = []
 
@@ -246,6 +247,20 @@ def main():
                     before = window(a - 0.5, a)
                     check(any(d[f"{arm}_{j + 1}"][before[-1]] != d[f"{arm}_{j + 1}"][before[0]] for arm in ("q", "qc") for j in range(6)),
                           "the arms were moving before the fault (the stop is real)")
+            elif kind == "haptic_delay":
+                rows = [k for k in range(n) if codes[k] == FAULT["haptic_delay"]]
+                check(len(rows) > 0 and "haptic_delay" in kinds, f"haptic_delay in {len(rows)} rows and in the summary ({kinds})")
+                if rows:
+                    # A longer delay is seen when the first answer that went through it arrives.
+                    delay = max(f.get("delay_ms", 0.0) for f in scenario.get("fault", []) if f["kind"] == "haptic_delay") * 1e-3
+                    check(a <= t[rows[0]] <= a + delay + 0.01,
+                          f"seen within the delay + 10 ms of the slow-down ({t[rows[0]] - a:.3f} s after it)")
+                    check(all(d[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in rows), "tau = 0 while the delay is beyond the bound")
+                    # The device's states arrive late: the slowed states still in flight show the delay too.
+                    check(t[rows[-1]] <= b + 0.2, f"it clears after the slow-down ({t[rows[-1]]:.3f} s)")
+                    after = window(b + 0.3, b + 1.0)
+                    check(all(codes[k] != FAULT["haptic_delay"] for k in after) and any(
+                        d["tau_1"][k] != 0.0 or d["tau_2"][k] != 0.0 for k in after), "forces come back once it cleared")
             elif kind == "loop_stall":
                 rows = [k for k in range(n) if codes[k] == FAULT["loop_stall"]]
                 check(len(rows) > 0 and "loop_stall" in kinds, f"loop_stall in {len(rows)} rows and in the summary ({kinds})")
