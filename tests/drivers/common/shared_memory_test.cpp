@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/mman.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -38,6 +39,22 @@ TEST(SharedMemory, AReaderChecksTheOwnerItWasToldToExpect) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("group"), std::string::npos) << e.what();
   }
+  segment.unlink();
+}
+
+TEST(SharedMemory, TheCreatorGivesTheSegmentItsReadersGroup) {
+  // isc-record reads the telemetry ring as its own user in the ring's group (mode 0640):
+  // it can read and can neither write nor truncate it (docs/deploy.md).
+  const std::string name = uniqueName("group");
+  const gid_t group = ::geteuid() == 0 ? 65534 : ::getgid();  // root may give any group
+  SharedMemorySegment segment = SharedMemorySegment::create(name, 4096, 0640, group);
+  struct stat st {};
+  const int fd = shm_open(name.c_str(), O_RDONLY, 0);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(fstat(fd, &st), 0);
+  close(fd);
+  EXPECT_EQ(st.st_gid, group);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
   segment.unlink();
 }
 
