@@ -1,6 +1,7 @@
 # isc::drivers — implementations of the hal/ interfaces for real devices (UDP,
-# SocketCAN/CiA 402, POSIX shared memory) and their bundled device-side simulators.
-# Wire formats (packed, versioned structs) stay inside this folder.
+# SocketCAN/CiA 402, POSIX shared memory). Wire formats (packed, versioned structs) stay
+# inside this folder. The simulated devices and the device ends of each protocol are
+# isc::sim (drivers/sim/), a sibling backend the production firmware can leave out.
 
 # The vision writer is its own small library so a ViSP program links only it (C API).
 add_library(isc_vision_writer STATIC vision_shm/isc_vision_writer.cpp vision_shm/vision_shm_record.cpp)
@@ -21,13 +22,10 @@ add_library(isc_drivers STATIC
   common/udp_socket.cpp
   virtuose/virtuose_wire.cpp
   virtuose/virtuose_udp_device.cpp
-  virtuose/virtuose_device_simulator.cpp
   joint_udp/joint_udp_wire.cpp
   joint_udp/joint_udp_drives.cpp
   can/cia402.cpp
   can/cia402_bus.cpp
-  can/cia402_sim_node.cpp
-  can/inprocess_can_transport.cpp
   can/socketcan_transport.cpp
   can/candump_recorder.cpp
   vision_shm/vision_shm_reader.cpp)
@@ -58,3 +56,5 @@ target_link_libraries(isc_drivers PUBLIC isc::hal isc::vision_writer PRIVATE Pkg
 target_compile_features(isc_drivers PUBLIC cxx_std_20)
 set_target_properties(isc_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME drivers)
 install(TARGETS isc_drivers isc_vision_writer EXPORT iscTargets)
+
+add_subdirectory(sim)

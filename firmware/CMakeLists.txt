@@ -16,7 +16,17 @@ target_link_libraries(isc_firmware PUBLIC isc::control isc::hal isc_build_info t
 set_target_properties(isc_firmware PROPERTIES EXPORT_NAME firmware)
 install(TARGETS isc_firmware EXPORT iscTargets)
 
+# The simulated cell as a system config describes it: for the composition roots that run
+# one (isc-firmware with hal = "sim", isc-sim, isc-audit, the tests and benchmarks).
+add_library(isc_firmware_sim STATIC sim_setup.cpp)
+target_link_libraries(isc_firmware_sim PUBLIC isc::firmware isc::sim PRIVATE isc_warnings)
+
 # The composition root: the only place that links the real drivers.
-add_executable(isc-firmware main.cpp hardware_devices.cpp)
+option(ISC_WITH_SIM "isc-firmware can run the simulated cell (hal = \"sim\"); OFF for a cell-only build" ON)
+add_executable(isc-firmware main.cpp device_set.cpp hardware_devices.cpp)
 target_link_libraries(isc-firmware PRIVATE isc::firmware isc::drivers isc_tool_common isc_warnings)
+if(ISC_WITH_SIM)
+  target_link_libraries(isc-firmware PRIVATE isc_firmware_sim)
+  set_source_files_properties(device_set.cpp PROPERTIES COMPILE_DEFINITIONS ISC_WITH_SIM=1)
+endif()
 install(TARGETS isc-firmware)

@@ -114,7 +114,7 @@ HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make
 
 HardwareDevices::~HardwareDevices() = default;
 
-Devices HardwareDevices::devices() noexcept {
+hal::Devices HardwareDevices::devices() noexcept {
   return {*impl_->haptic, impl_->gripper->drives(), impl_->camera->drives(), *impl_->vision, impl_->clock};
 }
 

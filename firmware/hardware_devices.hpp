@@ -6,21 +6,20 @@
 #include <string>
 
 #include "firmware/config/system_config.hpp"
-#include "firmware/loop/firmware_loop.hpp"
+#include "firmware/device_set.hpp"
 
 namespace isc {
 
-class HardwareDevices {
+class HardwareDevices final : public DeviceSet {
  public:
   explicit HardwareDevices(const HardwareConfig& config);
-  ~HardwareDevices();
+  ~HardwareDevices() override;
   HardwareDevices(const HardwareDevices&) = delete;
   HardwareDevices& operator=(const HardwareDevices&) = delete;
 
-  Devices devices() noexcept;
-  /// Outside the loop (the housekeeping thread): re-opens what must be re-opened (the
-  /// vision segment). Returns a message when something was refused, empty otherwise.
-  std::string maintain();
+  hal::Devices devices() noexcept override;
+  /// Re-opens the vision segment when its writer re-created it or it was truncated.
+  std::string maintain() override;
 
  private:
   struct Impl;

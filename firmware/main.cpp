@@ -13,13 +13,13 @@
 
 #include "drivers/common/shared_memory.hpp"
 #include "firmware/config/system_config.hpp"
+#include "firmware/device_set.hpp"
 #include "firmware/hardware_devices.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/housekeeper.hpp"
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/provenance.hpp"
 #include "firmware/runtime/realtime.hpp"
-#include "firmware/sim/sim_cell.hpp"
 #include "tools/common/command_line.hpp"
 
 namespace {
@@ -35,11 +35,6 @@ const char* const kFooter =
     "set-up; reason on stderr), or the drives did not acknowledge the stop; 2 bad arguments; 3 the run\n"
     "ended in a latched safety stop (its cause on stderr); 4 the loop could not hold its period (a\n"
     "deadline-miss or stall stop).";
-
-/// The simulated operator of `hal = "sim"`: holds the deadman, leaves the handle at rest.
-struct RestingHand : isc::HandScript {
-  isc::MasterVector target(double) const noexcept override { return isc::MasterVector::Zero(); }
-};
 
 }  // namespace
 
@@ -62,15 +57,8 @@ int main(int argc, char** argv) {
                 provenance.systemConfigSha256.c_str(), config.hal.c_str(), provenance.startedUtc.c_str());
     std::fflush(stdout);
     const bool onCell = config.hal == "hardware";
-    RestingHand hand;
-    std::unique_ptr<isc::SimCell> simCell;
-    std::unique_ptr<isc::HardwareDevices> hardware;
-    if (onCell) {
-      hardware = std::make_unique<isc::HardwareDevices>(config.hardware);
-    } else {
-      simCell = std::make_unique<isc::SimCell>(config, hand);
-    }
-    const isc::Devices devices = simCell ? simCell->devices() : hardware->devices();
+    const std::unique_ptr<isc::DeviceSet> deviceSet = isc::openDevices(config);
+    const isc::Devices devices = deviceSet->devices();
 
     isc::drivers::SharedMemorySegment segment;
     std::optional<isc::TelemetryWriter> telemetry;
@@ -95,9 +83,8 @@ int main(int argc, char** argv) {
     // The housekeeping thread starts before this thread turns real-time: it keeps the
     // ordinary scheduling class, and stays off the loop's CPU.
     std::atomic<std::uint64_t> progress{0};
-    isc::Housekeeper housekeeper(
-        progress, [&hardware] { return hardware ? hardware->maintain() : std::string(); },
-        config.realtime.enabled ? config.realtime.cpu : -1);
+    isc::Housekeeper housekeeper(progress, [&deviceSet] { return deviceSet->maintain(); },
+                                 config.realtime.enabled ? config.realtime.cpu : -1);
     const bool refusalIsError = onCell && config.realtime.enabled && !config.realtime.allowRefused;
     for (const std::string& w : isc::enterRealtime(config.realtime, refusalIsError)) {
       std::fprintf(stderr, "isc-firmware: warning: %s\n", w.c_str());
@@ -113,7 +100,6 @@ int main(int argc, char** argv) {
     const auto shutdownBound =
         static_cast<std::uint64_t>((config.safety.stop.quickStop + config.safety.stop.disable) / period) + 100;
     isc::PeriodicRunner runner(periodNs);
-    isc::SimFaults noFaults;
     std::uint64_t stops = 0;
     std::uint64_t shutdownTicks = 0;
     bool shuttingDown = false;
@@ -128,7 +114,7 @@ int main(int argc, char** argv) {
       const isc::TickReport r = loop.tick(timing);
       progress.store(r.tick + 1, std::memory_order_relaxed);
       stops += r.safetyStopFired ? 1 : 0;
-      if (simCell) simCell->advance(noFaults);
+      deviceSet->afterTick();
       if (!shuttingDown) return true;
       return !loop.shutdownComplete() && ++shutdownTicks < shutdownBound;
     });

@@ -1,5 +1,5 @@
 # isc::hal — small device interfaces on plain value types with SI units (header-only:
-# interfaces, GoogleMock mocks in hal/mocks/, simulated backends in hal/sim/). The value
+# interfaces and GoogleMock mocks in hal/mocks/; the simulated backends are drivers/sim/). The value
 # types use the fixed-size Eigen types of control/math/types.hpp (header only, no link).
 add_library(isc_hal INTERFACE)
 add_library(isc::hal ALIAS isc_hal)

@@ -19,11 +19,11 @@ target_link_libraries(isc-record PRIVATE isc::firmware isc::drivers isc_tool_com
 install(TARGETS isc-record)
 
 add_library(isc_scenario STATIC sim/scenario.cpp)
-target_link_libraries(isc_scenario PUBLIC isc::firmware PRIVATE isc_warnings)
+target_link_libraries(isc_scenario PUBLIC isc::firmware isc::sim PRIVATE isc_warnings)
 target_include_directories(isc_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
 add_executable(isc-sim sim/main.cpp sim/plan_costs.cpp)
-target_link_libraries(isc-sim PRIVATE isc_scenario isc_tool_common nlohmann_json::nlohmann_json isc_warnings)
+target_link_libraries(isc-sim PRIVATE isc_scenario isc_firmware_sim isc_tool_common nlohmann_json::nlohmann_json isc_warnings)
 # GCC 12 reports a false -Wrestrict on std::string concatenation (GCC bug 105329).
 target_compile_options(isc-sim PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # Debian's interpreter, where python3-matplotlib lives (a pyenv or venv python3 earlier in
@@ -44,7 +44,7 @@ target_include_directories(isc_heap_counter PUBLIC $<BUILD_INTERFACE:${PROJECT_S
 target_link_libraries(isc_heap_counter PRIVATE isc_warnings)
 
 add_executable(isc-audit audit/main.cpp)
-target_link_libraries(isc-audit PRIVATE isc::firmware isc_heap_counter isc_tool_common nlohmann_json::nlohmann_json
+target_link_libraries(isc-audit PRIVATE isc::firmware isc_firmware_sim isc_heap_counter isc_tool_common nlohmann_json::nlohmann_json
                                         isc_warnings)
 target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)

@@ -62,47 +62,4 @@ hal::DriveResult JointUdpDrives::faultReset() noexcept {
   return hal::DriveResult::ok;
 }
 
-JointUdpDriveSimulator::JointUdpDriveSimulator(const UdpLinkConfig& config, const hal::Clock& clock,
-                                               const hal::SimJointDrivesParams& params, const JointVector& q0)
-    : link_(config, clock, w::kCommandFrame, w::kStateFrame, &w::decodeCommand), drives_(params, q0) {}
-
-void JointUdpDriveSimulator::step(double dt) noexcept {
-  // The drive end counts what its drives refused, as a real bridge would log it.
-  auto apply = [this](hal::DriveResult r) {
-    if (r != hal::DriveResult::ok) ++refused_;
-  };
-  if (link_.poll()) {
-    const w::CommandPayload& c = link_.latest();
-    JointVector target;
-    for (int i = 0; i < 6; ++i) target[i] = c.target[i];
-    apply(drives_.writePositionTargets(target));
-    if (c.faultResetCount != lastFaultResetCount_) {
-      lastFaultResetCount_ = c.faultResetCount;
-      apply(drives_.faultReset());
-    } else if (c.mode == w::kModeEnable) {
-      apply(drives_.enable());
-    } else if (c.mode == w::kModeQuickStop) {
-      apply(drives_.quickStop());
-    } else {
-      apply(drives_.disable());
-    }
-  } else if (link_.everAccepted() && !link_.linkUp()) {
-    apply(drives_.quickStop());  // the drive's command watchdog
-  }
-  drives_.step(dt);
-  const hal::JointDriveState d = drives_.read();
-  w::StatePayload s{};
-  for (int i = 0; i < 6; ++i) {
-    s.position[i] = d.position[i];
-    s.velocity[i] = d.velocity[i];
-  }
-  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
-    const hal::DriveStatus st = d.status[j] == hal::DriveStatus::linkLost ? hal::DriveStatus::fault : d.status[j];
-    s.status[j] = static_cast<std::uint8_t>(st);
-  }
-  std::array<std::uint8_t, sizeof(w::StatePayload)> bytes{};
-  w::encodeState(s, bytes.data());
-  if (!link_.send(bytes.data())) ++refused_;
-}
-
 }  // namespace isc::drivers

@@ -5,7 +5,6 @@
 #include "drivers/common/datagram_link.hpp"
 #include "drivers/joint_udp/joint_udp_wire.hpp"
 #include "hal/joint_drives.hpp"
-#include "hal/sim/sim_joint_drives.hpp"
 
 namespace isc::drivers {
 
@@ -30,29 +29,6 @@ class JointUdpDrives final : public hal::JointDrives {
   DatagramLink<joint_udp::wire::StatePayload> link_;
   std::uint8_t mode_ = joint_udp::wire::kModeDisable;
   std::uint8_t faultResetCount_ = 0;
-};
-
-/// The drive end, bundled for tests and the simulated cell: hal::SimJointDrives
-/// behind the UDP link. Watchdog: without an accepted command for linkTimeout the
-/// drives quick-stop.
-class JointUdpDriveSimulator {
- public:
-  JointUdpDriveSimulator(const UdpLinkConfig& config, const hal::Clock& clock,
-                         const hal::SimJointDrivesParams& params = {}, const JointVector& q0 = JointVector::Zero());
-
-  /// Receives commands, advances the drives by dt (s), sends one state datagram.
-  void step(double dt) noexcept;
-  hal::SimJointDrives& drives() noexcept { return drives_; }
-  const LinkCounters& counters() const noexcept { return link_.counters(); }
-  /// Requests the drives refused and state datagrams that could not be sent.
-  std::uint64_t refused() const noexcept { return refused_; }
-  std::uint16_t localPort() const noexcept { return link_.localPort(); }
-
- private:
-  DatagramLink<joint_udp::wire::CommandPayload> link_;
-  hal::SimJointDrives drives_;
-  std::uint8_t lastFaultResetCount_ = 0;
-  std::uint64_t refused_ = 0;
 };
 
 }  // namespace isc::drivers

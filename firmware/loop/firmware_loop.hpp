@@ -18,20 +18,11 @@
 #include "firmware/loop/phase_timer.hpp"
 #include "firmware/safety/safety_supervisor.hpp"
 #include "firmware/telemetry/telemetry_ring.hpp"
-#include "hal/clock.hpp"
-#include "hal/haptic_device.hpp"
-#include "hal/joint_drives.hpp"
-#include "hal/vision_pose_source.hpp"
+#include "hal/devices.hpp"
 
 namespace isc {
 
-struct Devices {
-  hal::HapticDevice& haptic;
-  hal::JointDrives& gripperArm;
-  hal::JointDrives& cameraArm;
-  hal::VisionPoseSource& vision;
-  const hal::Clock& clock;
-};
+using Devices = hal::Devices;
 
 /// How the runner kept time up to this tick (all zero for lock-step callers).
 struct TickTiming {

@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "firmware/loop/firmware_loop.hpp"
-#include "firmware/sim/sim_cell.hpp"
+#include "firmware/sim_setup.hpp"
 
 namespace isc {
 namespace {
 
-struct ReshapingHand : HandScript {
+struct ReshapingHand : sim::HandScript {
   MasterVector target(double t) const noexcept override {
     MasterVector y;
     y << 0.03 * std::sin(0.3 * t), 0.03 * std::sin(0.2 * t + 1.0), 0.02 * std::sin(0.1 * t), 0.3;
@@ -23,19 +23,19 @@ void BM_Tick(benchmark::State& state) {
   SystemConfig config = defaultSystemConfig();
   config.telemetry.enabled = false;
   ReshapingHand hand;
-  SimCell cell(config, hand);
+  sim::SimCell cell(simCellParameters(config), hand);
   std::vector<unsigned char> ring(telemetryRingBytes(1024));
   TelemetryWriter telemetry(ring.data(), 1024);
   FirmwareLoop loop(config, cell.devices(), &telemetry);
   loop.start();
   for (int k = 0; k < 500; ++k) {  // past start-up: vision seen, trajectory planned
     loop.tick();
-    cell.advance(SimFaults{});
+    cell.advance(sim::SimFaults{});
   }
   for (auto _ : state) {
     const TickReport r = loop.tick();
     benchmark::DoNotOptimize(r);
-    cell.advance(SimFaults{});
+    cell.advance(sim::SimFaults{});
   }
 }
 BENCHMARK(BM_Tick)->Unit(benchmark::kMicrosecond);

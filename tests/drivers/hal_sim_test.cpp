@@ -7,10 +7,10 @@
 #include "hal/mocks/mock_haptic_device.hpp"
 #include "hal/mocks/mock_joint_drives.hpp"
 #include "hal/mocks/mock_vision_pose_source.hpp"
-#include "hal/sim/sim_haptic_device.hpp"
-#include "hal/sim/sim_joint_drives.hpp"
-#include "hal/sim/sim_vision_pose_source.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/sim_haptic_device.hpp"
+#include "drivers/sim/sim_joint_drives.hpp"
+#include "drivers/sim/sim_vision_pose_source.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc::hal {
@@ -19,7 +19,7 @@ namespace {
 using ::testing::Return;
 
 TEST(SimJointDrives, GivenEnabledWhenSteppedThenFollowsTargetWithinVelocityLimit) {
-  SimJointDrives drives({0.02, 1.0});
+  sim::SimJointDrives drives({0.02, 1.0});
   EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
   drives.step(0.001);
   ASSERT_TRUE(drives.read().allEnabled());
@@ -37,7 +37,7 @@ TEST(SimJointDrives, GivenEnabledWhenSteppedThenFollowsTargetWithinVelocityLimit
 }
 
 TEST(SimJointDrives, GivenDisabledWhenTargetWrittenThenHolds) {
-  SimJointDrives drives;
+  sim::SimJointDrives drives;
   EXPECT_EQ(drives.writePositionTargets(JointVector::Constant(1.0)), hal::DriveResult::ok);
   for (int k = 0; k < 100; ++k) drives.step(0.001);
   EXPECT_EQ(drives.read().position, JointVector::Zero());
@@ -45,7 +45,7 @@ TEST(SimJointDrives, GivenDisabledWhenTargetWrittenThenHolds) {
 }
 
 TEST(SimJointDrives, FaultNeedsResetThenEnable) {
-  SimJointDrives drives;
+  sim::SimJointDrives drives;
   EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
   drives.step(0.001);
   drives.injectFault(2);
@@ -63,7 +63,7 @@ TEST(SimJointDrives, FaultNeedsResetThenEnable) {
 }
 
 TEST(SimVisionPoseSource, ReportsEachSampleOnce) {
-  SimVisionPoseSource vision;
+  sim::SimVisionPoseSource vision;
   EXPECT_EQ(vision.latest().status, VisionReadStatus::noSample);
   VisionSample s;
   s.sequence = 7;
@@ -75,7 +75,7 @@ TEST(SimVisionPoseSource, ReportsEachSampleOnce) {
 }
 
 TEST(SimHapticDevice, KeepsStateAndRefusesNonFiniteForce) {
-  SimHapticDevice device;
+  sim::SimHapticDevice device;
   HapticState s;
   s.position << 0.01, 0.02, 0.03, 0.4;
   s.status = HapticLinkStatus::ok;
@@ -90,7 +90,7 @@ TEST(SimHapticDevice, KeepsStateAndRefusesNonFiniteForce) {
 }
 
 TEST(SimulatedClock, AdvancesOnlyByHand) {
-  SimulatedClock clock(10.0);
+  sim::SimulatedClock clock(10.0);
   clock.advance(0.001);
   EXPECT_DOUBLE_EQ(clock.now(), 10.001);
 }

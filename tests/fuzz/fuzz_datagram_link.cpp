@@ -21,7 +21,7 @@
 #include "drivers/common/datagram_link.hpp"
 #include "drivers/common/little_endian.hpp"
 #include "drivers/virtuose/virtuose_wire.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 
 namespace {
 namespace dg = isc::drivers::datagram;
@@ -41,7 +41,7 @@ std::uint64_t read64(const std::uint8_t* p, std::size_t n) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  isc::hal::SimulatedClock clock(1.0);
+  isc::sim::SimulatedClock clock(1.0);
   isc::drivers::UdpLinkConfig config;
   config.peerPort = 9;  // never sent to: the harness only offers
   config.linkTimeout = 0.05;

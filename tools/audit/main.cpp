@@ -21,7 +21,7 @@
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/realtime.hpp"
-#include "firmware/sim/sim_cell.hpp"
+#include "firmware/sim_setup.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/heap_counter.hpp"
 
@@ -33,7 +33,7 @@ const char* const kFooter =
     "2 bad arguments. In --fast mode a deadline miss is a tick whose compute exceeded the period.";
 
 /// The operator keeps reshaping the trajectory and moving along it: every part works.
-struct BusyHand : isc::HandScript {
+struct BusyHand : isc::sim::HandScript {
   isc::MasterVector travel;
   explicit BusyHand(const isc::MasterVector& t) : travel(t) {}
   isc::MasterVector target(double t) const noexcept override {
@@ -149,7 +149,7 @@ int main(int argc, char** argv) {
       config.controller.pspm.T = config.controller.period;
     }
     const BusyHand hand(config.sim.deviceTravel);
-    isc::SimCell cell(config, hand);
+    isc::sim::SimCell cell(isc::simCellParameters(config), hand);
     isc::TelemetryWriter* telemetryWriter = nullptr;
     const std::uint32_t capacity = 4096;
     std::vector<unsigned char> ring(isc::telemetryRingBytes(capacity));
@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
     if (realtime) wake.resize(n);
     // Start-up: a few ticks before measuring (first vision sample, initial trajectory).
     loop.start();
-    isc::SimFaults none;
+    isc::sim::SimFaults none;
     for (int k = 0; k < 200; ++k) {
       loop.tick();
       cell.advance(none);

@@ -17,7 +17,7 @@
 #include "control/robot/viper_kinematics.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/provenance.hpp"
-#include "firmware/sim/sim_cell.hpp"
+#include "firmware/sim_setup.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/output_file.hpp"
 #include "tools/common/spawn.hpp"
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
     isc::tools::OutputFile costs(out + "/plan_costs.csv");
     isc::SystemConfig& config = scenario.system;
     config.telemetry.enabled = false;  // isc-sim writes the CSV itself, lock-step
-    const isc::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
-    isc::SimCell cell(config, hand);
+    const isc::sim::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
+    isc::sim::SimCell cell(isc::simCellParameters(config), hand);
     isc::FirmwareLoop loop(config, cell.devices(), nullptr);
     const isc::ControllerConfig& cc = config.controller;
     const auto ticks = static_cast<std::uint64_t>(std::llround(scenario.duration / cc.period));

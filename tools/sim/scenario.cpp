@@ -113,19 +113,8 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(readConfigText(path), path, directoryOf(path));
 }
 
-MasterVector ScriptedHand::target(double t) const noexcept {
-  MasterVector fraction = MasterVector::Zero();
-  for (const HandWindow& w : windows_) {
-    if (t >= w.from && t < w.to) {
-      fraction.head<3>() += w.lambda;
-      fraction[3] += w.lambdaU;
-    }
-  }
-  return (fraction.cwiseMax(-1.0).cwiseMin(1.0).array() * travel_.array()).matrix();
-}
-
-SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept {
-  SimFaults f;
+sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept {
+  sim::SimFaults f;
   for (const FaultWindow& w : faults) {
     if (t < w.at || t >= w.at + w.duration) continue;
     switch (w.kind) {

@@ -6,17 +6,13 @@
 #include <string_view>
 #include <vector>
 
+#include "drivers/sim/scripted_hand.hpp"
+#include "drivers/sim/sim_cell.hpp"
 #include "firmware/config/system_config.hpp"
-#include "firmware/sim/sim_cell.hpp"
 
 namespace isc {
 
-struct HandWindow {
-  double from = 0.0;  ///< s
-  double to = 0.0;    ///< s
-  Vec3 lambda = Vec3::Zero();  ///< fractions of travel in [-1, 1] on the three command DOFs
-  double lambdaU = 0.0;        ///< fraction of travel on the fourth DOF
-};
+using sim::HandWindow;
 
 enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kDriveFault, kLoopStall };
 
@@ -41,19 +37,8 @@ struct Scenario {
 Scenario parseScenario(std::string_view text, const std::string& file, const std::string& directory);
 Scenario loadScenario(const std::string& path);
 
-/// The scripted hand: overlapping windows add; outside them the hand rests at 0.
-class ScriptedHand final : public HandScript {
- public:
-  ScriptedHand(std::vector<HandWindow> windows, const MasterVector& travel) : windows_(std::move(windows)), travel_(travel) {}
-  MasterVector target(double t) const noexcept override;
-
- private:
-  std::vector<HandWindow> windows_;
-  MasterVector travel_;
-};
-
 /// The faults active at time t.
-SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept;
+sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept;
 
 /// The loop stall that starts at time t (s of world time with no tick), 0 if none: the
 /// firmware's process stopped while the cell goes on (docs/simulation.md).

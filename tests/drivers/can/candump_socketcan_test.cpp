@@ -7,11 +7,11 @@
 
 #include "drivers/can/candump_recorder.hpp"
 #include "drivers/can/cia402.hpp"
-#include "drivers/can/inprocess_can_transport.hpp"
+#include "drivers/sim/inprocess_can_transport.hpp"
 #include "drivers/can/socketcan_transport.hpp"
 
 #include <linux/can/error.h>
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc::drivers {
@@ -59,11 +59,11 @@ TEST(CandumpRecorder, FullBufferDropsAndFlushEmpties) {
 }
 
 TEST(RecordingCanTransport, RecordsBothDirections) {
-  std::array<Cia402SimNodeParams, 1> nodes{};
+  std::array<sim::Cia402SimNodeParams, 1> nodes{};
   nodes[0].nodeId = 7;
-  InProcessCanTransport bus{nodes};
+  sim::InProcessCanTransport bus{nodes};
   CandumpRecorder rec(4096, "can0");
-  hal::SimulatedClock clock(1.5);
+  sim::SimulatedClock clock(1.5);
   RecordingCanTransport recording(bus, rec, clock);
   ASSERT_EQ(recording.send(cia402::makeNmt(cia402::kNmtStart, 7)), CanIo::ok);
   bus.advance(0.001);  // boot-up message

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "drivers/can/cia402_bus.hpp"
-#include "drivers/can/inprocess_can_transport.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/inprocess_can_transport.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc::drivers {
@@ -28,8 +28,8 @@ Cia402BusConfig busConfig() {
   return c;
 }
 
-std::array<Cia402SimNodeParams, 6> nodeParams() {
-  std::array<Cia402SimNodeParams, 6> p{};
+std::array<sim::Cia402SimNodeParams, 6> nodeParams() {
+  std::array<sim::Cia402SimNodeParams, 6> p{};
   for (std::size_t j = 0; j < 6; ++j) {
     p[j].nodeId = static_cast<std::uint8_t>(11 + j);
     p[j].timeConstant = 0.01;
@@ -60,9 +60,9 @@ class Cia402BusTest : public ::testing::Test {
     return s;
   }
 
-  std::array<Cia402SimNodeParams, 6> params = nodeParams();
-  InProcessCanTransport transport{params};
-  hal::SimulatedClock clock{1.0};
+  std::array<sim::Cia402SimNodeParams, 6> params = nodeParams();
+  sim::InProcessCanTransport transport{params};
+  sim::SimulatedClock clock{1.0};
   Cia402Bus bus;
   JointVector hold = JointVector::Zero();
 };
@@ -246,22 +246,22 @@ TEST_F(Cia402BusTest, EmcyErrorResetCodeIsNotAFault) {
 }
 
 TEST(InProcessCanTransport, AFullReceiveQueueDropsAndCounts) {
-  std::array<Cia402SimNodeParams, 1> one{};
+  std::array<sim::Cia402SimNodeParams, 1> one{};
   one[0].nodeId = 1;
-  InProcessCanTransport bus{one};
+  sim::InProcessCanTransport bus{one};
   ASSERT_EQ(bus.send(cia402::makeNmt(cia402::kNmtStart, 1)), CanIo::ok);
   for (int k = 0; k < 300; ++k) bus.send(cia402::makeSync());  // one TPDO each, nobody reading
-  EXPECT_EQ(bus.droppedFrames(), 300u - InProcessCanTransport::kQueueCapacity);
+  EXPECT_EQ(bus.droppedFrames(), 300u - sim::InProcessCanTransport::kQueueCapacity);
   CanFrame f;
   std::size_t n = 0;
   while (bus.receive(f) == CanIo::ok) ++n;
-  EXPECT_EQ(n, InProcessCanTransport::kQueueCapacity);
+  EXPECT_EQ(n, sim::InProcessCanTransport::kQueueCapacity);
 }
 
 TEST(Cia402BusConfig, IsValidatedAtStartUp) {
-  std::array<Cia402SimNodeParams, 0> none{};
-  InProcessCanTransport transport{none};
-  hal::SimulatedClock clock;
+  std::array<sim::Cia402SimNodeParams, 0> none{};
+  sim::InProcessCanTransport transport{none};
+  sim::SimulatedClock clock;
   Cia402BusConfig c = busConfig();
   c.nodeIds[5] = 11;
   EXPECT_THROW(Cia402Bus(c, transport, clock), std::invalid_argument);
@@ -291,7 +291,7 @@ struct Scripted : CanTransport {
 };
 
 TEST(Cia402BusTransport, RemoteRequestsAndErrorFramesDoNotEndATicksReading) {
-  hal::SimulatedClock clock(1.0);
+  sim::SimulatedClock clock(1.0);
   Scripted t;
   // Before: one RTR or error frame ended the tick's receive loop and every frame behind it
   // waited a tick (or was lost in a burst).
@@ -310,7 +310,7 @@ TEST(Cia402BusTransport, RemoteRequestsAndErrorFramesDoNotEndATicksReading) {
 }
 
 TEST(Cia402BusTransport, BusOffIsReportedAsEveryDriveLostUntilFramesArriveAgain) {
-  hal::SimulatedClock clock(1.0);
+  sim::SimulatedClock clock(1.0);
   Scripted t;
   auto upAgain = [&] {
     for (std::uint8_t id = 11; id <= 16; ++id) {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "drivers/can/cia402.hpp"
-#include "drivers/can/cia402_sim_node.hpp"
+#include "drivers/sim/cia402_sim_node.hpp"
 
 namespace isc::drivers::cia402 {
 namespace {
@@ -49,7 +49,7 @@ TEST(Cia402, PdosRoundTripLittleEndian) {
   EXPECT_EQ(makeSync().dlc, 0);
 }
 
-struct Sink : CanFrameSink {
+struct Sink : sim::CanFrameSink {
   void deliver(const CanFrame& f) noexcept override { last = f, ++count; }
   CanFrame last{};
   int count = 0;
@@ -57,7 +57,7 @@ struct Sink : CanFrameSink {
 
 TEST(Cia402SimNode, WalksThePowerStateMachineAndIgnoresPdosBeforeNmtStart) {
   Sink sink;
-  Cia402SimNode node({3, 0.01, 1e6, 0.01, 0});
+  sim::Cia402SimNode node({3, 0.01, 1e6, 0.01, 0});
   node.onFrame(makeRpdo1(3, {controlword::kShutdown, 0}), sink);
   EXPECT_EQ(node.state(), State::switchOnDisabled);  // pre-operational: PDO ignored
   node.onFrame(makeNmt(kNmtStart, 3), sink);

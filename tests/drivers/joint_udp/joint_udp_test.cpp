@@ -5,7 +5,8 @@
 #include <memory>
 
 #include "drivers/joint_udp/joint_udp_drives.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/joint_udp_drive_simulator.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 #include "tests/drivers/support/udp_proxy.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -26,7 +27,7 @@ class JointUdpLink : public ::testing::Test {
     UdpLinkConfig dev;
     dev.peerPort = proxy.deviceFacingPort();
     dev.linkTimeout = kTimeout;
-    sim = std::make_unique<JointUdpDriveSimulator>(dev, clock, hal::SimJointDrivesParams{0.01, 2.0});
+    sim = std::make_unique<sim::JointUdpDriveSimulator>(dev, clock, sim::SimJointDrivesParams{0.01, 2.0});
     proxy.connect(sim->localPort(), drives->localPort());
   }
 
@@ -41,10 +42,10 @@ class JointUdpLink : public ::testing::Test {
     return s;
   }
 
-  hal::SimulatedClock clock{5.0};
+  sim::SimulatedClock clock{5.0};
   test::UdpProxy proxy;
   std::unique_ptr<JointUdpDrives> drives;
-  std::unique_ptr<JointUdpDriveSimulator> sim;
+  std::unique_ptr<sim::JointUdpDriveSimulator> sim;
 };
 
 bool all(const hal::JointDriveState& s, hal::DriveStatus status) {

@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "drivers/common/crc32.hpp"
-#include "drivers/virtuose/virtuose_device_simulator.hpp"
+#include "drivers/sim/virtuose_device_simulator.hpp"
 #include "drivers/virtuose/virtuose_udp_device.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 #include "tests/drivers/support/udp_proxy.hpp"
 #include "tests/support/alloc_counter.hpp"
 
@@ -49,7 +49,7 @@ class VirtuoseLink : public ::testing::Test {
     UdpLinkConfig dev;
     dev.peerPort = proxy.deviceFacingPort();
     dev.linkTimeout = kTimeout;
-    device = std::make_unique<VirtuoseDeviceSimulator>(dev, clock);
+    device = std::make_unique<sim::VirtuoseDeviceSimulator>(dev, clock);
     proxy.connect(device->localPort(), driver->localPort());
   }
 
@@ -65,10 +65,10 @@ class VirtuoseLink : public ::testing::Test {
                            [&](const hal::HapticState&) { return driver->counters().accepted >= accepted; });
   }
 
-  hal::SimulatedClock clock{100.0};
+  sim::SimulatedClock clock{100.0};
   test::UdpProxy proxy;
   std::unique_ptr<VirtuoseUdpDevice> driver;
-  std::unique_ptr<VirtuoseDeviceSimulator> device;
+  std::unique_ptr<sim::VirtuoseDeviceSimulator> device;
 };
 
 TEST_F(VirtuoseLink, GivenNoDatagramYetThenLinkLost) {
@@ -255,7 +255,7 @@ TEST_F(VirtuoseLink, UnderAFloodEveryTickTakesTheNewestStateOfThatTick) {
 }
 
 TEST(VirtuoseLinkFlood, ReachingThePerTickCapMeansTheStateIsNotTrustedThatTick) {
-  hal::SimulatedClock clock{1.0};
+  sim::SimulatedClock clock{1.0};
   test::UdpProxy proxy;
   UdpLinkConfig pc;
   pc.peerPort = proxy.driverFacingPort();
@@ -266,7 +266,7 @@ TEST(VirtuoseLinkFlood, ReachingThePerTickCapMeansTheStateIsNotTrustedThatTick) 
   VirtuoseUdpDevice driver(config, clock);
   UdpLinkConfig dev;
   dev.peerPort = proxy.deviceFacingPort();
-  VirtuoseDeviceSimulator device(dev, clock);
+  sim::VirtuoseDeviceSimulator device(dev, clock);
   proxy.connect(device.localPort(), driver.localPort());
   w::StatePayload p{{0.2, 0, 0, 0}, {0, 0, 0, 0}, w::kButtonDeadman, w::kDeviceOk, {}};
   std::array<std::uint8_t, sizeof(w::StatePayload)> payload{};
@@ -318,7 +318,7 @@ TEST_F(VirtuoseLink, ARebootedDeviceIsTakenBackAfterOneLinkTimeout) {
   dev.peerPort = proxy.deviceFacingPort();
   dev.linkTimeout = kTimeout;
   device.reset();
-  device = std::make_unique<VirtuoseDeviceSimulator>(dev, clock);
+  device = std::make_unique<sim::VirtuoseDeviceSimulator>(dev, clock);
   proxy.connect(device->localPort(), driver->localPort());
   publish(0.03);
   test::readUntil([&] { return driver->read(); },
@@ -346,7 +346,7 @@ TEST_F(VirtuoseLink, TheRoundTripIsMeasuredFromTheDevicesEchoOfOurSendTimes) {
 }
 
 TEST(VirtuoseUdpDeviceConfig, IsValidatedAtStartUp) {
-  hal::SimulatedClock clock;
+  sim::SimulatedClock clock;
   VirtuoseUdpConfig config;
   EXPECT_THROW(VirtuoseUdpDevice(config, clock), std::invalid_argument);  // no peer port
   config.link.peerPort = 9;
@@ -410,7 +410,7 @@ TEST_F(VirtuoseLink, ReadAndWriteDoNotAllocate) {
 }
 
 TEST(VirtuoseLinkAuthenticated, OnlyDatagramsUnderTheSharedKeyAreTaken) {
-  hal::SimulatedClock clock{1.0};
+  sim::SimulatedClock clock{1.0};
   datagram::Key key{};
   for (std::size_t i = 0; i < key.size(); ++i) key[i] = static_cast<std::uint8_t>(0xA5 ^ i);
   datagram::Key wrong = key;
@@ -426,7 +426,7 @@ TEST(VirtuoseLinkAuthenticated, OnlyDatagramsUnderTheSharedKeyAreTaken) {
     UdpLinkConfig dev;
     dev.peerPort = proxy.deviceFacingPort();
     dev.key = deviceKey;
-    VirtuoseDeviceSimulator device(dev, clock);
+    sim::VirtuoseDeviceSimulator device(dev, clock);
     proxy.connect(device.localPort(), driver.localPort());
     hal::HapticVector y = hal::HapticVector::Zero();
     y[0] = 0.03;

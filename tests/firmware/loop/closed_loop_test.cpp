@@ -7,14 +7,14 @@
 
 #include "control/robot/viper_kinematics.hpp"
 #include "firmware/loop/firmware_loop.hpp"
-#include "firmware/sim/sim_cell.hpp"
+#include "firmware/sim_setup.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc {
 namespace {
 
 /// A hand that holds still except λ_u = lambdaU from `from` seconds on.
-struct ForwardHand : HandScript {
+struct ForwardHand : sim::HandScript {
   double from = 1e9;
   double lambdaU = 0.0;
   Vec3 lambda = Vec3::Zero();
@@ -32,14 +32,14 @@ struct ForwardHand : HandScript {
 struct CellRun {
   SystemConfig config = defaultSystemConfig();
   ForwardHand hand;
-  std::unique_ptr<SimCell> cell;
+  std::unique_ptr<sim::SimCell> cell;
   std::unique_ptr<FirmwareLoop> loop;
-  SimFaults faults;
+  sim::SimFaults faults;
   std::vector<TelemetryRecord> records;
 
   void build() {
     config.telemetry.enabled = false;
-    cell = std::make_unique<SimCell>(config, hand);
+    cell = std::make_unique<sim::SimCell>(simCellParameters(config), hand);
     loop = std::make_unique<FirmwareLoop>(config, cell->devices(), nullptr);
     loop->start();
   }
@@ -151,7 +151,7 @@ struct PoisonedHaptic : hal::HapticDevice {
 TEST(ClosedLoop, GivenNonFiniteInputsThenNoNanReachesAWriteAndTheFaultIsFlagged) {
   CellRun run;
   run.config.telemetry.enabled = false;
-  run.cell = std::make_unique<SimCell>(run.config, run.hand);
+  run.cell = std::make_unique<sim::SimCell>(simCellParameters(run.config), run.hand);
   Devices d = run.cell->devices();
   PoisonedHaptic poisoned(d.haptic);
   run.loop = std::make_unique<FirmwareLoop>(run.config, Devices{poisoned, d.gripperArm, d.cameraArm, d.vision, d.clock},

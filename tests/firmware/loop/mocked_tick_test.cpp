@@ -9,7 +9,7 @@
 #include "hal/mocks/mock_haptic_device.hpp"
 #include "hal/mocks/mock_joint_drives.hpp"
 #include "hal/mocks/mock_vision_pose_source.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 
 namespace isc {
 namespace {
@@ -34,7 +34,7 @@ class MockedTick : public ::testing::Test {
   NiceMock<hal::MockJointDrives> gripper;
   NiceMock<hal::MockJointDrives> camera;
   NiceMock<hal::MockVisionPoseSource> vision;
-  hal::SimulatedClock clock;
+  sim::SimulatedClock clock;
   hal::HapticState hapticState;
 
   void SetUp() override {

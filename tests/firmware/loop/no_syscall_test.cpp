@@ -11,12 +11,12 @@
 #include <cmath>
 
 #include "firmware/loop/firmware_loop.hpp"
-#include "firmware/sim/sim_cell.hpp"
+#include "firmware/sim_setup.hpp"
 
 namespace isc {
 namespace {
 
-struct MovingHand : HandScript {
+struct MovingHand : sim::HandScript {
   MasterVector target(double t) const noexcept override {
     MasterVector y;
     y << 0.02 * std::sin(t), 0.02 * std::cos(t), 0.01, 0.5;
@@ -28,14 +28,14 @@ TEST(TickSystemCalls, GivenSimulatedDevicesTheTickMakesNoSystemCall) {
   SystemConfig config = defaultSystemConfig();
   config.telemetry.enabled = false;
   MovingHand hand;
-  SimCell cell(config, hand);
+  sim::SimCell cell(simCellParameters(config), hand);
   std::vector<unsigned char> ring(telemetryRingBytes(256));
   TelemetryWriter telemetry(ring.data(), 256);
   FirmwareLoop loop(config, cell.devices(), &telemetry);
   loop.start();
   for (int k = 0; k < 300; ++k) {
     loop.tick();
-    cell.advance(SimFaults{});
+    cell.advance(sim::SimFaults{});
   }
   const pid_t child = fork();
   ASSERT_GE(child, 0);
@@ -43,7 +43,7 @@ TEST(TickSystemCalls, GivenSimulatedDevicesTheTickMakesNoSystemCall) {
     if (prctl(PR_SET_SECCOMP, SECCOMP_MODE_STRICT) != 0) syscall(SYS_exit, 2);
     for (int k = 0; k < 3000; ++k) {
       loop.tick();
-      cell.advance(SimFaults{});
+      cell.advance(sim::SimFaults{});
     }
     syscall(SYS_exit, loop.ticks() == 3300 ? 0 : 3);  // exit, not exit_group: strict mode allows only that
   }

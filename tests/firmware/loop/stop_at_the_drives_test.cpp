@@ -11,12 +11,13 @@
 #include <vector>
 
 #include "drivers/can/cia402_bus.hpp"
-#include "drivers/can/inprocess_can_transport.hpp"
+#include "drivers/sim/inprocess_can_transport.hpp"
 #include "drivers/joint_udp/joint_udp_drives.hpp"
+#include "drivers/sim/joint_udp_drive_simulator.hpp"
 #include "firmware/loop/firmware_loop.hpp"
-#include "hal/sim/sim_haptic_device.hpp"
-#include "hal/sim/sim_vision_pose_source.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "drivers/sim/sim_haptic_device.hpp"
+#include "drivers/sim/sim_vision_pose_source.hpp"
+#include "drivers/sim/simulated_clock.hpp"
 #include "tests/drivers/support/udp_proxy.hpp"
 
 namespace isc {
@@ -39,7 +40,7 @@ struct Bench {
     drivers::UdpLinkConfig dev;
     dev.peerPort = proxy.deviceFacingPort();
     dev.linkTimeout = 0.05;
-    cameraSim = std::make_unique<drivers::JointUdpDriveSimulator>(dev, clock, hal::SimJointDrivesParams{0.01, 2.0},
+    cameraSim = std::make_unique<sim::JointUdpDriveSimulator>(dev, clock, sim::SimJointDrivesParams{0.01, 2.0},
                                                                   config.sim.cameraQ0);
     proxy.connect(cameraSim->localPort(), cameraDrives->localPort());
     hal::HapticState h;
@@ -59,9 +60,9 @@ struct Bench {
     c.cyclePeriod = kDt;
     return c;
   }
-  static std::array<drivers::Cia402SimNodeParams, 6> nodeParams() {
+  static std::array<sim::Cia402SimNodeParams, 6> nodeParams() {
     const JointVector q0 = defaultSystemConfig().sim.gripperQ0;
-    std::array<drivers::Cia402SimNodeParams, 6> p{};
+    std::array<sim::Cia402SimNodeParams, 6> p{};
     for (std::size_t j = 0; j < 6; ++j) {
       p[j].nodeId = static_cast<std::uint8_t>(j + 1);
       p[j].heartbeatPeriod = 0.01;
@@ -113,14 +114,14 @@ struct Bench {
   }
 
   SystemConfig config;
-  hal::SimulatedClock clock{10.0};
-  drivers::InProcessCanTransport transport;
+  sim::SimulatedClock clock{10.0};
+  sim::InProcessCanTransport transport;
   drivers::Cia402Bus bus;
   test::UdpProxy proxy;
   std::unique_ptr<drivers::JointUdpDrives> cameraDrives;
-  std::unique_ptr<drivers::JointUdpDriveSimulator> cameraSim;
-  hal::SimHapticDevice haptic;
-  hal::SimVisionPoseSource vision;
+  std::unique_ptr<sim::JointUdpDriveSimulator> cameraSim;
+  sim::SimHapticDevice haptic;
+  sim::SimVisionPoseSource vision;
   std::uint64_t visionSequence = 0;
   std::unique_ptr<FirmwareLoop> loop;
   int ticks = 0;

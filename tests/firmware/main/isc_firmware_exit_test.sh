@@ -20,7 +20,8 @@ run() {  # expected-rc args...
   [[ $rc -eq $expected ]] || { cat "$work/out" "$work/err"; fail "isc-firmware $* exited $rc, expected $expected"; }
 }
 
-sed "s|^shm_name = .*|shm_name = \"$name\"|" "$sim_toml" >"$work/ok.toml"
+# Its own ring; the stall bound raised: a loaded test machine must not turn these checks into stall stops.
+sed -e "s|^shm_name = .*|shm_name = \"$name\"|" -e "s|^stall_limit_ms = .*|stall_limit_ms = 1000|" -e "s|^deadline_miss_limit = .*|deadline_miss_limit = 1000|" "$sim_toml" >"$work/ok.toml"
 run 0 --config "$work/ok.toml" --duration 0.5
 grep -q "^isc-firmware: isc [0-9.]*, commit .*sha256 [0-9a-f]\{64\}" "$work/out" || fail "no provenance line: $(cat "$work/out")"
 

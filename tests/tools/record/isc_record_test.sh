@@ -11,7 +11,8 @@ dir="$(mktemp -d)"
 name="/isc-test-record-$$"
 trap 'rm -rf "$dir"; rm -f "/dev/shm/${name#/}"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-sed "s|^shm_name = .*|shm_name = \"$name\"|" "$config_src" > "$dir/cell.toml"
+# Its own ring; the stall bound raised: a loaded test machine must not turn these checks into stall stops.
+sed -e "s|^shm_name = .*|shm_name = \"$name\"|" -e "s|^stall_limit_ms = .*|stall_limit_ms = 1000|" -e "s|^deadline_miss_limit = .*|deadline_miss_limit = 1000|" "$config_src" > "$dir/cell.toml"
 wait_for_ring() { for _ in $(seq 100); do [[ -e "/dev/shm/${name#/}" ]] && return 0; sleep 0.02; done; }
 
 "$firmware" --config "$dir/cell.toml" --duration 2 > "$dir/firmware.log" 2>&1 &

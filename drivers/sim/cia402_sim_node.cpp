@@ -1,12 +1,12 @@
-#include "drivers/can/cia402_sim_node.hpp"
+#include "drivers/sim/cia402_sim_node.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace isc::drivers {
+namespace isc::sim {
 
-using cia402::State;
-namespace cw = cia402::controlword;
+using drivers::cia402::State;
+namespace cw = drivers::cia402::controlword;
 
 Cia402SimNode::Cia402SimNode(const Cia402SimNodeParams& params) noexcept
     : params_(params),
@@ -20,33 +20,33 @@ std::int32_t Cia402SimNode::position() const noexcept {
 
 void Cia402SimNode::reboot() noexcept {
   state_ = State::switchOnDisabled;
-  nmt_ = cia402::kNmtPreOperational;
+  nmt_ = drivers::cia402::kNmtPreOperational;
   bootUpSent_ = false;
   sinceHeartbeat_ = 0.0;
   lastControlword_ = 0;
 }
 
-void Cia402SimNode::onFrame(const CanFrame& f, CanFrameSink& out) noexcept {
-  if (f.id == cia402::kNmtId && f.dlc == 2 && (f.data[1] == 0 || f.data[1] == params_.nodeId)) {
+void Cia402SimNode::onFrame(const drivers::CanFrame& f, CanFrameSink& out) noexcept {
+  if (f.id == drivers::cia402::kNmtId && f.dlc == 2 && (f.data[1] == 0 || f.data[1] == params_.nodeId)) {
     switch (f.data[0]) {
-      case cia402::kNmtStart: nmt_ = cia402::kNmtOperational; break;
-      case cia402::kNmtStop: nmt_ = cia402::kNmtStopped; break;
-      case cia402::kNmtEnterPreOperational: nmt_ = cia402::kNmtPreOperational; break;
-      case cia402::kNmtResetNode: reboot(); break;
+      case drivers::cia402::kNmtStart: nmt_ = drivers::cia402::kNmtOperational; break;
+      case drivers::cia402::kNmtStop: nmt_ = drivers::cia402::kNmtStopped; break;
+      case drivers::cia402::kNmtEnterPreOperational: nmt_ = drivers::cia402::kNmtPreOperational; break;
+      case drivers::cia402::kNmtResetNode: reboot(); break;
       default: break;
     }
     return;
   }
-  if (nmt_ != cia402::kNmtOperational) return;  // PDOs and SYNC only in operational
-  if (f.id == cia402::kRpdo1Base + params_.nodeId) {
-    cia402::Rpdo1 pdo{};
-    if (!cia402::decodeRpdo1(f, pdo)) return;
+  if (nmt_ != drivers::cia402::kNmtOperational) return;  // PDOs and SYNC only in operational
+  if (f.id == drivers::cia402::kRpdo1Base + params_.nodeId) {
+    drivers::cia402::Rpdo1 pdo{};
+    if (!drivers::cia402::decodeRpdo1(f, pdo)) return;
     applyControlword(pdo.controlword);
     pendingTarget_ = pdo.targetPosition;
-  } else if (f.id == cia402::kSyncId) {
+  } else if (f.id == drivers::cia402::kSyncId) {
     // CSP: the target received before this SYNC becomes active now.
     latchedTarget_ = state_ == State::operationEnabled ? pendingTarget_ : position();
-    send(cia402::makeTpdo1(params_.nodeId, {cia402::statuswordOf(state_), position()}), out);
+    send(drivers::cia402::makeTpdo1(params_.nodeId, {drivers::cia402::statuswordOf(state_), position()}), out);
   }
 }
 
@@ -104,13 +104,13 @@ void Cia402SimNode::applyControlword(std::uint16_t c) noexcept {
 
 void Cia402SimNode::advance(double dt, CanFrameSink& out) noexcept {
   if (!bootUpSent_) {
-    send(cia402::makeHeartbeat(params_.nodeId, cia402::kNmtBootUp), out);
+    send(drivers::cia402::makeHeartbeat(params_.nodeId, drivers::cia402::kNmtBootUp), out);
     bootUpSent_ = true;
   }
   sinceHeartbeat_ += dt;
   if (sinceHeartbeat_ >= params_.heartbeatPeriod) {
     sinceHeartbeat_ = 0.0;
-    send(cia402::makeHeartbeat(params_.nodeId, nmt_), out);
+    send(drivers::cia402::makeHeartbeat(params_.nodeId, nmt_), out);
   }
   if (state_ == State::operationEnabled) {
     const double v =
@@ -121,7 +121,7 @@ void Cia402SimNode::advance(double dt, CanFrameSink& out) noexcept {
 
 void Cia402SimNode::injectFault(std::uint16_t errorCode, CanFrameSink& out) noexcept {
   state_ = State::fault;
-  send(cia402::makeEmcy(params_.nodeId, {errorCode, 0x01}), out);
+  send(drivers::cia402::makeEmcy(params_.nodeId, {errorCode, 0x01}), out);
 }
 
-}  // namespace isc::drivers
+}  // namespace isc::sim

@@ -6,25 +6,18 @@
 // on a simulated clock: the same config and script give the same run, bit for bit.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <random>
 
-#include "firmware/config/system_config.hpp"
-#include "firmware/loop/firmware_loop.hpp"
-#include "hal/sim/sim_haptic_device.hpp"
-#include "hal/sim/sim_joint_drives.hpp"
-#include "hal/sim/sim_vision_pose_source.hpp"
-#include "hal/sim/simulated_clock.hpp"
+#include "control/robot/viper_model.hpp"
+#include "drivers/sim/hand_script.hpp"
+#include "drivers/sim/sim_haptic_device.hpp"
+#include "drivers/sim/sim_joint_drives.hpp"
+#include "drivers/sim/sim_vision_pose_source.hpp"
+#include "drivers/sim/simulated_clock.hpp"
+#include "hal/devices.hpp"
 
-namespace isc {
-
-/// The operator's intended device position (m, m, m, rad) over time; the hand pulls the
-/// handle toward it through a spring-damper, so the cues really push the hand back.
-class HandScript {
- public:
-  virtual ~HandScript() = default;
-  virtual MasterVector target(double t) const noexcept = 0;
-  virtual bool deadman(double /*t*/) const noexcept { return true; }
-};
+namespace isc::sim {
 
 /// Faults a scenario injects (all off by default).
 struct SimFaults {
@@ -34,11 +27,36 @@ struct SimFaults {
   bool driveFault = false;   ///< joint 1 of the gripper arm faults (latched in the drive)
 };
 
+/// What the simulated cell is made of: the arms and where they stand, the camera, the
+/// object, the haptic device and the simulated tracker (the system config's [sim] values
+/// and the geometry it shares with the controller; firmware/sim_setup.hpp builds it).
+struct SimCellParameters {
+  double period = 0.001;                  ///< s: one advance()
+  std::optional<ViperModel> gripperArm;   ///< required
+  std::optional<ViperModel> cameraArm;    ///< required
+  Pose flangeToGripper;                   ///< the gripper (TCP) in the gripper arm's flange frame
+  Pose cameraArmBase;                     ///< the camera arm's base in the gripper arm's base frame
+  Pose flangeToCamera;                    ///< eMc
+  JointVector gripperQ0 = JointVector::Zero();
+  JointVector cameraQ0 = JointVector::Zero();
+  double jointTimeConstant = 0.02;        ///< s: first-order position loop of the simulated drives
+  Pose baseToObject;                      ///< the object in the gripper arm's base frame
+  double visionRate = 30.0;               ///< Hz
+  double visionLatency = 0.03;            ///< s
+  double visionNoise = 0.0;               ///< m (and rad) standard deviation, seeded
+  std::uint64_t seed = 1;
+  MasterVector deviceMass = MasterVector::Constant(0.5);      ///< kg (kg m² for the rotation)
+  MasterVector deviceFriction = MasterVector::Constant(2.0);  ///< N s/m (N m s/rad)
+  MasterVector handStiffness = MasterVector::Constant(200.0); ///< N/m: the operator's grip
+  MasterVector handDamping = MasterVector::Constant(10.0);    ///< N s/m
+};
+
 class SimCell {
  public:
-  SimCell(const SystemConfig& config, const HandScript& hand);
+  /// Throws std::invalid_argument when an arm model is missing.
+  SimCell(SimCellParameters parameters, const HandScript& hand);
 
-  Devices devices() noexcept { return {haptic_, gripper_, camera_, vision_, clock_}; }
+  hal::Devices devices() noexcept { return {haptic_, gripper_, camera_, vision_, clock_}; }
   /// Advances the world by one tick (after the firmware's tick wrote its commands).
   void advance(const SimFaults& faults) noexcept;
 
@@ -46,7 +64,7 @@ class SimCell {
   const JointVector& gripperJoints() const noexcept { return gripperQ_; }
   /// The measured gripper pose (base frame) and the object pose (ground truth).
   Pose gripperPose() const noexcept;
-  const Pose& objectPose() const noexcept { return config_.sim.baseToObject; }
+  const Pose& objectPose() const noexcept { return p_.baseToObject; }
   /// W = Σ τ·Δy: work of the device's actuators on the device (and through it the hand) (J).
   double actuatorWork() const noexcept { return actuatorWork_; }
   /// Energy the device's friction and the hand's damper dissipated (J).
@@ -58,13 +76,13 @@ class SimCell {
   void stepDevice(const SimFaults& faults, double dt) noexcept;
   void stepVision(const SimFaults& faults) noexcept;
 
-  SystemConfig config_;
+  SimCellParameters p_;
   const HandScript& hand_;
-  hal::SimulatedClock clock_;
-  hal::SimHapticDevice haptic_;
-  hal::SimJointDrives gripper_;
-  hal::SimJointDrives camera_;
-  hal::SimVisionPoseSource vision_;
+  SimulatedClock clock_;
+  SimHapticDevice haptic_;
+  SimJointDrives gripper_;
+  SimJointDrives camera_;
+  SimVisionPoseSource vision_;
   std::mt19937_64 rng_;
 
   MasterVector y_ = MasterVector::Zero();
@@ -86,4 +104,4 @@ class SimCell {
   int delayHead_ = 0;
 };
 
-}  // namespace isc
+}  // namespace isc::sim

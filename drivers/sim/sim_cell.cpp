@@ -1,18 +1,24 @@
-#include "firmware/sim/sim_cell.hpp"
+#include "drivers/sim/sim_cell.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "control/camera/image_features.hpp"
 #include "control/math/so3.hpp"
 #include "control/robot/viper_kinematics.hpp"
 
-namespace isc {
+namespace isc::sim {
 namespace {
 
-hal::SimJointDrivesParams driveParams(const SimConfig& sim, double maxVelocity) {
-  hal::SimJointDrivesParams p;
-  p.timeConstant = sim.jointTimeConstant;
-  p.maxVelocity = maxVelocity;
+SimJointDrivesParams driveParams(const SimCellParameters& p, double maxVelocity) {
+  SimJointDrivesParams d;
+  d.timeConstant = p.jointTimeConstant;
+  d.maxVelocity = maxVelocity;
+  return d;
+}
+
+SimCellParameters checked(SimCellParameters p) {
+  if (!p.gripperArm || !p.cameraArm) throw std::invalid_argument("SimCell: both arm models are required");
   return p;
 }
 
@@ -21,13 +27,13 @@ constexpr double kHalfFieldOfView = 0.6;  // about 62° across
 
 }  // namespace
 
-SimCell::SimCell(const SystemConfig& config, const HandScript& hand)
-    : config_(config),
+SimCell::SimCell(SimCellParameters parameters, const HandScript& hand)
+    : p_(checked(std::move(parameters))),
       hand_(hand),
-      gripper_(driveParams(config.sim, 2.0), config.sim.gripperQ0),
-      camera_(driveParams(config.sim, 2.0), config.sim.cameraQ0),
-      rng_(config.sim.seed),
-      gripperQ_(config.sim.gripperQ0) {
+      gripper_(driveParams(p_, 2.0), p_.gripperQ0),
+      camera_(driveParams(p_, 2.0), p_.cameraQ0),
+      rng_(p_.seed),
+      gripperQ_(p_.gripperQ0) {
   hal::HapticState s;
   s.status = hal::HapticLinkStatus::ok;
   s.buttons.deadman = hand_.deadman(0.0);
@@ -38,14 +44,14 @@ SimCell::SimCell(const SystemConfig& config, const HandScript& hand)
 }
 
 Pose SimCell::gripperPose() const noexcept {
-  return flangePose(*config_.controller.gripperArm, gripperQ_) * config_.controller.corrector.flangeToGripper;
+  return flangePose(*p_.gripperArm, gripperQ_) * p_.flangeToGripper;
 }
 
 void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   const double t = clock_.now();
   const MasterVector tau = faults.hapticLinkLoss ? MasterVector::Zero() : haptic_.lastCommand().force;
   const MasterVector target = hand_.target(t);
-  const SimConfig& s = config_.sim;
+  const SimCellParameters& s = p_;
   // Eq. (13) with a diagonal inertia and viscous friction; the hand is a spring-damper
   // toward the operator's intended position. Semi-implicit Euler.
   const MasterVector handForce = (s.handStiffness.array() * (target - y_).array() - s.handDamping.array() * ydot_.array()).matrix();
@@ -82,15 +88,14 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
 
 void SimCell::stepVision(const SimFaults& faults) noexcept {
   const double t = clock_.now();
-  const SimConfig& s = config_.sim;
+  const SimCellParameters& s = p_;
   if (pending_ && t >= pendingRelease_) {
     if (!faults.visionDropout) vision_.publish(pendingSample_);
     pending_ = false;
   }
   if (t + 1e-12 < nextCapture_) return;
   nextCapture_ += 1.0 / s.visionRate;
-  const ControllerConfig& c = config_.controller;
-  const Pose baseToCamera = c.cameraArmBase * flangePose(*c.cameraArm, camera_.read().position) * c.cameraServo.flangeToCamera;
+  const Pose baseToCamera = p_.cameraArmBase * flangePose(*p_.cameraArm, camera_.read().position) * p_.flangeToCamera;
   const Pose cameraToBase = baseToCamera.inverse();
   hal::VisionSample sample;
   sample.cTo = cameraToBase * s.baseToObject;
@@ -119,7 +124,7 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
 }
 
 void SimCell::advance(const SimFaults& faults) noexcept {
-  const double dt = config_.controller.period;
+  const double dt = p_.period;
   stepDevice(faults, dt);
   if (faults.driveFault && !driveFaultInjected_) {
     gripper_.injectFault(0);
@@ -133,4 +138,4 @@ void SimCell::advance(const SimFaults& faults) noexcept {
   stepVision(faults);
 }
 
-}  // namespace isc
+}  // namespace isc::sim

@@ -3,29 +3,29 @@
 // newSample, then noNewSample, like the shared-memory reader.
 #include "hal/vision_pose_source.hpp"
 
-namespace isc::hal {
+namespace isc::sim {
 
-class SimVisionPoseSource final : public VisionPoseSource {
+class SimVisionPoseSource final : public hal::VisionPoseSource {
  public:
-  VisionReading latest() noexcept override {
+  hal::VisionReading latest() noexcept override {
     if (!hasSample_) return {};
-    VisionReading r;
+    hal::VisionReading r;
     r.sample = sample_;
-    r.status = fresh_ ? VisionReadStatus::newSample : VisionReadStatus::noNewSample;
+    r.status = fresh_ ? hal::VisionReadStatus::newSample : hal::VisionReadStatus::noNewSample;
     fresh_ = false;
     return r;
   }
 
-  void publish(const VisionSample& sample) noexcept {
+  void publish(const hal::VisionSample& sample) noexcept {
     sample_ = sample;
     hasSample_ = true;
     fresh_ = true;
   }
 
  private:
-  VisionSample sample_{};
+  hal::VisionSample sample_{};
   bool hasSample_ = false;
   bool fresh_ = false;
 };
 
-}  // namespace isc::hal
+}  // namespace isc::sim

@@ -1,12 +1,12 @@
-#include "drivers/virtuose/virtuose_device_simulator.hpp"
+#include "drivers/sim/virtuose_device_simulator.hpp"
 
 #include <array>
 
-namespace isc::drivers {
+namespace isc::sim {
 
-namespace w = virtuose::wire;
+namespace w = drivers::virtuose::wire;
 
-VirtuoseDeviceSimulator::VirtuoseDeviceSimulator(const UdpLinkConfig& config, const hal::Clock& clock)
+VirtuoseDeviceSimulator::VirtuoseDeviceSimulator(const drivers::UdpLinkConfig& config, const hal::Clock& clock)
     : link_(config, clock, w::kCommandFrame, w::kStateFrame, &w::decodeCommand) {}
 
 bool VirtuoseDeviceSimulator::publish(const hal::HapticVector& position, const hal::HapticVector& velocity,
@@ -30,4 +30,4 @@ hal::HapticVector VirtuoseDeviceSimulator::appliedForce() const noexcept {
   return f;
 }
 
-}  // namespace isc::drivers
+}  // namespace isc::sim

@@ -6,13 +6,13 @@
 
 #include "drivers/can/cia402.hpp"
 
-namespace isc::drivers {
+namespace isc::sim {
 
 /// Where a node puts the frames it produces (the in-process bus).
 class CanFrameSink {
  public:
   virtual ~CanFrameSink() = default;
-  virtual void deliver(const CanFrame& frame) noexcept = 0;
+  virtual void deliver(const drivers::CanFrame& frame) noexcept = 0;
 };
 
 struct Cia402SimNodeParams {
@@ -28,7 +28,7 @@ class Cia402SimNode {
   explicit Cia402SimNode(const Cia402SimNodeParams& params = {}) noexcept;
 
   /// A frame on the bus (the node sees every frame, like a real bus).
-  void onFrame(const CanFrame& frame, CanFrameSink& out) noexcept;
+  void onFrame(const drivers::CanFrame& frame, CanFrameSink& out) noexcept;
   /// Advances time by dt (s): motion, heartbeat, boot-up message.
   void advance(double dt, CanFrameSink& out) noexcept;
 
@@ -40,20 +40,20 @@ class Cia402SimNode {
   void reboot() noexcept;
 
   std::uint8_t nodeId() const noexcept { return params_.nodeId; }
-  cia402::State state() const noexcept { return state_; }
-  cia402::NmtState nmtState() const noexcept { return nmt_; }
+  drivers::cia402::State state() const noexcept { return state_; }
+  drivers::cia402::NmtState nmtState() const noexcept { return nmt_; }
   std::int32_t position() const noexcept;
   std::int32_t latchedTarget() const noexcept { return latchedTarget_; }
 
  private:
   void applyControlword(std::uint16_t cw) noexcept;
-  void send(const CanFrame& f, CanFrameSink& out) const noexcept {
+  void send(const drivers::CanFrame& f, CanFrameSink& out) const noexcept {
     if (!silent_) out.deliver(f);
   }
 
   Cia402SimNodeParams params_;
-  cia402::State state_ = cia402::State::switchOnDisabled;
-  cia402::NmtState nmt_ = cia402::kNmtPreOperational;
+  drivers::cia402::State state_ = drivers::cia402::State::switchOnDisabled;
+  drivers::cia402::NmtState nmt_ = drivers::cia402::kNmtPreOperational;
   double position_ = 0.0;  // counts, kept fractional so slow motion is not lost to rounding
   std::int32_t pendingTarget_ = 0;
   std::int32_t latchedTarget_ = 0;
@@ -63,4 +63,4 @@ class Cia402SimNode {
   bool silent_ = false;
 };
 
-}  // namespace isc::drivers
+}  // namespace isc::sim

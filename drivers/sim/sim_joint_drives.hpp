@@ -7,88 +7,88 @@
 
 #include "hal/joint_drives.hpp"
 
-namespace isc::hal {
+namespace isc::sim {
 
 struct SimJointDrivesParams {
   double timeConstant = 0.02;  ///< tau of the position loop (s), > 0
   double maxVelocity = 2.0;    ///< |q'| bound per joint (rad/s), > 0
 };
 
-class SimJointDrives final : public JointDrives {
+class SimJointDrives final : public hal::JointDrives {
  public:
   explicit SimJointDrives(const SimJointDrivesParams& params = {}, const JointVector& q0 = JointVector::Zero()) noexcept
       : params_(params), position_(q0), target_(q0) {
-    status_.fill(DriveStatus::disabled);
+    status_.fill(hal::DriveStatus::disabled);
   }
 
-  JointDriveState read() noexcept override {
-    JointDriveState s;
+  hal::JointDriveState read() noexcept override {
+    hal::JointDriveState s;
     s.timestamp = time_;
     s.position = position_;
     s.velocity = velocity_;
-    for (std::size_t j = 0; j < kJointsPerArm; ++j) s.status[j] = linkLost_ ? DriveStatus::linkLost : status_[j];
+    for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) s.status[j] = linkLost_ ? hal::DriveStatus::linkLost : status_[j];
     return s;
   }
-  DriveResult writePositionTargets(const JointVector& target) noexcept override {
-    if (!target.allFinite()) return DriveResult::rejected;
+  hal::DriveResult writePositionTargets(const JointVector& target) noexcept override {
+    if (!target.allFinite()) return hal::DriveResult::rejected;
     target_ = target;
-    return DriveResult::ok;
+    return hal::DriveResult::ok;
   }
-  DriveResult enable() noexcept override { return request(Request::enable); }
-  DriveResult disable() noexcept override { return request(Request::disable); }
-  DriveResult quickStop() noexcept override { return request(Request::quickStop); }
-  DriveResult faultReset() noexcept override { return request(Request::faultReset); }
+  hal::DriveResult enable() noexcept override { return request(Request::enable); }
+  hal::DriveResult disable() noexcept override { return request(Request::disable); }
+  hal::DriveResult quickStop() noexcept override { return request(Request::quickStop); }
+  hal::DriveResult faultReset() noexcept override { return request(Request::faultReset); }
 
   /// Advance the drives by dt (s).
   void step(double dt) noexcept {
     time_ += dt;
-    for (std::size_t j = 0; j < kJointsPerArm; ++j) {
-      DriveStatus& s = status_[j];
+    for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+      hal::DriveStatus& s = status_[j];
       switch (request_) {
         case Request::enable:
-          if (s == DriveStatus::disabled) s = DriveStatus::enabled;
+          if (s == hal::DriveStatus::disabled) s = hal::DriveStatus::enabled;
           break;
         case Request::disable:
-          if (s != DriveStatus::fault) s = DriveStatus::disabled;
+          if (s != hal::DriveStatus::fault) s = hal::DriveStatus::disabled;
           break;
         case Request::quickStop:
-          if (s == DriveStatus::enabled) s = DriveStatus::quickStop;
+          if (s == hal::DriveStatus::enabled) s = hal::DriveStatus::quickStop;
           break;
         case Request::faultReset:
-          if (s == DriveStatus::fault) s = DriveStatus::disabled;
+          if (s == hal::DriveStatus::fault) s = hal::DriveStatus::disabled;
           break;
         case Request::none: break;
       }
       const auto i = static_cast<Eigen::Index>(j);
       double v = 0.0;
-      if (s == DriveStatus::enabled) {
+      if (s == hal::DriveStatus::enabled) {
         v = std::clamp((target_[i] - position_[i]) / params_.timeConstant, -params_.maxVelocity, params_.maxVelocity);
       }
       velocity_[i] = v;
       position_[i] += v * dt;
-      if (s != DriveStatus::enabled) target_[i] = position_[i];  // no jump on the next enable
+      if (s != hal::DriveStatus::enabled) target_[i] = position_[i];  // no jump on the next enable
     }
     request_ = Request::none;
   }
 
-  void injectFault(std::size_t joint) noexcept { status_[joint] = DriveStatus::fault; }
+  void injectFault(std::size_t joint) noexcept { status_[joint] = hal::DriveStatus::fault; }
   void setLinkLost(bool lost) noexcept { linkLost_ = lost; }
 
  private:
   enum class Request { none, enable, disable, quickStop, faultReset };
-  DriveResult request(Request r) noexcept {
+  hal::DriveResult request(Request r) noexcept {
     request_ = r;
-    return DriveResult::ok;
+    return hal::DriveResult::ok;
   }
 
   SimJointDrivesParams params_;
   JointVector position_;
   JointVector target_;
   JointVector velocity_ = JointVector::Zero();
-  std::array<DriveStatus, kJointsPerArm> status_{};
+  std::array<hal::DriveStatus, hal::kJointsPerArm> status_{};
   Request request_ = Request::none;
   double time_ = 0.0;
   bool linkLost_ = false;
 };
 
-}  // namespace isc::hal
+}  // namespace isc::sim

@@ -7,12 +7,12 @@
 #include "drivers/virtuose/virtuose_wire.hpp"
 #include "hal/haptic_device.hpp"
 
-namespace isc::drivers {
+namespace isc::sim {
 
 class VirtuoseDeviceSimulator {
  public:
   /// config.peerPort is the PC driver's port; throws on socket failure.
-  VirtuoseDeviceSimulator(const UdpLinkConfig& config, const hal::Clock& clock);
+  VirtuoseDeviceSimulator(const drivers::UdpLinkConfig& config, const hal::Clock& clock);
 
   /// Sends one state datagram (position m/rad, velocity m/s/rad/s, buttons, fault).
   bool publish(const hal::HapticVector& position, const hal::HapticVector& velocity, hal::HapticButtons buttons,
@@ -23,12 +23,12 @@ class VirtuoseDeviceSimulator {
   hal::HapticVector appliedForce() const noexcept;
   bool commandLinkUp() const noexcept { return link_.linkUp(); }
 
-  const LinkCounters& counters() const noexcept { return link_.counters(); }
+  const drivers::LinkCounters& counters() const noexcept { return link_.counters(); }
   std::uint32_t session() const noexcept { return link_.session(); }
   std::uint16_t localPort() const noexcept { return link_.localPort(); }
 
  private:
-  DatagramLink<virtuose::wire::CommandPayload> link_;
+  drivers::DatagramLink<drivers::virtuose::wire::CommandPayload> link_;
 };
 
-}  // namespace isc::drivers
+}  // namespace isc::sim

@@ -1,34 +1,34 @@
-#include "drivers/can/inprocess_can_transport.hpp"
+#include "drivers/sim/inprocess_can_transport.hpp"
 
 #include <stdexcept>
 
-namespace isc::drivers {
+namespace isc::sim {
 
 InProcessCanTransport::InProcessCanTransport(std::span<const Cia402SimNodeParams> nodes) {
   if (nodes.size() > kMaxNodes) throw std::invalid_argument("InProcessCanTransport: more than 8 simulated nodes");
   for (const Cia402SimNodeParams& p : nodes) nodes_[count_++] = Cia402SimNode(p);
 }
 
-CanIo InProcessCanTransport::send(const CanFrame& frame) noexcept {
-  if (busOff_) return CanIo::busOff;
+drivers::CanIo InProcessCanTransport::send(const drivers::CanFrame& frame) noexcept {
+  if (busOff_) return drivers::CanIo::busOff;
   for (std::size_t i = 0; i < count_; ++i) nodes_[i].onFrame(frame, *this);
-  return CanIo::ok;
+  return drivers::CanIo::ok;
 }
 
-CanIo InProcessCanTransport::receive(CanFrame& frame) noexcept {
-  if (busOff_) return CanIo::busOff;
-  if (size_ == 0) return CanIo::wouldBlock;
+drivers::CanIo InProcessCanTransport::receive(drivers::CanFrame& frame) noexcept {
+  if (busOff_) return drivers::CanIo::busOff;
+  if (size_ == 0) return drivers::CanIo::wouldBlock;
   frame = queue_[head_];
   head_ = (head_ + 1) % kQueueCapacity;
   --size_;
-  return CanIo::ok;
+  return drivers::CanIo::ok;
 }
 
 void InProcessCanTransport::advance(double dt) noexcept {
   for (std::size_t i = 0; i < count_; ++i) nodes_[i].advance(dt, *this);
 }
 
-void InProcessCanTransport::deliver(const CanFrame& frame) noexcept {
+void InProcessCanTransport::deliver(const drivers::CanFrame& frame) noexcept {
   if (size_ == kQueueCapacity) {
     ++dropped_;
     return;
@@ -37,4 +37,4 @@ void InProcessCanTransport::deliver(const CanFrame& frame) noexcept {
   ++size_;
 }
 
-}  // namespace isc::drivers
+}  // namespace isc::sim

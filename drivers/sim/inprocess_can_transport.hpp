@@ -8,11 +8,11 @@
 #include <span>
 
 #include "drivers/can/can_transport.hpp"
-#include "drivers/can/cia402_sim_node.hpp"
+#include "drivers/sim/cia402_sim_node.hpp"
 
-namespace isc::drivers {
+namespace isc::sim {
 
-class InProcessCanTransport final : public CanTransport, private CanFrameSink {
+class InProcessCanTransport final : public drivers::CanTransport, private CanFrameSink {
  public:
   static constexpr std::size_t kMaxNodes = 8;
   static constexpr std::size_t kQueueCapacity = 256;
@@ -20,8 +20,8 @@ class InProcessCanTransport final : public CanTransport, private CanFrameSink {
   /// Throws std::invalid_argument for more than kMaxNodes nodes (start-up only).
   explicit InProcessCanTransport(std::span<const Cia402SimNodeParams> nodes);
 
-  CanIo send(const CanFrame& frame) noexcept override;
-  CanIo receive(CanFrame& frame) noexcept override;
+  drivers::CanIo send(const drivers::CanFrame& frame) noexcept override;
+  drivers::CanIo receive(drivers::CanFrame& frame) noexcept override;
 
   /// Advances every node by dt (s).
   void advance(double dt) noexcept;
@@ -29,20 +29,20 @@ class InProcessCanTransport final : public CanTransport, private CanFrameSink {
   Cia402SimNode& node(std::size_t i) noexcept { return nodes_[i]; }
   std::size_t nodeCount() const noexcept { return count_; }
   void injectFault(std::size_t i, std::uint16_t errorCode) noexcept { nodes_[i].injectFault(errorCode, *this); }
-  /// While set, send() and receive() report CanIo::busOff.
+  /// While set, send() and receive() report drivers::CanIo::busOff.
   void setBusOff(bool off) noexcept { busOff_ = off; }
   std::size_t droppedFrames() const noexcept { return dropped_; }
 
  private:
-  void deliver(const CanFrame& frame) noexcept override;
+  void deliver(const drivers::CanFrame& frame) noexcept override;
 
   std::array<Cia402SimNode, kMaxNodes> nodes_;
   std::size_t count_ = 0;
-  std::array<CanFrame, kQueueCapacity> queue_{};
+  std::array<drivers::CanFrame, kQueueCapacity> queue_{};
   std::size_t head_ = 0;
   std::size_t size_ = 0;
   std::size_t dropped_ = 0;
   bool busOff_ = false;
 };
 
-}  // namespace isc::drivers
+}  // namespace isc::sim

@@ -3,9 +3,9 @@
 // runs are reproducible to the bit.
 #include "hal/clock.hpp"
 
-namespace isc::hal {
+namespace isc::sim {
 
-class SimulatedClock final : public Clock {
+class SimulatedClock final : public hal::Clock {
  public:
   explicit SimulatedClock(double start = 0.0) noexcept : now_(start) {}
   double now() const noexcept override { return now_; }
@@ -16,4 +16,4 @@ class SimulatedClock final : public Clock {
   double now_;
 };
 
-}  // namespace isc::hal
+}  // namespace isc::sim
