@@ -3,15 +3,39 @@
 # it knows nothing of devices, sockets or threads.
 find_package(ccd REQUIRED)
 
-add_library(isc_control)
+# One explicit source list per target, in the target's CMakeLists.txt (the project's one
+# convention). control/math is header-only: fixed-size types and inline kernels.
+add_library(isc_control
+  camera/image_features.cpp
+  camera/camera_servo.cpp
+  corrector/corrector.cpp
+  corrector/force_cue.cpp
+  costs/joint_limit_cost.cpp
+  costs/singularity_cost.cpp
+  costs/collision_shape.cpp
+  costs/convex_distance.cpp
+  costs/collision_cost.cpp
+  costs/cost_sum.cpp
+  haptics/master_coupling.cpp
+  haptics/pspm_modulator.cpp
+  robot/viper_model.cpp
+  robot/viper_kinematics.cpp
+  robot/viper_ik.cpp
+  robot/manipulability.cpp
+  robot/wrist_jacobian.cpp
+  robot/joint_limits.cpp
+  robot/reach.cpp
+  trajectory/bspline_basis.cpp
+  trajectory/position_spline.cpp
+  trajectory/quaternion_spline.cpp
+  trajectory/trajectory.cpp
+  trajectory/sampling.cpp
+  trajectory/trajectory_parameters.cpp
+  trajectory/initial_trajectory.cpp
+  trajectory/motion_directions.cpp
+  trajectory/trajectory_editor.cpp
+  trajectory/along_trajectory_motion.cpp)
 add_library(isc::control ALIAS isc_control)
-
-# Each subfolder owns its source list, so parallel work on two subfolders never
-# edits the same file.
-file(GLOB isc_control_lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/sources.cmake")
-foreach(list IN LISTS isc_control_lists)
-  include("${list}")
-endforeach()
 
 target_include_directories(isc_control PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

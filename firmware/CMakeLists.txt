@@ -1,11 +1,22 @@
 # isc::firmware — owns the loop: reads the HAL, runs one control step, writes the
 # HAL. Also owns configuration loading (start-up only; may throw).
-add_library(isc_firmware)
+add_library(isc_firmware
+  config/config_error.cpp
+  config/toml_reader.cpp
+  config/robot_config.cpp
+  config/system_config.cpp
+  controller/shared_controller.cpp
+  loop/phase_timer.cpp
+  loop/firmware_loop.cpp
+  runtime/realtime.cpp
+  runtime/periodic_runner.cpp
+  runtime/provenance.cpp
+  runtime/housekeeper.cpp
+  safety/safety_supervisor.cpp
+  safety/stop_sequence.cpp
+  telemetry/telemetry_record.cpp
+  telemetry/telemetry_ring.cpp)
 add_library(isc::firmware ALIAS isc_firmware)
-file(GLOB isc_firmware_lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*/sources.cmake")
-foreach(list IN LISTS isc_firmware_lists)
-  include("${list}")
-endforeach()
 isc_embed_text(isc_firmware default_robot_config "${PROJECT_SOURCE_DIR}/config/robot/viper850.toml")
 isc_embed_text(isc_firmware default_system_config "${PROJECT_SOURCE_DIR}/config/sim.toml")
 target_include_directories(isc_firmware PUBLIC
@@ -18,7 +29,7 @@ install(TARGETS isc_firmware EXPORT iscTargets)
 
 # The simulated cell as a system config describes it: for the composition roots that run
 # one (isc-firmware with hal = "sim", isc-sim, isc-audit, the tests and benchmarks).
-add_library(isc_firmware_sim STATIC sim_setup.cpp)
+add_library(isc_firmware_sim STATIC sim_setup.cpp simulated_loop.cpp)
 target_link_libraries(isc_firmware_sim PUBLIC isc::firmware isc::sim PRIVATE isc_warnings)
 
 # The composition root: the only place that links the real drivers.

@@ -2,36 +2,100 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # Counts heap allocations (operator new and, outside sanitizer builds, malloc) so
-# tests can prove that real-time calls never allocate.
-add_library(isc_test_support STATIC support/alloc_counter.cpp support/test_data.cpp)
+# tests can prove that real-time calls never allocate; shared fixtures live here too.
+add_library(isc_test_support STATIC
+  support/alloc_counter.cpp
+  support/corrector_fixture.cpp
+  support/test_data.cpp)
 target_link_libraries(isc_test_support PUBLIC isc::control isc_heap_counter GTest::gtest PRIVATE isc_warnings)
 target_include_directories(isc_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(isc_test_support PUBLIC ISC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-# One test executable per top-level folder under test; each subfolder lists its
-# own files in sources.cmake (target_sources on the executable named there).
-function(isc_test_executable name folder)
-  file(GLOB lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*/sources.cmake"
-                                    "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/sources.cmake")
-  add_executable(${name})
-  foreach(list IN LISTS lists)
-    include("${list}")
-  endforeach()
+# One test executable per top-level folder under test (docs/architecture.md, "Build"):
+# its sources are listed here, by subfolder, so a file is never built by accident.
+function(isc_test_executable name)
+  add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE isc_test_support GTest::gtest_main GTest::gmock isc_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 if(ISC_BUILD_TESTS)
-  isc_test_executable(isc_control_tests control)
-  isc_test_executable(isc_firmware_tests firmware)
+  isc_test_executable(isc_control_tests
+    control/camera/camera_servo_test.cpp
+    control/corrector/corrector_test.cpp
+    control/corrector/force_cue_test.cpp
+    control/costs/collision_cost_test.cpp
+    control/costs/cost_sum_test.cpp
+    control/costs/joint_limit_cost_test.cpp
+    control/costs/singularity_cost_test.cpp
+    control/haptics/master_coupling_test.cpp
+    control/haptics/pspm_modulator_test.cpp
+    control/math/fast_trig_test.cpp
+    control/math/so3_test.cpp
+    control/robot/joint_limits_test.cpp
+    control/robot/manipulability_test.cpp
+    control/robot/reach_test.cpp
+    control/robot/viper_fk_test.cpp
+    control/robot/viper_ik_test.cpp
+    control/robot/wrist_jacobian_test.cpp
+    control/trajectory/along_trajectory_motion_test.cpp
+    control/trajectory/bspline_basis_test.cpp
+    control/trajectory/initial_trajectory_test.cpp
+    control/trajectory/motion_directions_test.cpp
+    control/trajectory/position_spline_test.cpp
+    control/trajectory/quaternion_spline_test.cpp
+    control/trajectory/trajectory_editor_test.cpp
+    control/trajectory/trajectory_test.cpp)
+
+  isc_test_executable(isc_hal_tests
+    hal/mocks_test.cpp)
+  target_link_libraries(isc_hal_tests PRIVATE isc::hal)
+
+  isc_test_executable(isc_drivers_tests
+    drivers/can/candump_socketcan_test.cpp
+    drivers/can/cia402_bus_test.cpp
+    drivers/can/cia402_test.cpp
+    drivers/clock/monotonic_clock_test.cpp
+    drivers/common/datagram_test.cpp
+    drivers/common/shared_memory_test.cpp
+    drivers/joint_udp/joint_udp_test.cpp
+    drivers/sim/cia402_sim_node_test.cpp
+    drivers/sim/inprocess_can_transport_test.cpp
+    drivers/sim/sim_devices_test.cpp
+    drivers/virtuose/virtuose_link_test.cpp
+    drivers/vision_shm/vision_shm_test.cpp
+    drivers/vision_shm/vision_sim_tool_test.cpp)
+  target_link_libraries(isc_drivers_tests PRIVATE isc::drivers isc::sim)
+  # The end-to-end vision tests run the isc-vision-sim tool and a plain C client of the
+  # writer API (C99, C linker; the C++ warning target does not apply to C).
+  add_dependencies(isc_drivers_tests isc-vision-sim)
+  target_compile_definitions(isc_drivers_tests PRIVATE ISC_VISION_SIM_PATH="$<TARGET_FILE:isc-vision-sim>")
+  add_executable(isc_vision_writer_c_client drivers/vision_shm/c_client.c)
+  target_link_libraries(isc_vision_writer_c_client PRIVATE isc::vision_writer)
+  target_compile_options(isc_vision_writer_c_client PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${ISC_WERROR}>:-Werror>)
+  set_target_properties(isc_vision_writer_c_client PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF LINKER_LANGUAGE C)
+  add_dependencies(isc_drivers_tests isc_vision_writer_c_client)
+  target_compile_definitions(isc_drivers_tests PRIVATE
+    ISC_VISION_C_CLIENT_PATH="$<TARGET_FILE:isc_vision_writer_c_client>")
+
+  isc_test_executable(isc_firmware_tests
+    firmware/config/robot_config_test.cpp
+    firmware/config/system_config_test.cpp
+    firmware/loop/closed_loop_test.cpp
+    firmware/loop/mocked_tick_test.cpp
+    firmware/loop/no_syscall_test.cpp
+    firmware/loop/stop_at_the_drives_test.cpp
+    firmware/runtime/realtime_test.cpp
+    firmware/safety/safety_supervisor_test.cpp
+    firmware/safety/stop_sequence_test.cpp
+    firmware/telemetry/telemetry_test.cpp)
   target_link_libraries(isc_firmware_tests PRIVATE isc::firmware isc_firmware_sim isc::drivers)
   target_compile_definitions(isc_firmware_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  isc_test_executable(isc_tools_tests tools)
+
+  isc_test_executable(isc_tools_tests
+    tools/heap_counter_test.cpp
+    tools/isc_kin_test.cpp)
   target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/drivers/sources.cmake")
-    isc_test_executable(isc_drivers_tests drivers)
-    target_link_libraries(isc_drivers_tests PRIVATE isc::drivers isc::sim)
-  endif()
 endif()
 
 if(ISC_BUILD_BENCHMARKS)
@@ -67,7 +131,7 @@ if(ISC_BUILD_TESTS)
   endforeach()
   add_test(NAME IscSim.Fault.loop_stall
            COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_loop_stall.toml
-                   fault:loop_stall:1.5:1.8 safety energy)
+                   fault:loop_stall:1.5:2.2 safety energy)
   # The service units stay hardened: systemd's own rating, OK (< 5.0) or better.
   find_program(ISC_SYSTEMD_ANALYZE systemd-analyze)
   if(ISC_SYSTEMD_ANALYZE)
@@ -80,6 +144,8 @@ if(ISC_BUILD_TESTS)
 endif()
 
 if(ISC_BUILD_TESTS)
+  add_test(NAME Build.EverySourceIsListed
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/build/every_source_listed_test.sh ${PROJECT_SOURCE_DIR})
   # Every executable's command line (--help, --version, exit 2) and the scripts' --help.
   add_test(NAME Tools.CommandLineContract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/cli_contract_test.sh ${PROJECT_SOURCE_DIR}
@@ -98,7 +164,10 @@ if(ISC_BUILD_TESTS)
     add_test(NAME RunDemo.OnAFreshClone
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/demo/run_demo_clone_test.sh ${PROJECT_SOURCE_DIR}
                      ${PROJECT_BINARY_DIR})
-    set_tests_properties(RunDemo.OnAFreshClone PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+    # The demo runs the embedded default unchanged, stall bound included (50 ms): alone, so
+    # that the other tests cannot starve it past that bound (on a 2-core CI machine, a CPU
+    # quota throttled for 100 ms does, and the firmware rightly stops).
+    set_tests_properties(RunDemo.OnAFreshClone PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
   endif()
   add_test(NAME IscRecord.DrainsTheFirmwaresTelemetryRing
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/record/isc_record_test.sh

@@ -49,9 +49,4 @@ target_link_libraries(isc-audit PRIVATE isc::firmware isc_firmware_sim isc_heap_
 target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)
 
-# Tools owned by other areas add their own folder with a CMakeLists.txt.
-foreach(tool vision_sim)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
-    add_subdirectory(${tool})
-  endif()
-endforeach()
+add_subdirectory(vision_sim)

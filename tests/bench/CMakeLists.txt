@@ -1,10 +1,13 @@
 find_package(benchmark REQUIRED)
-add_executable(isc_bench)
-file(GLOB lists CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.sources.cmake")
-foreach(list IN LISTS lists)
-  include("${list}")
-endforeach()
-target_link_libraries(isc_bench PRIVATE isc::control isc_test_support benchmark::benchmark_main isc_warnings)
+add_executable(isc_bench
+  corrector_bench.cpp
+  costs_bench.cpp
+  datagram_bench.cpp
+  kinematics_bench.cpp
+  tick_bench.cpp
+  trajectory_bench.cpp)
+target_link_libraries(isc_bench PRIVATE isc::control isc::firmware isc_firmware_sim isc::drivers isc_test_support
+                                        benchmark::benchmark_main isc_warnings)
 
 if(ISC_WITH_KDL)
   find_package(orocos_kdl QUIET)

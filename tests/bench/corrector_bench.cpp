@@ -5,8 +5,8 @@
 #include "control/corrector/force_cue.hpp"
 #include "control/haptics/master_coupling.hpp"
 #include "control/haptics/pspm_modulator.hpp"
-#include "tests/control/corrector/corrector_fixture.hpp"
-#include "tests/control/costs/test_scene.hpp"
+#include "tests/support/corrector_fixture.hpp"
+#include "tests/support/test_scene.hpp"
 
 namespace isc {
 namespace {

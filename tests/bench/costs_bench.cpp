@@ -6,7 +6,7 @@
 #include <random>
 
 #include "control/costs/cost_sum.hpp"
-#include "tests/control/costs/test_scene.hpp"
+#include "tests/support/test_scene.hpp"
 #include "tests/support/test_data.hpp"
 
 namespace isc {

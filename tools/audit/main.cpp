@@ -21,7 +21,8 @@
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/periodic_runner.hpp"
 #include "firmware/runtime/realtime.hpp"
-#include "firmware/sim_setup.hpp"
+#include "drivers/sim/sine_hand.hpp"
+#include "firmware/simulated_loop.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/heap_counter.hpp"
 
@@ -31,17 +32,6 @@ const char* const kFooter =
     "Exit codes: 0 every audited goal met (0 heap allocations, 0 page faults, 0 deadline misses in the\n"
     "loop); 1 a goal failed (named on stderr; --no-gate reports without failing) or the run failed;\n"
     "2 bad arguments. In --fast mode a deadline miss is a tick whose compute exceeded the period.";
-
-/// The operator keeps reshaping the trajectory and moving along it: every part works.
-struct BusyHand : isc::sim::HandScript {
-  isc::MasterVector travel;
-  explicit BusyHand(const isc::MasterVector& t) : travel(t) {}
-  isc::MasterVector target(double t) const noexcept override {
-    isc::MasterVector f;
-    f << 0.4 * std::sin(0.3 * t), 0.4 * std::sin(0.21 * t + 1.0), 0.3 * std::sin(0.17 * t + 2.0), 0.5 * std::sin(0.05 * t);
-    return (f.array() * travel.array()).matrix();
-  }
-};
 
 /// Every cost active: wide joint-limit bands, a singularity threshold above the
 /// configurations reached, a safety distance larger than the cell.
@@ -141,21 +131,16 @@ int main(int argc, char** argv) {
 
   try {
     isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);
-    config.telemetry.enabled = false;
     if (worst) makeWorstCase(config);
     if (periodUs > 0) {
       // As if the config said period_s (same range); PSPM's sample time follows it there.
       config.controller.period = static_cast<double>(periodUs) * 1e-6;
       config.controller.pspm.T = config.controller.period;
     }
-    const BusyHand hand(config.sim.deviceTravel);
-    isc::sim::SimCell cell(isc::simCellParameters(config), hand);
-    isc::TelemetryWriter* telemetryWriter = nullptr;
-    const std::uint32_t capacity = 4096;
-    std::vector<unsigned char> ring(isc::telemetryRingBytes(capacity));
-    isc::TelemetryWriter writer(ring.data(), capacity);
-    telemetryWriter = &writer;  // the telemetry phase writes a real ring
-    isc::FirmwareLoop loop(config, cell.devices(), telemetryWriter, isc::monotonicNanoseconds);
+    const isc::sim::SineHand hand = isc::sim::busyHand(config.sim.deviceTravel);
+    // The telemetry phase writes a real ring (in process memory).
+    isc::SimulatedLoop sim(config, hand, 4096, isc::monotonicNanoseconds);
+    isc::FirmwareLoop& loop = sim.loop();
     std::vector<std::string> warnings;
     if (realtime) {
       isc::RealtimeConfig rt = config.realtime;
@@ -170,17 +155,11 @@ int main(int argc, char** argv) {
     std::vector<std::array<std::int64_t, isc::kTickPhases>> phases(n);
     if (realtime) wake.resize(n);
     // Start-up: a few ticks before measuring (first vision sample, initial trajectory).
-    loop.start();
-    isc::sim::SimFaults none;
-    for (int k = 0; k < 200; ++k) {
-      loop.tick();
-      cell.advance(none);
-    }
+    sim.start(200);
     // The runner's callbacks are built before counting: std::function may allocate.
     std::size_t k = 0;
     const isc::PeriodicRunner::Tick tickOnce = [&](const isc::TickTiming& timing) {
-      loop.tick(timing);
-      cell.advance(none);
+      sim.tick({}, timing);
       return k + 1 < n;  // k counts the ticks recorded so far (the timing callback advances it)
     };
     const isc::PeriodicRunner::Timing record = [&](std::int64_t latency, std::int64_t) {
@@ -200,10 +179,9 @@ int main(int argc, char** argv) {
       misses = s.deadlineMisses;
     } else {
       for (; k < n; ++k) {
-        loop.tick();
+        sim.tick();
         total[k] = static_cast<double>(loop.phases().total()) / 1e3;
         phases[k] = loop.phases().durations();
-        cell.advance(none);
       }
       const double budgetUs = config.controller.period * 1e6;
       misses = static_cast<std::uint64_t>(std::count_if(total.begin(), total.end(), [&](double t) { return t > budgetUs; }));

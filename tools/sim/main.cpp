@@ -17,7 +17,7 @@
 #include "control/robot/viper_kinematics.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/provenance.hpp"
-#include "firmware/sim_setup.hpp"
+#include "firmware/simulated_loop.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/output_file.hpp"
 #include "tools/common/spawn.hpp"
@@ -117,10 +117,10 @@ int main(int argc, char** argv) {
     isc::tools::OutputFile csv(out + "/telemetry.csv");
     isc::tools::OutputFile costs(out + "/plan_costs.csv");
     isc::SystemConfig& config = scenario.system;
-    config.telemetry.enabled = false;  // isc-sim writes the CSV itself, lock-step
     const isc::sim::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
-    isc::sim::SimCell cell(isc::simCellParameters(config), hand);
-    isc::FirmwareLoop loop(config, cell.devices(), nullptr);
+    isc::SimulatedLoop sim(config, hand);
+    isc::FirmwareLoop& loop = sim.loop();
+    const isc::sim::SimCell& cell = sim.cell();
     const isc::ControllerConfig& cc = config.controller;
     const auto ticks = static_cast<std::uint64_t>(std::llround(scenario.duration / cc.period));
     const std::string_view header = isc::telemetryCsvHeader();
@@ -148,7 +148,7 @@ int main(int argc, char** argv) {
         // The firmware's process stopped: the world goes on without a tick, and the next tick
         // is told how many periods it missed, as the real-time runner would.
         const auto missed = static_cast<std::uint64_t>(std::llround(stall / cc.period));
-        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) cell.advance(isc::faultsAt(scenario.faults, cell.time()));
+        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) sim.advanceCell(isc::faultsAt(scenario.faults, cell.time()));
         if (k >= ticks) break;
         timing.missedPeriods = missed;
       }
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
         snap["gripper_z"] = point(cell.gripperPose().R.col(2));
         snapshots.push_back(std::move(snap));
       }
-      cell.advance(isc::faultsAt(scenario.faults, t));
+      sim.advanceCell(isc::faultsAt(scenario.faults, t));
       if (!csv.ok() || !costs.ok()) break;  // reported below, with the file's name
     }
     if (!csv.close()) throw std::runtime_error(csv.error());

@@ -9,7 +9,7 @@
 
 #include "control/math/so3.hpp"
 #include "control/robot/manipulability.hpp"
-#include "tests/control/corrector/corrector_fixture.hpp"
+#include "tests/support/corrector_fixture.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "control/trajectory/trajectory_editor.hpp"
-#include "tests/control/corrector/corrector_fixture.hpp"
+#include "tests/support/corrector_fixture.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc {

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "control/robot/manipulability.hpp"
-#include "tests/control/costs/test_scene.hpp"
+#include "tests/support/test_scene.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/support/test_data.hpp"
 

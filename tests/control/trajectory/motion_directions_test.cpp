@@ -6,7 +6,7 @@
 
 #include "control/math/so3.hpp"
 #include "control/trajectory/initial_trajectory.hpp"
-#include "tests/control/trajectory/random_trajectory.hpp"
+#include "tests/support/random_trajectory.hpp"
 
 namespace isc {
 namespace {

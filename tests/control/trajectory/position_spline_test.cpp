@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "tests/control/trajectory/random_trajectory.hpp"
+#include "tests/support/random_trajectory.hpp"
 
 namespace isc {
 namespace {

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "control/math/so3.hpp"
-#include "tests/control/trajectory/random_trajectory.hpp"
+#include "tests/support/random_trajectory.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc {

@@ -245,19 +245,6 @@ TEST_F(Cia402BusTest, EmcyErrorResetCodeIsNotAFault) {
   EXPECT_TRUE(s.allEnabled());
 }
 
-TEST(InProcessCanTransport, AFullReceiveQueueDropsAndCounts) {
-  std::array<sim::Cia402SimNodeParams, 1> one{};
-  one[0].nodeId = 1;
-  sim::InProcessCanTransport bus{one};
-  ASSERT_EQ(bus.send(cia402::makeNmt(cia402::kNmtStart, 1)), CanIo::ok);
-  for (int k = 0; k < 300; ++k) bus.send(cia402::makeSync());  // one TPDO each, nobody reading
-  EXPECT_EQ(bus.droppedFrames(), 300u - sim::InProcessCanTransport::kQueueCapacity);
-  CanFrame f;
-  std::size_t n = 0;
-  while (bus.receive(f) == CanIo::ok) ++n;
-  EXPECT_EQ(n, sim::InProcessCanTransport::kQueueCapacity);
-}
-
 TEST(Cia402BusConfig, IsValidatedAtStartUp) {
   std::array<sim::Cia402SimNodeParams, 0> none{};
   sim::InProcessCanTransport transport{none};

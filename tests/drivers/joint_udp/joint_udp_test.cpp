@@ -7,7 +7,7 @@
 #include "drivers/joint_udp/joint_udp_drives.hpp"
 #include "drivers/sim/joint_udp_drive_simulator.hpp"
 #include "drivers/sim/simulated_clock.hpp"
-#include "tests/drivers/support/udp_proxy.hpp"
+#include "tests/support/udp_proxy.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc::drivers {

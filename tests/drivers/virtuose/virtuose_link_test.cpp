@@ -13,7 +13,7 @@
 #include "drivers/sim/virtuose_device_simulator.hpp"
 #include "drivers/virtuose/virtuose_udp_device.hpp"
 #include "drivers/sim/simulated_clock.hpp"
-#include "tests/drivers/support/udp_proxy.hpp"
+#include "tests/support/udp_proxy.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc::drivers {

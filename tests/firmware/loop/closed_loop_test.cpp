@@ -7,48 +7,35 @@
 
 #include "control/robot/viper_kinematics.hpp"
 #include "firmware/loop/firmware_loop.hpp"
-#include "firmware/sim_setup.hpp"
+#include "drivers/sim/scripted_hand.hpp"
+#include "firmware/simulated_loop.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 namespace isc {
 namespace {
 
-/// A hand that holds still except λ_u = lambdaU from `from` seconds on.
-struct ForwardHand : sim::HandScript {
-  double from = 1e9;
-  double lambdaU = 0.0;
-  Vec3 lambda = Vec3::Zero();
-  double lambdaFrom = 1e9, lambdaTo = 1e9;
-  double travel = 0.1;  // m per unit λ (K_λ = 10 /m)
-  double travelU = 1.0;
-  MasterVector target(double t) const noexcept override {
-    MasterVector y = MasterVector::Zero();
-    if (t >= lambdaFrom && t < lambdaTo) y.head<3>() = lambda * travel;
-    if (t >= from) y[3] = lambdaU * travelU;
-    return y;
-  }
-};
-
+/// The closed loop, lock-step, under a scripted hand; every tick's record kept.
 struct CellRun {
   SystemConfig config = defaultSystemConfig();
-  ForwardHand hand;
-  std::unique_ptr<sim::SimCell> cell;
-  std::unique_ptr<FirmwareLoop> loop;
+  std::vector<sim::HandWindow> hand;  // fractions of the device's travel (docs/simulation.md)
+  SimulatedLoop::WrapDevices wrapDevices;
+  std::unique_ptr<sim::ScriptedHand> script;
+  std::unique_ptr<SimulatedLoop> sim;
   sim::SimFaults faults;
   std::vector<TelemetryRecord> records;
 
   void build() {
-    config.telemetry.enabled = false;
-    cell = std::make_unique<sim::SimCell>(simCellParameters(config), hand);
-    loop = std::make_unique<FirmwareLoop>(config, cell->devices(), nullptr);
-    loop->start();
+    script = std::make_unique<sim::ScriptedHand>(hand, config.sim.deviceTravel);
+    sim = std::make_unique<SimulatedLoop>(config, *script, 0, nullptr, wrapDevices);
+    sim->start();
   }
+  FirmwareLoop& loop() { return sim->loop(); }
+  sim::SimCell& cell() { return sim->cell(); }
   void runFor(double seconds) {
     const auto ticks = static_cast<long>(std::lround(seconds / config.controller.period));
     for (long k = 0; k < ticks; ++k) {
-      loop->tick();
-      records.push_back(loop->lastRecord());
-      cell->advance(faults);
+      sim->tick(faults);
+      records.push_back(sim->loop().lastRecord());
     }
   }
 };
@@ -57,7 +44,7 @@ TEST(ClosedLoop, GivenAnIdleOperatorWhenTheCellRunsThenNothingMovesAndNoFaultIsR
   CellRun run;
   run.build();
   run.runFor(3.0);
-  EXPECT_EQ(run.loop->controller().phase(), ControllerPhase::kRunning);
+  EXPECT_EQ(run.loop().controller().phase(), ControllerPhase::kRunning);
   const TelemetryRecord& last = run.records.back();
   EXPECT_EQ(last.fault, 0) << "fault " << last.fault;
   EXPECT_NEAR(last.u, 0.0, 1e-12);
@@ -68,14 +55,13 @@ TEST(ClosedLoop, GivenAnIdleOperatorWhenTheCellRunsThenNothingMovesAndNoFaultIsR
 
 TEST(ClosedLoop, GivenTheOperatorPushesForwardWhenItRunsThenTheGripperReachesThePreGraspPose) {
   CellRun run;
-  run.hand.from = 1.0;
-  run.hand.lambdaU = 1.0;
+  run.hand.push_back({.from = 1.0, .to = 1e9, .lambdaU = 1.0});
   run.build();
   run.runFor(25.0);
   const TelemetryRecord& last = run.records.back();
   ASSERT_NEAR(last.u, 1.0, 1e-9) << "fault " << last.fault;
-  const Pose g = run.cell->gripperPose();
-  const Pose& o = run.cell->objectPose();
+  const Pose g = run.cell().gripperPose();
+  const Pose& o = run.cell().objectPose();
   const Vec3 toObject = o.p - g.p;
   EXPECT_NEAR(toObject.norm(), run.config.controller.trajectory.approachDistance, 5e-3);
   EXPECT_LT(std::acos(std::clamp(g.R.col(2).dot(toObject.normalized()), -1.0, 1.0)), 2.0 * M_PI / 180.0);
@@ -98,14 +84,12 @@ TEST(ClosedLoop, GivenVisionDropsOutThenEditsFreezeThenTheArmsStop) {
   EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kVisionStale));
   run.runFor(0.5);
   EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kVisionLost));
-  EXPECT_EQ(run.loop->safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(run.loop().safety().state(), SafetyState::kSafeStop);
 }
 
 TEST(ClosedLoop, GivenTheHapticLinkIsLostThenTheForceIsZeroAndTheSlaveHolds) {
   CellRun run;
-  run.hand.lambdaFrom = 0.5;
-  run.hand.lambdaTo = 100.0;
-  run.hand.lambda = Vec3(0.0, 0.5, 0.0);
+  run.hand.push_back({.from = 0.5, .to = 100.0, .lambda = Vec3(0.0, 0.5, 0.0)});
   run.build();
   run.runFor(2.0);
   run.faults.hapticLinkLoss = true;
@@ -116,10 +100,10 @@ TEST(ClosedLoop, GivenTheHapticLinkIsLostThenTheForceIsZeroAndTheSlaveHolds) {
   EXPECT_EQ(shortLoss.fault, static_cast<int>(FaultCode::kHapticLinkLost));
   for (const double t : shortLoss.tau) EXPECT_EQ(t, 0.0);
   for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(shortLoss.qcmd[j], held.qcmd[j]);
-  EXPECT_EQ(run.loop->safety().state(), SafetyState::kNormal);
+  EXPECT_EQ(run.loop().safety().state(), SafetyState::kNormal);
   run.runFor(0.5);  // longer than haptic_loss_stop_ms: an e-stop could have gone unseen, so it latches
-  EXPECT_EQ(run.loop->safety().state(), SafetyState::kSafeStop);
-  EXPECT_EQ(run.loop->safety().latchedCause(), FaultCode::kHapticLinkLost);
+  EXPECT_EQ(run.loop().safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(run.loop().safety().latchedCause(), FaultCode::kHapticLinkLost);
   for (const double t : run.records.back().tau) EXPECT_EQ(t, 0.0);
 }
 
@@ -129,9 +113,9 @@ TEST(ClosedLoop, GivenADriveFaultThenEveryDriveQuickStops) {
   run.runFor(2.0);
   run.faults.driveFault = true;
   run.runFor(0.01);
-  EXPECT_EQ(run.loop->safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(run.loop().safety().state(), SafetyState::kSafeStop);
   EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kDriveFault));
-  const hal::JointDriveState camera = run.cell->devices().cameraArm.read();
+  const hal::JointDriveState camera = run.cell().devices().cameraArm.read();
   for (const hal::DriveStatus s : camera.status) EXPECT_EQ(s, hal::DriveStatus::quickStop);
 }
 
@@ -150,15 +134,14 @@ struct PoisonedHaptic : hal::HapticDevice {
 
 TEST(ClosedLoop, GivenNonFiniteInputsThenNoNanReachesAWriteAndTheFaultIsFlagged) {
   CellRun run;
-  run.config.telemetry.enabled = false;
-  run.cell = std::make_unique<sim::SimCell>(simCellParameters(run.config), run.hand);
-  Devices d = run.cell->devices();
-  PoisonedHaptic poisoned(d.haptic);
-  run.loop = std::make_unique<FirmwareLoop>(run.config, Devices{poisoned, d.gripperArm, d.cameraArm, d.vision, d.clock},
-                                            nullptr);
-  run.loop->start();
+  std::unique_ptr<PoisonedHaptic> poisoned;
+  run.wrapDevices = [&poisoned](const Devices& d) {
+    poisoned = std::make_unique<PoisonedHaptic>(d.haptic);
+    return Devices{*poisoned, d.gripperArm, d.cameraArm, d.vision, d.clock};
+  };
+  run.build();
   run.runFor(1.0);
-  poisoned.poison = true;
+  poisoned->poison = true;
   run.runFor(0.5);
   const TelemetryRecord& last = run.records.back();
   EXPECT_EQ(last.fault, static_cast<int>(FaultCode::kNonFiniteInput));
@@ -173,10 +156,7 @@ TEST(ClosedLoop, TheTickDoesNotAllocate) {
   run.build();
   run.runFor(1.0);
   test::NoAllocGuard guard;
-  for (int k = 0; k < 200; ++k) {
-    run.loop->tick();
-    run.cell->advance(run.faults);
-  }
+  for (int k = 0; k < 200; ++k) run.sim->tick(run.faults);
   EXPECT_EQ(guard.allocations(), 0u);
 }
 

@@ -18,7 +18,7 @@
 #include "drivers/sim/sim_haptic_device.hpp"
 #include "drivers/sim/sim_vision_pose_source.hpp"
 #include "drivers/sim/simulated_clock.hpp"
-#include "tests/drivers/support/udp_proxy.hpp"
+#include "tests/support/udp_proxy.hpp"
 
 namespace isc {
 namespace {

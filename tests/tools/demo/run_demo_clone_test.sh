@@ -19,7 +19,9 @@ if snapshot=$(git -C "$src" stash create) && [[ -n $snapshot ]]; then
   git -C "$work/clone" checkout --quiet "$snapshot"
 fi
 [[ ! -e $work/clone/out ]] || fail "a clone already has out/"
-ISC_DEMO_BIN="$bin" "$work/clone/tools/run-demo" >"$work/log" 2>&1 || { tail -30 "$work/log"; fail "run-demo exited $?"; }
+rc=0
+ISC_DEMO_BIN="$bin" "$work/clone/tools/run-demo" >"$work/log" 2>&1 || rc=$?
+[[ $rc -eq 0 ]] || { tail -30 "$work/log"; fail "run-demo exited $rc"; }
 for f in summary.json commands_cues_costs.png scene.png telemetry.csv; do
   [[ -s $work/clone/out/experiment2/$f ]] || { tail -30 "$work/log"; fail "out/experiment2/$f not written"; }
 done

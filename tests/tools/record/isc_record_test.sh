@@ -13,7 +13,11 @@ trap 'rm -rf "$dir"; rm -f "/dev/shm/${name#/}"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 # Its own ring; the stall bound raised: a loaded test machine must not turn these checks into stall stops.
 sed -e "s|^shm_name = .*|shm_name = \"$name\"|" -e "s|^stall_limit_ms = .*|stall_limit_ms = 1000|" -e "s|^deadline_miss_limit = .*|deadline_miss_limit = 1000|" "$config_src" > "$dir/cell.toml"
-wait_for_ring() { for _ in $(seq 100); do [[ -e "/dev/shm/${name#/}" ]] && return 0; sleep 0.02; done; }
+# Up to 10 s: a loaded machine can take seconds to start the firmware.
+wait_for_ring() {
+  for _ in $(seq 500); do [[ -e "/dev/shm/${name#/}" ]] && return 0; sleep 0.02; done
+  cat "$dir/firmware.log"; fail "the firmware did not create its ring within 10 s"
+}
 
 "$firmware" --config "$dir/cell.toml" --duration 2 > "$dir/firmware.log" 2>&1 &
 fw=$!

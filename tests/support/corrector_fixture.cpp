@@ -1,4 +1,4 @@
-#include "tests/control/corrector/corrector_fixture.hpp"
+#include "tests/support/corrector_fixture.hpp"
 
 #include <vector>
 

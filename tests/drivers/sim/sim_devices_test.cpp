@@ -1,30 +1,32 @@
-// The hal/ simulated backends and mocks: the behaviour the firmware tests rely on.
-#include <gmock/gmock.h>
+// The simulated HAL devices (drivers/sim): the behaviour the firmware tests rely on.
 #include <gtest/gtest.h>
 
-#include "drivers/clock/monotonic_clock.hpp"
-#include "hal/mocks/mock_clock.hpp"
-#include "hal/mocks/mock_haptic_device.hpp"
-#include "hal/mocks/mock_joint_drives.hpp"
-#include "hal/mocks/mock_vision_pose_source.hpp"
 #include "drivers/sim/sim_haptic_device.hpp"
 #include "drivers/sim/sim_joint_drives.hpp"
 #include "drivers/sim/sim_vision_pose_source.hpp"
 #include "drivers/sim/simulated_clock.hpp"
 #include "tests/support/alloc_counter.hpp"
 
-namespace isc::hal {
+namespace isc::sim {
 namespace {
 
-using ::testing::Return;
+using hal::DriveResult;
+using hal::DriveStatus;
+using hal::HapticCommand;
+using hal::HapticLinkStatus;
+using hal::HapticState;
+using hal::HapticWriteResult;
+using hal::VisionReading;
+using hal::VisionReadStatus;
+using hal::VisionSample;
 
 TEST(SimJointDrives, GivenEnabledWhenSteppedThenFollowsTargetWithinVelocityLimit) {
-  sim::SimJointDrives drives({0.02, 1.0});
-  EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
+  SimJointDrives drives({0.02, 1.0});
+  EXPECT_EQ(drives.enable(), DriveResult::ok);
   drives.step(0.001);
   ASSERT_TRUE(drives.read().allEnabled());
   JointVector target = JointVector::Constant(0.5);
-  EXPECT_EQ(drives.writePositionTargets(target), hal::DriveResult::ok);
+  EXPECT_EQ(drives.writePositionTargets(target), DriveResult::ok);
   test::NoAllocGuard guard;
   double maxSpeed = 0.0;
   for (int k = 0; k < 2000; ++k) {
@@ -37,25 +39,25 @@ TEST(SimJointDrives, GivenEnabledWhenSteppedThenFollowsTargetWithinVelocityLimit
 }
 
 TEST(SimJointDrives, GivenDisabledWhenTargetWrittenThenHolds) {
-  sim::SimJointDrives drives;
-  EXPECT_EQ(drives.writePositionTargets(JointVector::Constant(1.0)), hal::DriveResult::ok);
+  SimJointDrives drives;
+  EXPECT_EQ(drives.writePositionTargets(JointVector::Constant(1.0)), DriveResult::ok);
   for (int k = 0; k < 100; ++k) drives.step(0.001);
   EXPECT_EQ(drives.read().position, JointVector::Zero());
   EXPECT_EQ(drives.writePositionTargets(JointVector::Constant(std::nan(""))), DriveResult::rejected);
 }
 
 TEST(SimJointDrives, FaultNeedsResetThenEnable) {
-  sim::SimJointDrives drives;
-  EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
+  SimJointDrives drives;
+  EXPECT_EQ(drives.enable(), DriveResult::ok);
   drives.step(0.001);
   drives.injectFault(2);
-  EXPECT_EQ(drives.enable(), hal::DriveResult::ok);
+  EXPECT_EQ(drives.enable(), DriveResult::ok);
   drives.step(0.001);
   EXPECT_EQ(drives.read().status[2], DriveStatus::fault);
-  EXPECT_EQ(drives.faultReset(), hal::DriveResult::ok);
+  EXPECT_EQ(drives.faultReset(), DriveResult::ok);
   drives.step(0.001);
   EXPECT_EQ(drives.read().status[2], DriveStatus::disabled);
-  EXPECT_EQ(drives.quickStop(), hal::DriveResult::ok);
+  EXPECT_EQ(drives.quickStop(), DriveResult::ok);
   drives.step(0.001);
   EXPECT_EQ(drives.read().status[0], DriveStatus::quickStop);
   drives.setLinkLost(true);
@@ -63,7 +65,7 @@ TEST(SimJointDrives, FaultNeedsResetThenEnable) {
 }
 
 TEST(SimVisionPoseSource, ReportsEachSampleOnce) {
-  sim::SimVisionPoseSource vision;
+  SimVisionPoseSource vision;
   EXPECT_EQ(vision.latest().status, VisionReadStatus::noSample);
   VisionSample s;
   s.sequence = 7;
@@ -75,7 +77,7 @@ TEST(SimVisionPoseSource, ReportsEachSampleOnce) {
 }
 
 TEST(SimHapticDevice, KeepsStateAndRefusesNonFiniteForce) {
-  sim::SimHapticDevice device;
+  SimHapticDevice device;
   HapticState s;
   s.position << 0.01, 0.02, 0.03, 0.4;
   s.status = HapticLinkStatus::ok;
@@ -90,44 +92,10 @@ TEST(SimHapticDevice, KeepsStateAndRefusesNonFiniteForce) {
 }
 
 TEST(SimulatedClock, AdvancesOnlyByHand) {
-  sim::SimulatedClock clock(10.0);
+  SimulatedClock clock(10.0);
   clock.advance(0.001);
   EXPECT_DOUBLE_EQ(clock.now(), 10.001);
 }
 
-TEST(MonotonicClock, NeverGoesBackwardsAndDoesNotAllocate) {
-  const drivers::MonotonicClock clock;
-  test::NoAllocGuard guard;
-  double previous = clock.now();
-  bool monotonic = true;
-  for (int k = 0; k < 10000; ++k) {
-    const double t = clock.now();
-    monotonic = monotonic && t >= previous;
-    previous = t;
-  }
-  EXPECT_EQ(guard.allocations(), 0u);
-  EXPECT_TRUE(monotonic);
-  EXPECT_GT(previous, 0.0);
-}
-
-TEST(HalMocks, AreUsableThroughTheInterfaces) {
-  MockClock clock;
-  MockHapticDevice haptic;
-  MockJointDrives drives;
-  MockVisionPoseSource vision;
-  EXPECT_CALL(clock, now()).WillOnce(Return(1.5));
-  EXPECT_CALL(haptic, write(::testing::_)).WillOnce(Return(HapticWriteResult::ioError));
-  EXPECT_CALL(drives, enable()).WillOnce(Return(DriveResult::ok));
-  EXPECT_CALL(vision, latest()).WillOnce(Return(VisionReading{}));
-  const Clock& c = clock;
-  HapticDevice& h = haptic;
-  JointDrives& d = drives;
-  VisionPoseSource& v = vision;
-  EXPECT_EQ(c.now(), 1.5);
-  EXPECT_EQ(h.write({}), HapticWriteResult::ioError);
-  EXPECT_EQ(d.enable(), DriveResult::ok);
-  EXPECT_EQ(v.latest().status, VisionReadStatus::noSample);
-}
-
 }  // namespace
-}  // namespace isc::hal
+}  // namespace isc::sim

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "tests/control/trajectory/random_trajectory.hpp"
+#include "tests/support/random_trajectory.hpp"
 
 namespace isc {
 namespace {

@@ -1,1 +1,0 @@
-# control/math is header-only: fixed-size types and inline kernels.

@@ -1,2 +1,0 @@
-target_sources(isc_firmware PRIVATE
-  ${CMAKE_CURRENT_LIST_DIR}/shared_controller.cpp)

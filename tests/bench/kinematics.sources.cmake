@@ -1,1 +1,0 @@
-target_sources(isc_bench PRIVATE ${CMAKE_CURRENT_LIST_DIR}/kinematics_bench.cpp)
