@@ -9,8 +9,13 @@ add_custom_target(isc_build_info_generate
           -DVERSION=${PROJECT_VERSION} -P "${PROJECT_SOURCE_DIR}/cmake/IscBuildInfoScript.cmake"
   COMMENT "Reading the git commit for build_info.cpp"
   VERBATIM)
-add_library(isc_build_info STATIC "${ISC_BUILD_INFO_CPP}")
+# cpu_level.cpp checks, before main, that the CPU has the level the rest was compiled for;
+# it is compiled for the baseline level itself (the last -march wins).
+add_library(isc_build_info STATIC "${ISC_BUILD_INFO_CPP}" "${PROJECT_SOURCE_DIR}/firmware/runtime/cpu_level.cpp")
+set_source_files_properties("${PROJECT_SOURCE_DIR}/firmware/runtime/cpu_level.cpp" PROPERTIES
+  COMPILE_OPTIONS "-march=x86-64;-mtune=generic" COMPILE_DEFINITIONS "ISC_CPU_LEVEL=\"${ISC_CPU}\"")
 add_dependencies(isc_build_info isc_build_info_generate)
+target_link_libraries(isc_build_info PRIVATE isc_warnings)
 target_include_directories(isc_build_info PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)

@@ -52,8 +52,10 @@ int main(int argc, char** argv) {
   try {
     const isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);
     const isc::Provenance provenance = isc::makeProvenance(config.sourceText, {});
-    std::printf("isc-firmware: isc %s, commit %s, config %s (sha256 %s), hal = \"%s\", started %s\n",
-                provenance.iscVersion.c_str(), provenance.gitCommit.c_str(), config.file.c_str(),
+    std::printf("isc-firmware: isc %s, commit %s, for %s, config %s (sha256 %s), hal = \"%s\", started %s\n",
+                provenance.iscVersion.c_str(), provenance.gitCommit.c_str(),
+                provenance.cpuLevel.empty() ? "the compiler's default CPU level" : provenance.cpuLevel.c_str(),
+                config.file.c_str(),
                 provenance.systemConfigSha256.c_str(), config.hal.c_str(), provenance.startedUtc.c_str());
     std::fflush(stdout);
     const bool onCell = config.hal == "hardware";

@@ -12,15 +12,16 @@ target_include_directories(isc_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(isc_test_support PUBLIC ISC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # One test executable per top-level folder under test (docs/architecture.md, "Build"):
-# its sources are listed here, by subfolder, so a file is never built by accident.
-function(isc_test_executable name)
+# its sources are listed here, by subfolder, so a file is never built by accident. Its tests
+# carry the folder's name as a label (ctest -L control: what the portable tree runs).
+function(isc_test_executable name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE isc_test_support GTest::gtest_main GTest::gmock isc_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endfunction()
 
 if(ISC_BUILD_TESTS)
-  isc_test_executable(isc_control_tests
+  isc_test_executable(isc_control_tests control
     control/camera/camera_servo_test.cpp
     control/corrector/corrector_test.cpp
     control/corrector/force_cue_test.cpp
@@ -47,11 +48,11 @@ if(ISC_BUILD_TESTS)
     control/trajectory/trajectory_editor_test.cpp
     control/trajectory/trajectory_test.cpp)
 
-  isc_test_executable(isc_hal_tests
+  isc_test_executable(isc_hal_tests hal
     hal/mocks_test.cpp)
   target_link_libraries(isc_hal_tests PRIVATE isc::hal)
 
-  isc_test_executable(isc_drivers_tests
+  isc_test_executable(isc_drivers_tests drivers
     drivers/can/candump_socketcan_test.cpp
     drivers/can/cia402_bus_test.cpp
     drivers/can/cia402_test.cpp
@@ -78,13 +79,14 @@ if(ISC_BUILD_TESTS)
   target_compile_definitions(isc_drivers_tests PRIVATE
     ISC_VISION_C_CLIENT_PATH="$<TARGET_FILE:isc_vision_writer_c_client>")
 
-  isc_test_executable(isc_firmware_tests
+  isc_test_executable(isc_firmware_tests firmware
     firmware/config/robot_config_test.cpp
     firmware/config/system_config_test.cpp
     firmware/loop/closed_loop_test.cpp
     firmware/loop/mocked_tick_test.cpp
     firmware/loop/no_syscall_test.cpp
     firmware/loop/stop_at_the_drives_test.cpp
+    firmware/runtime/cpu_level_test.cpp
     firmware/runtime/realtime_test.cpp
     firmware/safety/safety_supervisor_test.cpp
     firmware/safety/stop_sequence_test.cpp
@@ -92,7 +94,7 @@ if(ISC_BUILD_TESTS)
   target_link_libraries(isc_firmware_tests PRIVATE isc::firmware isc_firmware_sim isc::drivers)
   target_compile_definitions(isc_firmware_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-  isc_test_executable(isc_tools_tests
+  isc_test_executable(isc_tools_tests tools
     tools/heap_counter_test.cpp
     tools/isc_kin_test.cpp)
   target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli)
@@ -140,6 +142,22 @@ if(ISC_BUILD_TESTS)
                COMMAND ${ISC_SYSTEMD_ANALYZE} security --offline=true --threshold=49
                        ${PROJECT_SOURCE_DIR}/config/systemd/${unit}.service)
     endforeach()
+  endif()
+endif()
+
+# The CPU level (docs/timing.md, "CPU level"), on an emulated older CPU when QEMU's user
+# mode is installed: a build for AVX2 refuses it with a message, and the portable build's
+# control tests pass on it.
+find_program(ISC_QEMU_X86_64 qemu-x86_64)
+if(ISC_BUILD_TESTS AND ISC_QEMU_X86_64)
+  if(ISC_CPU MATCHES "^x86-64-v[34]$")
+    add_test(NAME CpuLevel.AnOlderCpuIsRefusedWithAMessage
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/runtime/older_cpu_test.sh ${ISC_QEMU_X86_64}
+                     $<TARGET_FILE:isc-kin> ${ISC_CPU})
+  elseif(ISC_CPU STREQUAL "x86-64")
+    add_test(NAME CpuLevel.ControlTestsOnACpuWithoutAvx
+             COMMAND ${ISC_QEMU_X86_64} -cpu Nehalem $<TARGET_FILE:isc_control_tests> --gtest_brief=1)
+    set_tests_properties(CpuLevel.ControlTestsOnACpuWithoutAvx PROPERTIES LABELS control TIMEOUT 300)
   endif()
 endif()
 

@@ -55,8 +55,8 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
       tcpIsOffset_(gripperToFlange_.R == Mat3::Identity()) {}
 
 void Corrector::placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept {
-  // base · tool (the gripper pose) · gT_f formed in place: poses returned by value and
-  // copied along stalled on store forwarding (a 3×3 written column by column, read at once).
+  // base · tool (the gripper pose) · gT_f formed in place, not returned by value and copied
+  // along (docs/timing.md, "Store forwarding").
   out.gripperPoint.noalias() = base.R * tool.p;
   out.gripperPoint += base.p;
   if (tcpIsOffset_) {

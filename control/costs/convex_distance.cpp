@@ -418,8 +418,8 @@ PlacedShape placeShape(const CollisionShape& shape, const Pose& base_T_owner, co
 
 void placeShapeInto(PlacedShape& s, const CollisionShape& shape, const Pose& base_T_owner,
                     const Vec3& bounding_centre, double bounding_radius) noexcept {
-  // base_T_owner * placement formed in place: a local pose copied into s stalled on store
-  // forwarding (a 3×3 written column by column, then read back at once).
+  // base_T_owner * placement formed in place, not as a local pose copied into s
+  // (docs/timing.md, "Store forwarding").
   s.R.noalias() = base_T_owner.R * shape.placement.R;
   s.p.noalias() = base_T_owner.R * shape.placement.p;
   s.p += base_T_owner.p;

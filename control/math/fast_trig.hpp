@@ -1,12 +1,14 @@
 #pragma once
 // sin and cos together (and atan2), inline and branch-free, without a libm call: forward
-// kinematics needs six pairs per call, and glibc's cost ~13 ns a pair here (a third
-// of FK's budget); the batched form below computes all six in ~13 ns with AVX2. Accuracy: within
-// 1 ulp of the correctly rounded result for |x| < 1e6 (tested against std::sin and
-// std::cos); larger or non-finite arguments fall back to libm.
+// kinematics needs six pairs per call and the IK six atan2 per solve, and glibc's are calls
+// with data-dependent paths (docs/timing.md, "Kernels"). Accuracy: within 1 ulp of the
+// correctly rounded result for |x| < 1e6 (tested against std::sin and std::cos); larger or
+// non-finite arguments fall back to libm.
 #include <bit>
 #include <cmath>
 #include <cstdint>
+
+#include "control/math/simd.hpp"
 
 namespace isc {
 
@@ -29,9 +31,6 @@ inline constexpr double kPio2Hi = 1.57079632673412561417e+00;
 inline constexpr double kPio2Mid = 6.07710050630396597660e-11;
 inline constexpr double kPio2Lo = 2.02226624879595063154e-21;
 inline constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-// Adding 1.5 * 2^52 rounds to the nearest integer (default rounding mode) and leaves
-// that integer in the low mantissa bits, with no libm call and no int conversion.
-inline constexpr double kRoundMagic = 6755399441055744.0;
 inline constexpr double kLargest = 1.0e6;
 // atan kernel on [-7/16, 7/16] (fdlibm's minimax coefficients) and the split values
 // of atan(1/2), atan(1), pi/2 and pi (high part + the rounding error of it).
@@ -48,8 +47,8 @@ inline constexpr double kPiHi = 3.1415926535897931160e+00, kPiLo = 1.22464679914
 
 }  // namespace detail
 
-/// sin and cos of n angles at once; written as one straight loop without branches
-/// or table lookups so the compiler turns it into SIMD (4 lanes with AVX2).
+/// sin and cos of n angles at once; written as one straight loop without branches or
+/// table lookups so that the compiler vectorises it.
 template <int N>
 inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, double* __restrict cosOut) noexcept {
   using namespace detail;
@@ -63,9 +62,9 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
     return;
   }
   for (int i = 0; i < N; ++i) {
-    const double t = x[i] * kTwoOverPi + kRoundMagic;
-    const std::uint64_t n = std::bit_cast<std::uint64_t>(t);  // low bits hold k mod 4
-    const double k = t - kRoundMagic;
+    const double t = x[i] * kTwoOverPi + simd::kRoundMagic;
+    const std::uint64_t n = std::bit_cast<std::uint64_t>(t);  // low bits hold k mod 4 (simd::kRoundMagic)
+    const double k = t - simd::kRoundMagic;
     const double r = ((x[i] - k * kPio2Hi) - k * kPio2Mid) - k * kPio2Lo;
     const double z = r * r;
     // Estrin's scheme: the same polynomials as Horner's, with half the dependency depth
@@ -90,31 +89,11 @@ inline void fastSinCos(const double* __restrict x, double* __restrict sinOut, do
 
 namespace detail {
 
-[[gnu::always_inline]] inline double absOf(double v) noexcept { return std::fabs(v); }
-[[gnu::always_inline]] inline double copySign(double r, double y) noexcept { return std::copysign(r, y); }
-[[gnu::always_inline]] inline double sqrtOf(double v) noexcept { return std::sqrt(v); }
-
-#if defined(__AVX__)
-// Four lanes in GCC's vector extension (AVX registers).
-using Double4 = double __attribute__((vector_size(32)));
-using Mask4 = long long __attribute__((vector_size(32)));
-
-[[gnu::always_inline]] inline Double4 absOf(Double4 v) noexcept {
-  const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
-  return reinterpret_cast<Double4>(reinterpret_cast<Mask4>(v) & ~signBit);
-}
-[[gnu::always_inline]] inline Double4 copySign(Double4 r, Double4 y) noexcept {
-  const Mask4 signBit = Mask4{} + static_cast<long long>(0x8000000000000000ULL);
-  return reinterpret_cast<Double4>((reinterpret_cast<Mask4>(r) & ~signBit) | (reinterpret_cast<Mask4>(y) & signBit));
-}
-[[gnu::always_inline]] inline Double4 sqrtOf(Double4 v) noexcept { return __builtin_ia32_sqrtpd256(v); }
-
-#endif
-
-/// The atan2 kernel, once for both forms: T is double, or four lanes (Double4 above),
-/// where comparisons give lane masks and ?: selects per lane. `T{} + v` broadcasts v.
+/// The atan2 kernel, once for both forms: T is double or simd::Double4.
 template <typename T>
 [[gnu::always_inline]] inline T atan2Kernel(T y, T x) noexcept {
+  using simd::absOf;
+  using simd::copySign;
   const T ax = absOf(x);
   const T ay = absOf(y);
   const T big = ax > ay ? ax : ay;
@@ -142,22 +121,18 @@ template <typename T>
 
 }  // namespace detail
 
-/// atan2(y, x) in [-pi, pi], inline, without a libm call: the closed-form IK takes six per
-/// solve along 64 samples a tick, and glibc's atan2 is a call with data-dependent paths
-/// (~20 ns each here). Within 2 ulp of libm for finite arguments (tested); atan2(±0, ±0)
-/// is ±0 whatever the sign of x's zero; a NaN gives NaN, and infinities are not given
-/// libm's limits (the IK checks its inputs before). The batched form below is the one
-/// for hot paths: with AVX it has no data-dependent branch at all (as scalar code the
-/// kernel's selects become branches, mispredicted on arbitrary angles).
+/// atan2(y, x) in [-pi, pi], inline, without a libm call. Within 2 ulp of libm for finite
+/// arguments (tested); atan2(±0, ±0) is ±0 whatever the sign of x's zero; a NaN gives NaN,
+/// and infinities are not given libm's limits (the IK checks its inputs before). The
+/// batched form below is the one for hot paths: in lanes the kernel's selects are selects,
+/// where as scalar code they become branches, mispredicted on arbitrary angles.
 [[gnu::always_inline]] inline double fastAtan2(double y, double x) noexcept { return detail::atan2Kernel(y, x); }
 
-
 /// atan2 of n pairs at once (the IK's six angles of one branch are independent once its
-/// sines and cosines are known): four lanes at a time with AVX, else the scalar form.
+/// sines and cosines are known), four lanes at a time.
 template <int N>
 inline void fastAtan2(const double* __restrict y, const double* __restrict x, double* __restrict out) noexcept {
-#if defined(__AVX__)
-  using detail::Double4;
+  using simd::Double4;
   for (int i = 0; i < N; i += 4) {
     Double4 yv{0.0, 0.0, 0.0, 0.0};
     Double4 xv{1.0, 1.0, 1.0, 1.0};
@@ -168,9 +143,6 @@ inline void fastAtan2(const double* __restrict y, const double* __restrict x, do
     const Double4 r = detail::atan2Kernel(yv, xv);
     for (int k = 0; k < 4 && i + k < N; ++k) out[i + k] = r[k];
   }
-#else
-  for (int i = 0; i < N; ++i) out[i] = fastAtan2(y[i], x[i]);
-#endif
 }
 
 inline SinCos fastSinCos(double x) noexcept {

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "control/math/fast_trig.hpp"
+#include "control/math/simd.hpp"
 
 namespace isc {
 
@@ -24,17 +24,18 @@ JointVector JointLimits::clampSoft(const JointVector& q) const noexcept {
 
 namespace {
 
+constexpr double kTwoPi = 6.283185307179586476925;
+
 /// The value congruent to x mod 2pi within [lo, hi] nearest ref, NaN when there is none;
 /// for |x| < 3pi and limits inside ±3pi, where x + 2pi k, k = -2..2, are all such values.
-/// T is double or four lanes (detail::Double4): comparisons are lane masks, ?: selects.
+/// T is double or simd::Double4.
 template <typename T>
 [[gnu::always_inline]] inline T nearestCongruent(T x, T ref, T lo, T hi) noexcept {
-  constexpr double kTwoPi = 6.283185307179586476925;
   T best = T{} + std::numeric_limits<double>::quiet_NaN();
   T bestDistance = T{} + std::numeric_limits<double>::infinity();
   for (const double shift : {0.0, -kTwoPi, kTwoPi, -2.0 * kTwoPi, 2.0 * kTwoPi}) {
     const T candidate = x + shift;
-    const T distance = detail::absOf(candidate - ref);
+    const T distance = simd::absOf(candidate - ref);
     const auto better = (candidate >= lo) & (candidate <= hi) & (distance < bestDistance);
     best = better ? candidate : best;
     bestDistance = better ? distance : bestDistance;
@@ -42,30 +43,25 @@ template <typename T>
   return best;
 }
 
-#if defined(__AVX__)
 /// The candidate x + 2pi k nearest ref (k = round((ref - x) / 2pi)) when it settles the
 /// question alone — within [lo, hi], |k| <= 2 and nearer ref than 3 rad, so that every other
 /// candidate is more than 2pi - 3 away — else NaN. Then it is what nearestCongruent picks, bit
 /// for bit (the same x + shift with an exact shift): the usual case along a path, at a fifth
 /// of the work.
-[[gnu::always_inline]] inline detail::Double4 nearestCongruentFast(detail::Double4 x, detail::Double4 ref,
-                                                                   detail::Double4 lo, detail::Double4 hi) noexcept {
-  constexpr double kTwoPi = 6.283185307179586476925;
-  constexpr double kRoundMagic = 6755399441055744.0;  // 1.5 * 2^52: x + it - it rounds x to an integer
-  const detail::Double4 k = ((ref - x) * (1.0 / kTwoPi) + kRoundMagic) - kRoundMagic;
-  const detail::Double4 candidate = x + k * kTwoPi;
-  const auto settles = (candidate >= lo) & (candidate <= hi) & (detail::absOf(k) <= 2.0) &
-                       (detail::absOf(candidate - ref) < 3.0);
-  return settles ? candidate : detail::Double4{} + std::numeric_limits<double>::quiet_NaN();
+[[gnu::always_inline]] inline simd::Double4 nearestCongruentFast(simd::Double4 x, simd::Double4 ref, simd::Double4 lo,
+                                                                 simd::Double4 hi) noexcept {
+  const simd::Double4 k = simd::roundToInteger((ref - x) * (1.0 / kTwoPi));
+  const simd::Double4 candidate = x + k * kTwoPi;
+  const auto settles = (candidate >= lo) & (candidate <= hi) & (simd::absOf(k) <= 2.0) &
+                       (simd::absOf(candidate - ref) < 3.0);
+  return settles ? candidate : simd::Double4{} + std::numeric_limits<double>::quiet_NaN();
 }
-#endif
 
 }  // namespace
 
 bool JointLimits::wrapNearest(const JointVector& reference, JointVector& angle) const noexcept {
   JointVector best;
-#if defined(__AVX__)
-  using detail::Double4;
+  using simd::Double4;
   // Joints 0-3 in one register, 4-5 in another padded with a lane that always fits.
   const auto inLanes = [&](auto rule) {
     const Double4 first = rule(Double4{angle[0], angle[1], angle[2], angle[3]},
@@ -81,9 +77,6 @@ bool JointLimits::wrapNearest(const JointVector& reference, JointVector& angle) 
     return true;
   }
   inLanes([](Double4 x, Double4 ref, Double4 lo, Double4 hi) { return nearestCongruent(x, ref, lo, hi); });
-#else
-  for (int i = 0; i < 6; ++i) best[i] = nearestCongruent(angle[i], reference[i], lower[i], upper[i]);
-#endif
   if (best.hasNaN()) return false;
   angle = best;
   return true;

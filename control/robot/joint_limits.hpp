@@ -36,10 +36,10 @@ struct JointLimits {
     if (found) angle = best;
     return found;
   }
-  /// The same for all six joints at once, branch-free in SIMD lanes (the IK's straight-line
-  /// path runs it 64 times a corrector pass, where the per-joint compares were a quarter of
-  /// its time). For angles within (-3pi, 3pi) and limits inside ±3pi (as ViperModel keeps
-  /// them): then angle + 2pi k, k = -2..2, are all the candidates.
+  /// The same for all six joints at once, branch-free in simd::Double4 lanes (the IK's
+  /// straight-line path runs it on every corrector sample). For angles within (-3pi, 3pi)
+  /// and limits inside ±3pi (as ViperModel keeps them): then angle + 2pi k, k = -2..2, are
+  /// all the candidates.
   bool wrapNearest(const JointVector& reference, JointVector& angle) const noexcept;
 };
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "control/math/fast_trig.hpp"
+#include "control/math/simd.hpp"
 
 namespace isc {
 namespace {
@@ -21,19 +22,6 @@ inline double wrapPi(double a) noexcept {
   if (a <= -kPi) a += 2.0 * kPi;
   if (a <= -kPi) a += 2.0 * kPi;
   return a;
-}
-
-/// Orientation of frame 3 from (cos, sin) of theta1, theta2 and phi = theta2 + theta3,
-/// with alpha = (-90°, 0, -90°) as the model checked: no trigonometric call.
-inline Mat3 frame3Rotation(double c1, double s1, double cphi, double sphi) noexcept {
-  const Vec3 x1(c1, s1, 0.0);
-  const Vec3 y1(0.0, 0.0, -1.0);
-  const Vec3 z1(-s1, c1, 0.0);
-  Mat3 R;
-  R.col(0) = cphi * x1 + sphi * y1;
-  R.col(1) = -z1;  // alpha3 = -90°: y3 = -z2 = -z1
-  R.col(2) = cphi * y1 - sphi * x1;
-  return R;
 }
 
 /// Wrapped, range-checked joint value: q_i = theta_i - offset_i, shifted by 2 pi into
@@ -98,6 +86,126 @@ inline double partialDistance(const ViperModel& model, const JointVector& refere
   return d;
 }
 
+/// The closed form, in stages that every solver goes through (T is double, or
+/// simd::Double4 for four poses at once, which then take exactly the arithmetic of one
+/// solved alone). With alpha = (-90°, 0, -90°), as ViperModel checks, every sine and cosine
+/// follows algebraically from the wrist centre and the flange orientation: the angles
+/// themselves are atan2 of the pairs, taken at the end.
+
+/// The elbow triangle of a shoulder direction (c1, s1) = (cos θ1, sin θ1), both elbows: the
+/// wrist centre pw in the (x1, y1) plane relative to frame 1's origin (X, Y at distance r),
+/// and cos δ (δ = θ3 + β): beyond 1 + tol.elbow (unclamped) the wrist centre is out of this
+/// shoulder's reach; clamped, with |sin δ|, the elbows' common part.
+template <typename T>
+struct ElbowTriangle {
+  T X;
+  T Y;
+  T inverseR;
+  T unclampedCosDelta;
+  T cd;          ///< cos δ, clamped to [-1, 1]
+  T sinDeltaAbs;  ///< |sin δ|
+};
+
+template <typename T>
+[[gnu::always_inline]] inline ElbowTriangle<T> elbowTriangle(const ViperModel& model, T c1, T s1, T pwx, T pwy,
+                                                             T pwz) noexcept {
+  const double a2 = model.dh(1).a;
+  const double L = model.forearmLength();
+  // A reciprocal instead of a division on the chain from the wrist centre to the angles (it
+  // is latency-bound); it does not depend on the pose at all.
+  const double inverseTwoA2L = 1.0 / (2.0 * a2 * L);
+  ElbowTriangle<T> t;
+  t.X = c1 * pwx + s1 * pwy - model.dh(0).a;
+  t.Y = model.sinAlpha(0) * (pwz - model.dh(0).d);
+  const T r2 = t.X * t.X + t.Y * t.Y;
+  t.unclampedCosDelta = (r2 - a2 * a2 - L * L) * inverseTwoA2L;
+  const T& u = t.unclampedCosDelta;
+  t.cd = u > 1.0 ? T{} + 1.0 : (u < -1.0 ? T{} - 1.0 : u);  // not fmin/fmax: libm calls
+  t.sinDeltaAbs = simd::sqrtOf(1.0 - t.cd * t.cd);
+  t.inverseR = 1.0 / simd::sqrtOf(r2);
+  return t;
+}
+
+/// The arm of one elbow (sin δ of sign elbowSign): (cos, sin) of θ2, θ3 and φ = θ2 + θ3.
+template <typename T>
+struct ArmTrig {
+  T sd;  ///< sin δ
+  T c2;
+  T s2;
+  T c3;
+  T s3;
+  T cphi;
+  T sphi;
+};
+
+template <typename T>
+[[gnu::always_inline]] inline ArmTrig<T> armTrig(const ViperModel& model, const ElbowTriangle<T>& t,
+                                                 double elbowSign) noexcept {
+  const double a2 = model.dh(1).a;
+  const double L = model.forearmLength();
+  ArmTrig<T> a;
+  a.sd = elbowSign * t.sinDeltaAbs;
+  // θ2 = atan2(Y, X) − atan2(L sd, a2 + L cd); the second triangle has hypotenuse r.
+  const T ca = t.X * t.inverseR, sa = t.Y * t.inverseR;
+  const T cg = (a2 + L * t.cd) * t.inverseR, sg = L * a.sd * t.inverseR;
+  a.c2 = ca * cg + sa * sg;
+  a.s2 = sa * cg - ca * sg;
+  // θ3 = δ − β; φ = θ2 + θ3.
+  a.c3 = t.cd * model.cosForearmAngle() + a.sd * model.sinForearmAngle();
+  a.s3 = a.sd * model.cosForearmAngle() - t.cd * model.sinForearmAngle();
+  a.cphi = a.c2 * a.c3 - a.s2 * a.s3;
+  a.sphi = a.s2 * a.c3 + a.c2 * a.s3;
+  return a;
+}
+
+/// The wrist of one arm: the six entries of 3_R_6 = 0_R_3ᵀ R it needs (R column-major, as
+/// Eigen stores it; the rows of 0_R_3ᵀ are (cφ c1, cφ s1, −sφ), (s1, −c1, 0),
+/// (−sφ c1, −sφ s1, −cφ)), and the (cos, sin) pairs of θ4, θ5 and θ6 for the wrist whose
+/// sin θ5 has wristSign. The flipped wrist (θ4 + π, −θ5, θ6 + π) is the same atan2 with
+/// its sines and cosines negated. θ6 comes from 5_R_6 = (3_R_5)ᵀ 3_R_6 with θ4's pair, not
+/// from row 2 of 3_R_6 alone: near the singularity both atan2 see tiny arguments, and only
+/// this keeps their errors cancelling in θ4 + θ6.
+template <typename T>
+struct WristTrig {
+  T M00;
+  T M10;
+  T M20;
+  T M02;
+  T M12;
+  T M22;
+  T s5abs;  ///< |sin θ5|: below tol.wrist the wrist is singular
+  T c4;
+  T s4;
+  T c5;
+  T s5;
+  T c6;  ///< (5_R_6)(0, 0): θ6 = atan2(s6, c6)
+  T s6;  ///< (5_R_6)(1, 0)
+};
+
+template <typename T>
+[[gnu::always_inline]] inline WristTrig<T> wristTrig(const T* R, T c1, T s1, T cphi, T sphi, double wristSign) noexcept {
+  const T u0 = cphi * c1, u1 = cphi * s1, w0 = sphi * c1, w1 = sphi * s1;
+  const auto M0 = [&](int j) { return u0 * R[3 * j] + u1 * R[3 * j + 1] - sphi * R[3 * j + 2]; };
+  const auto M1 = [&](int j) { return s1 * R[3 * j] - c1 * R[3 * j + 1]; };
+  const auto M2 = [&](int j) { return -(w0 * R[3 * j]) - w1 * R[3 * j + 1] - cphi * R[3 * j + 2]; };
+  WristTrig<T> w;
+  w.M02 = M0(2);
+  w.M12 = M1(2);
+  w.M22 = M2(2);
+  w.M00 = M0(0);
+  w.M10 = M1(0);
+  w.M20 = M2(0);
+  w.s5abs = simd::sqrtOf(w.M02 * w.M02 + w.M12 * w.M12);
+  const T inverseS5 = -wristSign / w.s5abs;
+  w.c4 = w.M02 * inverseS5;
+  w.s4 = w.M12 * inverseS5;
+  w.c5 = w.M22;
+  w.s5 = wristSign * w.s5abs;
+  w.c6 = w.c4 * w.c5 * w.M00 + w.s4 * w.c5 * w.M10 + w.s5 * w.M20;
+  w.s6 = -w.s4 * w.M00 + w.c4 * w.M10;
+  return w;
+}
+
 /// Which branches to solve: bit 0/1 = shoulder facing / flipped, elbow +/- sin(delta),
 /// wrist sin(theta5) >= 0 / < 0.
 struct Branches {
@@ -106,18 +214,13 @@ struct Branches {
   unsigned wrist = 3;
 };
 
-/// The closed form, shared by the entry points; `sink` decides which branches to
-/// explore and what to keep. Returns false when the wrist centre is out of reach of
+/// Every branch, through the stages above; `sink` decides which branches to explore and
+/// what to keep. On the shoulder and wrist singular sets, where branches meet, the
+/// reference's q1 or q4 is kept. Returns false when the wrist centre is out of reach of
 /// both shoulder configurations.
 template <typename Sink>
 bool solve(const ViperModel& model, const Pose& flange, const JointVector& reference, const IkTolerances& tol,
            Sink& sink, const Branches& branches = {}) noexcept {
-  const double a1 = model.dh(0).a;
-  const double d1 = model.dh(0).d;
-  const double a2 = model.dh(1).a;
-  const double L = model.forearmLength();
-  const double sa1 = model.sinAlpha(0);
-
   const Vec3 pw = flange.p - model.flangeOffset() * flange.R.col(2);
   const double rho = std::sqrt(pw.x() * pw.x() + pw.y() * pw.y());
 
@@ -147,62 +250,32 @@ bool solve(const ViperModel& model, const Pose& flange, const JointVector& refer
   for (const int shoulder : order) {
     const double c1 = c1s[shoulder];
     const double s1 = s1s[shoulder];
-    // Wrist centre in the (x1, y1) plane, relative to frame 1's origin.
-    const double X = c1 * pw.x() + s1 * pw.y() - a1;
-    const double Y = sa1 * (pw.z() - d1);
-    const double r2 = X * X + Y * Y;
-    double D = (r2 - a2 * a2 - L * L) / (2.0 * a2 * L);  // cos(delta), delta = theta3 + beta
-    if (std::fabs(D) > 1.0 + tol.elbow) continue;
+    const ElbowTriangle<double> triangle = elbowTriangle(model, c1, s1, pw.x(), pw.y(), pw.z());
+    if (std::fabs(triangle.unclampedCosDelta) > 1.0 + tol.elbow) continue;
     reachable = true;
     if (!(branches.shoulder & (1u << shoulder)) || !sink.worthExploring(bound1[shoulder])) continue;
-    D = D > 1.0 ? 1.0 : (D < -1.0 ? -1.0 : D);  // not fmin/fmax: libm calls here
-    const double sinDeltaAbs = std::sqrt(1.0 - D * D);
-    const double r = std::sqrt(r2);
-    const double delta0 = fastAtan2(sinDeltaAbs, D);
-    const int elbowCount = sinDeltaAbs == 0.0 ? 1 : 2;  // both elbows coincide at full stretch/fold
-
+    const double delta = fastAtan2(triangle.sinDeltaAbs, triangle.cd);
+    const int elbowCount = triangle.sinDeltaAbs == 0.0 ? 1 : 2;  // both elbows coincide at full stretch or fold
     for (int elbow = 0; elbow < elbowCount; ++elbow) {
       if (!(branches.elbow & (1u << elbow))) continue;
-      const double sd = elbow == 0 ? sinDeltaAbs : -sinDeltaAbs;
-      const double delta = elbow == 0 ? delta0 : -delta0;
-      // theta2 = atan2(Y, X) - atan2(L sd, a2 + L D); the second triangle has hypotenuse r.
-      const double ca = X / r, sa = Y / r;
-      const double cg = (a2 + L * D) / r, sg = L * sd / r;
-      const double c2 = ca * cg + sa * sg;
-      const double s2 = sa * cg - ca * sg;
-      const double arm[3] = {theta1[shoulder], fastAtan2(s2, c2), delta - model.forearmAngle()};
-      if (!sink.worthExploring(partialDistance(model, reference, arm, 3))) continue;
-      const double theta2 = arm[1];
-      const double theta3 = arm[2];
-      // phi = theta2 + theta3 = theta2 + delta - beta
-      const double cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
-      const double sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
-      const double cphi = c2 * cdb - s2 * sdb;
-      const double sphi = s2 * cdb + c2 * sdb;
-
-      const Mat3 M = frame3Rotation(c1, s1, cphi, sphi).transpose() * flange.R;  // 3_R_6
-      const double s5abs = std::sqrt(M(0, 2) * M(0, 2) + M(1, 2) * M(1, 2));
-      if (s5abs < tol.wrist) {
+      const ArmTrig<double> arm = armTrig(model, triangle, elbow == 0 ? 1.0 : -1.0);
+      const double angles[3] = {theta1[shoulder], fastAtan2(arm.s2, arm.c2),
+                                (elbow == 0 ? delta : -delta) - model.forearmAngle()};
+      if (!sink.worthExploring(partialDistance(model, reference, angles, 3))) continue;
+      const WristTrig<double> w = wristTrig(flange.R.data(), c1, s1, arm.cphi, arm.sphi, 1.0);
+      if (w.s5abs < tol.wrist) {
         // Wrist singular: only theta4 +/- theta6 is determined; keep the reference q4.
         const double theta4 = reference[3] + model.dh(3).theta_offset;
-        const double theta5 = M(2, 2) > 0.0 ? 0.0 : kPi;
-        const double theta6 = M(2, 2) > 0.0 ? fastAtan2(M(1, 0), M(0, 0)) - theta4
-                                            : theta4 + fastAtan2(M(1, 0), -M(0, 0));
-        sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
+        const double theta5 = w.M22 > 0.0 ? 0.0 : kPi;
+        const double theta6 = w.M22 > 0.0 ? fastAtan2(w.M10, w.M00) - theta4 : theta4 + fastAtan2(w.M10, -w.M00);
+        sink.add({angles[0], angles[1], angles[2], theta4, theta5, theta6});
         continue;
       }
-      const double theta4 = fastAtan2(-M(1, 2), -M(0, 2));
-      const double theta5 = fastAtan2(s5abs, M(2, 2));
-      // theta6 from 5_R_6 = (3_R_5)^T 3_R_6 with the theta4 just computed, not from
-      // row 2 of M alone: near the singularity both atan2 see tiny arguments, and only
-      // this keeps their errors cancelling in theta4 + theta6.
-      const double c4 = -M(0, 2) / s5abs, s4 = -M(1, 2) / s5abs;
-      const double c5 = M(2, 2), s5 = s5abs;
-      const double r00 = c4 * c5 * M(0, 0) + s4 * c5 * M(1, 0) + s5 * M(2, 0);
-      const double r10 = -s4 * M(0, 0) + c4 * M(1, 0);
-      const double theta6 = fastAtan2(r10, r00);
-      if (branches.wrist & 1u) sink.add({theta1[shoulder], theta2, theta3, theta4, theta5, theta6});
-      if (branches.wrist & 2u) sink.add({theta1[shoulder], theta2, theta3, theta4 + kPi, -theta5, theta6 + kPi});
+      const double wrist[3] = {fastAtan2(w.s4, w.c4), fastAtan2(w.s5, w.c5), fastAtan2(w.s6, w.c6)};
+      if (branches.wrist & 1u) sink.add({angles[0], angles[1], angles[2], wrist[0], wrist[1], wrist[2]});
+      if (branches.wrist & 2u) {
+        sink.add({angles[0], angles[1], angles[2], wrist[0] + kPi, -wrist[1], wrist[2] + kPi});
+      }
     }
   }
   return reachable;
@@ -220,67 +293,25 @@ struct BranchTrig {
   decltype(T{} < T{}) ok;
 };
 
-/// One branch (shoulder, elbow and wrist flip chosen by sign), straight-line: the
-/// continued IK's path, from the flange orientation R (column-major, as Eigen stores it) and
-/// the wrist centre pw at distance rho from the joint-1 axis. Every sine and cosine comes
-/// algebraically, so one batch of atan2 ends it. T is double, or four lanes
-/// (detail::Double4), one pose each: a path's poses solved four at a time
-/// (solveIkOnBranchChain) take exactly the arithmetic of one solved alone.
+/// One branch (shoulder, elbow and wrist flip chosen by sign), straight-line, through the
+/// stages: the continued IK's path, from the flange orientation R (column-major) and the
+/// wrist centre pw at distance rho from the joint-1 axis. One batch of atan2 ends it.
 template <typename T>
 [[gnu::always_inline]] inline void branchTrig(const ViperModel& model, const T* R, T pwx, T pwy, T pwz, T rho,
                                               double shoulderSign, double elbowSign, double wristSign,
                                               const IkTolerances& tol, BranchTrig<T>& out) noexcept {
-  using detail::absOf;
-  using detail::sqrtOf;
-  const double a1 = model.dh(0).a;
-  const double d1 = model.dh(0).d;
-  const double a2 = model.dh(1).a;
-  const double L = model.forearmLength();
-  const double sa1 = model.sinAlpha(0);
-  // Reciprocals instead of divisions on the chain from the wrist centre to the angles (it
-  // is latency-bound); the geometric one does not depend on the pose at all.
-  const double inverseTwoA2L = 1.0 / (2.0 * a2 * L);
   const T inverseRho = shoulderSign / rho;
   const T c1 = pwx * inverseRho;
   const T s1 = pwy * inverseRho;
-  const T X = c1 * pwx + s1 * pwy - a1;
-  const T Y = sa1 * (pwz - d1);
-  const T r2 = X * X + Y * Y;
-  const T unclamped = (r2 - a2 * a2 - L * L) * inverseTwoA2L;  // cos(delta), delta = theta3 + beta
-  const auto reachable = absOf(unclamped) <= 1.0 + tol.elbow;
-  const T D = unclamped > 1.0 ? T{} + 1.0 : (unclamped < -1.0 ? T{} - 1.0 : unclamped);
-  const T sd = elbowSign * sqrtOf(1.0 - D * D);
-  // theta2 = atan2(Y, X) - atan2(L sd, a2 + L D); the second triangle has hypotenuse r.
-  const T inverseR = 1.0 / sqrtOf(r2);
-  const T ca = X * inverseR, sa = Y * inverseR;
-  const T cg = (a2 + L * D) * inverseR, sg = L * sd * inverseR;
-  const T c2 = ca * cg + sa * sg;
-  const T s2 = sa * cg - ca * sg;
-  // phi = theta2 + theta3 = theta2 + delta - beta
-  const T cdb = D * model.cosForearmAngle() + sd * model.sinForearmAngle();
-  const T sdb = sd * model.cosForearmAngle() - D * model.sinForearmAngle();
-  const T cphi = c2 * cdb - s2 * sdb;
-  const T sphi = s2 * cdb + c2 * sdb;
-  // 3_R_6 = 0_R_3ᵀ R, with alpha = (-90°, 0, -90°) as the model checked: the rows of 0_R_3ᵀ
-  // are (cφ c1, cφ s1, −sφ), (s1, −c1, 0), (−sφ c1, −sφ s1, −cφ). Six entries are used.
-  const T u0 = cphi * c1, u1 = cphi * s1, w0 = sphi * c1, w1 = sphi * s1;
-  const auto M0 = [&](int j) { return u0 * R[3 * j] + u1 * R[3 * j + 1] - sphi * R[3 * j + 2]; };
-  const auto M1 = [&](int j) { return s1 * R[3 * j] - c1 * R[3 * j + 1]; };
-  const auto M2 = [&](int j) { return -(w0 * R[3 * j]) - w1 * R[3 * j + 1] - cphi * R[3 * j + 2]; };
-  const T M02 = M0(2), M12 = M1(2), M22 = M2(2), M00 = M0(0), M10 = M1(0), M20 = M2(0);
-  const T s5abs = sqrtOf(M02 * M02 + M12 * M12);
-  // The flipped wrist (theta4 + pi, -theta5, theta6 + pi) is the same atan2 with its
-  // sines and cosines negated; see solve() for why theta6 comes from 5_R_6.
-  const T inverseS5 = -wristSign / s5abs;
-  const T c4 = M02 * inverseS5, s4 = M12 * inverseS5;
-  const T c5 = M22, s5 = wristSign * s5abs;
-  const T r00 = c4 * c5 * M00 + s4 * c5 * M10 + s5 * M20;
-  const T r10 = -s4 * M00 + c4 * M10;
-  out.y = {s1, s2, sd, s4, s5, r10};
-  out.x = {c1, c2, D, c4, c5, r00};
-  out.s3 = sdb;  // every pair is a unit vector already (M is a rotation), θ3 = δ − β included
-  out.c3 = cdb;
-  out.ok = (rho >= tol.shoulder) & reachable & (s5abs >= tol.wrist);
+  const ElbowTriangle<T> triangle = elbowTriangle(model, c1, s1, pwx, pwy, pwz);
+  const auto reachable = simd::absOf(triangle.unclampedCosDelta) <= 1.0 + tol.elbow;
+  const ArmTrig<T> arm = armTrig(model, triangle, elbowSign);
+  const WristTrig<T> w = wristTrig(R, c1, s1, arm.cphi, arm.sphi, wristSign);
+  out.y = {s1, arm.s2, arm.sd, w.s4, w.s5, w.s6};
+  out.x = {c1, arm.c2, triangle.cd, w.c4, w.c5, w.c6};
+  out.s3 = arm.s3;  // every pair is a unit vector already (M is a rotation), θ3 = δ − β included
+  out.c3 = arm.c3;
+  out.ok = (rho >= tol.shoulder) & reachable & (w.s5abs >= tol.wrist);
 }
 
 /// The joint values of a branch from its DH angles (theta[2] = δ), wrapped into the limits
@@ -482,12 +513,10 @@ int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges,
   BranchSigns chainSigns;
   if (!toldBranch(first, pwx0, pwy0, std::sqrt(pwx0 * pwx0 + pwy0 * pwy0), chainSigns)) return 0;  // the first is searched
   const double shoulderSign = chainSigns.shoulder, elbowSign = chainSigns.elbow, wristSign = chainSigns.wrist;
-#if defined(__AVX__)
-  using detail::Double4;
+  using simd::Double4;
   const auto store = [](Lanes& to, Double4 v) { std::memcpy(to.data(), &v, sizeof v); };
-  // Lanes past `count` repeat the first pose: finite, and never read. Each vector built
-  // from its four scalars at once (lane by lane through memory, its reload stalled on
-  // store forwarding).
+  // Lanes past `count` repeat the first pose: finite, and never read. Each vector is built
+  // from its four scalars at once (docs/timing.md, "Store forwarding").
   const Pose* lane[kIkChainLength];
   for (int k = 0; k < kIkChainLength; ++k) lane[k] = &flanges[static_cast<std::size_t>(k < count ? k : 0)];
   std::array<Double4, 9> R;
@@ -502,7 +531,7 @@ int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges,
   const Double4 px = p[0] - off * R[6];
   const Double4 py = p[1] - off * R[7];
   const Double4 pz = p[2] - off * R[8];
-  const Double4 r = detail::sqrtOf(px * px + py * py);
+  const Double4 r = simd::sqrtOf(px * px + py * py);
   BranchTrig<Double4> b;
   branchTrig<Double4>(model, R.data(), px, py, pz, r, shoulderSign, elbowSign, wristSign, tol, b);
   store(pw[0], px);
@@ -517,27 +546,6 @@ int solveIkOnBranchChain(const ViperModel& model, std::span<const Pose> flanges,
   store(s3, b.s3);
   store(c3, b.c3);
   for (int k = 0; k < count; ++k) ok[static_cast<std::size_t>(k)] = b.ok[k] != 0;
-#else
-  for (int k = 0; k < count; ++k) {
-    const auto K = static_cast<std::size_t>(k);
-    const Pose& f = flanges[K];
-    for (int i = 0; i < 3; ++i) pw[static_cast<std::size_t>(i)][K] = wristCentre(f, i);
-    rho[K] = std::sqrt(pw[0][K] * pw[0][K] + pw[1][K] * pw[1][K]);
-    BranchTrig<double> b;
-    branchTrig<double>(model, f.R.data(), pw[0][K], pw[1][K], pw[2][K], rho[K], shoulderSign, elbowSign, wristSign,
-                       tol, b);
-    double angle[6];
-    fastAtan2<6>(b.y.data(), b.x.data(), angle);
-    for (std::size_t i = 0; i < 6; ++i) {
-      y[i][K] = b.y[i];
-      x[i][K] = b.x[i];
-      theta[i][K] = angle[i];
-    }
-    s3[K] = b.s3;
-    c3[K] = b.c3;
-    ok[K] = b.ok;
-  }
-#endif
   // In path order, the checks continueBranch makes with each pose's own seed (the pose
   // before it): the first pose that fails one is left to the caller's one-by-one solve.
   for (int k = 0; k < count; ++k) {

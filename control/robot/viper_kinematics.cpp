@@ -46,8 +46,8 @@ inline void firstFrame(const ViperModel& model, const JointTrig& t, Pose& T) noe
 }
 
 /// frame[k] from frame[k - 1], k = 1..5. With from = to it is the flange chain in one frame;
-/// linkFrames writes each frame where it is kept instead of copying one frame there: a
-/// 3×3 written column by column and read back at once (the copy) stalled on store forwarding.
+/// linkFrames writes each frame where it is kept instead of copying one frame there
+/// (docs/timing.md, "Store forwarding").
 template <typename FrameAt>
 inline void chain(const ViperModel& model, const JointTrig& t, FrameAt&& frame) noexcept {
   firstFrame(model, t, frame(0));

@@ -117,7 +117,7 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
   }
   if (small) {
     // The usual case: each factor by its polynomials from |v|² (so3ExpAndLeftJacobianCoefficientsSmall),
-    // used as soon as it is formed (kept in registers: arrays of them stalled on store forwarding).
+    // used as soon as it is formed, in registers (docs/timing.md, "Store forwarding").
     for (std::size_t k = 1; k < kActivePoints; ++k) {
       Quat A;
       double ja = 0.0;
@@ -151,8 +151,8 @@ void QuaternionSpline::evaluate(const SplineBasis& c, Quat& q, Mat3& R,
   // P is a product of unit quaternions, |P|² = 1 + ε with ε ~ 1e-15: one Newton step for
   // 1/|P|, (3 − |P|²)/2, is exact to O(ε²) — unit to rounding without the square root and
   // division that ended this chain.
-  // Component by component: the product leaves P in two 128-bit halves, and reading them back
-  // as one 256-bit vector (coeffs()) stalled on store forwarding.
+  // Component by component: the product leaves P in two halves, which coeffs() would read
+  // back whole (docs/timing.md, "Store forwarding").
   const double n2 = (P.w() * P.w() + P.x() * P.x()) + (P.y() * P.y() + P.z() * P.z());
   const double scale = 1.5 - 0.5 * n2;
   q = Quat(scale * P.w(), scale * P.x(), scale * P.y(), scale * P.z());

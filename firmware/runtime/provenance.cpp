@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "firmware/runtime/build_info.hpp"
+#include "firmware/runtime/cpu_level.hpp"
 
 namespace isc {
 
@@ -31,6 +32,7 @@ Provenance makeProvenance(std::string_view systemConfigText, std::string_view sc
   Provenance p;
   p.iscVersion = iscVersion();
   p.gitCommit = gitCommit();
+  p.cpuLevel = isc::cpuLevel();
   p.systemConfigSha256 = sha256Hex(systemConfigText);
   if (!scenarioText.empty()) p.scenarioSha256 = sha256Hex(scenarioText);
   p.startedUtc = utcNow();

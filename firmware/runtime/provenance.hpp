@@ -1,5 +1,5 @@
 #pragma once
-// Where a run came from: the build (version, commit), the inputs (SHA-256 of the system
+// Where a run came from: the build (version, commit, CPU level), the inputs (SHA-256 of the system
 // config and of the scenario, as the bytes read) and when it started (UTC). isc-firmware
 // prints it at start; isc-sim writes it into summary.json. Start-up only (allocates).
 #include <string>
@@ -10,6 +10,7 @@ namespace isc {
 struct Provenance {
   std::string iscVersion;
   std::string gitCommit;
+  std::string cpuLevel;            ///< the ISA level the build is for (-DISC_CPU; "" the compiler's default)
   std::string systemConfigSha256;  ///< of the system config's text (the embedded one when none was given)
   std::string scenarioSha256;      ///< of the scenario's text (empty when there is none)
   std::string startedUtc;          ///< ISO 8601, e.g. 2026-12-18T01:02:03Z

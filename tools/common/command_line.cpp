@@ -5,11 +5,13 @@
 #include <iostream>
 
 #include "firmware/runtime/build_info.hpp"
+#include "firmware/runtime/cpu_level.hpp"
 
 namespace isc::cli {
 
 std::string versionLine(const std::string& tool) {
-  return tool + " (isc " + iscVersion() + ", commit " + gitCommit() + ")";
+  const std::string level = cpuLevel();
+  return tool + " (isc " + iscVersion() + ", commit " + gitCommit() + (level.empty() ? "" : ", for " + level) + ")";
 }
 
 void configure(CLI::App& app, const std::string& tool, const std::string& footer) {

@@ -242,6 +242,7 @@ int main(int argc, char** argv) {
     summary["min_planned_joint_margin_rad"] = minPlanMargin.json();
     summary["isc_version"] = provenance.iscVersion;
     summary["git_commit"] = provenance.gitCommit;
+    summary["cpu_level"] = provenance.cpuLevel;
     summary["scenario_sha256"] = provenance.scenarioSha256;
     summary["system_config_sha256"] = provenance.systemConfigSha256;
     summary["started_utc"] = provenance.startedUtc;

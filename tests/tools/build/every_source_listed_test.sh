@@ -2,12 +2,14 @@
 # Sources are listed by hand in their target's CMakeLists.txt (docs/architecture.md,
 # "Build"): a file nobody lists is never compiled and its tests never run. Every .cpp and .c
 # under the source folders must appear, by its path relative to a CMakeLists.txt in its
-# folder or above it (a fuzz harness fuzz_<name>.cpp as isc_fuzz_target(<name> ...)).
+# folder or above it (a fuzz harness fuzz_<name>.cpp as isc_fuzz_target(<name> ...)), or as
+# ${PROJECT_SOURCE_DIR}/<path> in a cmake/*.cmake module that defines a target.
 #   every_source_listed_test.sh SOURCE_DIR
 set -euo pipefail
 cd "$1"
 listed() {
   local file=$1 dir
+  grep -qF -- "\${PROJECT_SOURCE_DIR}/$file" cmake/*.cmake && return 0
   dir=$(dirname "$file")
   while [[ $dir != . ]]; do
     if [[ -f $dir/CMakeLists.txt ]]; then

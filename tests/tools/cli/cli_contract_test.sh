@@ -18,7 +18,7 @@ for exe in "$@"; do
   [[ ! -s $work/err ]] || fail "$name --help wrote to stderr: $(cat "$work/err")"
   grep -qi "exit codes" "$work/out" || fail "$name --help does not document its exit codes"
   "$exe" --version >"$work/out" 2>"$work/err" || fail "$name --version exited $?"
-  grep -Eq "^$name \(isc [0-9]+\.[0-9]+\.[0-9]+, commit ([0-9a-f]{40}(-dirty)?|unknown)\)$" "$work/out" ||
+  grep -Eq "^$name \(isc [0-9]+\.[0-9]+\.[0-9]+, commit ([0-9a-f]{40}(-dirty)?|unknown)(, for [a-z0-9-]+)?\)$" "$work/out" ||
     fail "$name --version printed '$(cat "$work/out")'"
   set +e
   "$exe" --no-such-option >"$work/out" 2>"$work/err"
