@@ -7,6 +7,7 @@ find_package(ccd REQUIRED)
 # convention). control/math is header-only: fixed-size types and inline kernels.
 add_library(isc_control
   camera/image_features.cpp
+  parameters/parameter.cpp
   camera/camera_servo.cpp
   corrector/corrector.cpp
   corrector/force_cue.cpp

@@ -5,6 +5,8 @@ add_library(isc_firmware
   config/toml_reader.cpp
   config/robot_config.cpp
   config/system_config.cpp
+  config/system_parameters.cpp
+  config/config_reference.cpp
   controller/shared_controller.cpp
   loop/phase_timer.cpp
   loop/firmware_loop.cpp

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "drivers/common/shared_memory.hpp"
+#include "firmware/config/config_reference.hpp"
 #include "firmware/config/system_config.hpp"
 #include "firmware/device_set.hpp"
 #include "firmware/hardware_devices.hpp"
@@ -47,7 +48,15 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingPath);
   app.add_option("--duration", duration, "Stop after S seconds (default: until SIGINT/SIGTERM)")
       ->check(isc::cli::positive());
+  bool reference = false;
+  app.add_flag("--config-reference", reference,
+               "Print every declared configuration parameter (key, type, unit, range, default, meaning) as a "
+               "Markdown table, and exit (docs/configuration.md)");
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
+  if (reference) {
+    std::fputs(isc::configurationReference().c_str(), stdout);
+    return std::fflush(stdout) == 0 && !std::ferror(stdout) ? 0 : 1;
+  }
 
   try {
     const isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);

@@ -82,6 +82,7 @@ if(ISC_BUILD_TESTS)
   isc_test_executable(isc_firmware_tests firmware
     firmware/config/robot_config_test.cpp
     firmware/config/system_config_test.cpp
+    firmware/config/declared_parameters_test.cpp
     firmware/loop/closed_loop_test.cpp
     firmware/loop/mocked_tick_test.cpp
     firmware/loop/no_syscall_test.cpp

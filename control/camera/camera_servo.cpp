@@ -5,19 +5,30 @@
 
 namespace isc {
 
-const char* CameraServoParameters::validate() const noexcept {
+ParameterList<CameraServoParameters> CameraServoParameters::parameters() {
+  using P = CameraServoParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"gain_per_s", &P::gain, "1/s", Interval::closed(1e-3, 100.0), 1.0, "λ: decay rate of the image-feature error"},
+      {"spread", &P::spread, "", Interval::closed(1e-3, 2.0), 1.0,
+       "desired image distance of object and gripper (normalised image units)"},
+      {"damping", &P::damping, "", Interval::closed(1e-6, 10.0), 1.0, "μ of the damped pseudo-inverse"},
+      {"max_joint_speed_rad_s", &P::maxJointSpeed, "rad/s", Interval::closed(1e-3, 10.0), 1.0, "bound on every joint's speed"},
+      {"joint_limit_gain_per_s", &P::jointLimitGain, "1/s", Interval::closed(0.0, 100.0), 1.0,
+       "pull away from the soft limits, in the task's null space"},
+      {"joint_limit_band_rad", &P::jointLimitBand, "rad", Interval::closed(1e-3, 3.0), 1.0,
+       "the pull acts within this band of a soft limit"},
+      {"min_depth_m", &P::minDepth, "m", Interval::closed(1e-3, 10.0), 1.0,
+       "a point closer than this (or behind the camera) is not servoed on"},
+  };
+  return kList;
+}
+
+std::string CameraServoParameters::validate() const {
   if (!flangeToCamera.R.allFinite() || !flangeToCamera.p.allFinite() ||
       !(flangeToCamera.R.transpose() * flangeToCamera.R).isApprox(Mat3::Identity(), 1e-9)) {
-    return "flange-to-camera transform must be a finite rotation and translation";
+    return "flange_to_camera: must be a finite rigid transform";
   }
-  if (!(gain > 0.0 && gain < 100.0)) return "gain must be in (0, 100) 1/s";
-  if (!(spread > 0.0 && spread < 2.0)) return "spread must be in (0, 2) (normalised image units)";
-  if (!(damping > 0.0 && damping < 10.0)) return "damping must be in (0, 10)";
-  if (!(maxJointSpeed > 0.0 && maxJointSpeed < 10.0)) return "maxJointSpeed must be in (0, 10) rad/s";
-  if (!(jointLimitGain >= 0.0 && jointLimitGain < 100.0)) return "jointLimitGain must be in [0, 100) 1/s";
-  if (!(jointLimitBand > 0.0 && jointLimitBand < 3.0)) return "jointLimitBand must be in (0, 3) rad";
-  if (!(minDepth > 0.0 && minDepth < 10.0)) return "minDepth must be in (0, 10) m";
-  return "";
+  return checkRanges(*this, parameters());
 }
 
 Mat6 cameraJacobian(const LinkFrames& frames, const Pose& flangeToCamera) noexcept {

@@ -8,6 +8,7 @@
 
 #include "control/camera/image_features.hpp"
 #include "control/math/types.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/robot/viper_kinematics.hpp"
 #include "control/robot/viper_model.hpp"
 
@@ -23,8 +24,11 @@ struct CameraServoParameters {
   double jointLimitBand = 0.3;      ///< rad: the pull acts within this band of a soft limit
   double minDepth = 0.05;           ///< m: a point closer than this (or behind) is not servoed on
 
-  /// Empty when valid, else what is wrong.
-  const char* validate() const noexcept;
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<CameraServoParameters> parameters();
+  /// Empty when valid, else "<key>: why".
+  std::string validate() const;
 };
 
 enum class CameraServoStatus : std::uint8_t {

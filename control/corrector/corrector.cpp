@@ -31,14 +31,26 @@ const CorrectorParameters& checked(const CorrectorParameters& p) {
 
 }  // namespace
 
+ParameterList<CorrectorParameters> CorrectorParameters::parameters() {
+  using P = CorrectorParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"samples", &P::samples, "", Interval::closed(2, kMaxSamples), 1.0, "S: samples of the trajectory's remaining part per pass"},
+      {"samples_per_tick", &P::samplesPerTick, "", Interval::closed(1, kMaxSamples), 1.0,
+       "samples evaluated per tick, at most S (default S: one pass per tick; docs/corrector.md, staleness)"},
+      {"gain", &P::gain, "", Interval::closed(0.0, 1e6), 1.0, "k_A: the descent rate of the correction"},
+      {"damping", &P::damping, "", Interval::closed(0.0, 0.999), 1.0, "μ of the damped least squares"},
+      {"damping_band_m3", &P::dampingBand, "m³", Interval::closed(1e-9, 0.999), 1.0,
+       "manipulability below which the damping fades in"},
+      {"reach_weight", &P::reachWeight, "1/m²", Interval::closed(1e-9, 1e9), 1.0,
+       "k_R: cost per m² of wrist-centre excess beyond the reach"},
+      {"reach_margin_m", &P::reachMargin, "m", Interval::closed(1e-9, 0.099), 1.0, "a projected pose stays this far inside the reach"},
+  };
+  return kList;
+}
+
 std::string CorrectorParameters::validate() const {
-  if (samples < 2 || samples > kMaxSamples) return "samples: must be in [2, " + std::to_string(kMaxSamples) + "]";
-  if (samplesPerTick < 1 || samplesPerTick > samples) return "samples_per_tick: must be in [1, samples]";
-  if (!(gain >= 0.0 && gain < 1e6)) return "gain: must be in [0, 1e6)";
-  if (!(damping >= 0.0 && damping < 1.0)) return "damping: must be in [0, 1)";
-  if (!(dampingBand > 0.0 && dampingBand < 1.0)) return "damping_band: must be in (0, 1) m^3";
-  if (!(reachWeight > 0.0 && reachWeight < 1e9)) return "reach_weight: must be in (0, 1e9)";
-  if (!(reachMargin > 0.0 && reachMargin < 0.1)) return "reach_margin: must be in (0, 0.1) m";
+  if (std::string why = checkRanges(*this, parameters()); !why.empty()) return why;
+  if (samplesPerTick > samples) return "samples_per_tick: must be at most samples";
   if (!flangeToGripper.R.allFinite() || !flangeToGripper.p.allFinite() ||
       !(flangeToGripper.R.transpose() * flangeToGripper.R).isApprox(Mat3::Identity(), 1e-9)) {
     return "flange_to_gripper: must be a finite rigid transform";

@@ -24,6 +24,7 @@
 
 #include "control/costs/cost_sum.hpp"
 #include "control/math/types.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/robot/viper_ik.hpp"
 #include "control/robot/viper_kinematics.hpp"
 #include "control/robot/viper_model.hpp"
@@ -43,6 +44,9 @@ struct CorrectorParameters {
   double reachMargin = 1e-4;   ///< m: a projected pose stays this far inside the reach
   Pose flangeToGripper;      ///< fT_g: the gripper (TCP) frame in the flange frame
 
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<CorrectorParameters> parameters();
   /// Empty when valid, else "<name>: why".
   std::string validate() const;
 };

@@ -7,12 +7,18 @@
 
 namespace isc {
 
-const char* ForceCueParameters::validate() const noexcept {
-  if (!K_tau.allFinite() || (K_tau.array() < 0.0).any()) return "k_tau: must be finite and >= 0";
-  if (!(regularisation > 0.0 && regularisation < 1.0)) return "regularisation: must be in (0, 1)";
-  if (!(maxForce > 0.0 && maxForce <= 100.0)) return "max_force_n: must be in (0, 100] N";
-  return "";
+ParameterList<ForceCueParameters> ForceCueParameters::parameters() {
+  using P = ForceCueParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"k_tau", &P::K_tau, "N·s", Interval::closed(0.0, 1e6), 1.0, "K_τ, diagonal: force per unit of λ-rate"},
+      {"regularisation", &P::regularisation, "", Interval::closed(1e-12, 0.999), 1.0,
+       "ε of Q† = (QᵀQ + εI)⁻¹Qᵀ: finite where Q loses rank"},
+      {"max_force_n", &P::maxForce, "N", Interval::closed(1e-3, 100.0), 1.0, "each component of the cue clamped"},
+  };
+  return kList;
 }
+
+std::string ForceCueParameters::validate() const { return checkRanges(*this, parameters()); }
 
 ForceCue forceCue(const Trajectory& trajectory, const std::array<double, kMaxControlPoints>& gains,
                   const ControlPointTwists& correction, int firstMovable, const ForceCueParameters& params) noexcept {

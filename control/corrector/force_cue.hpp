@@ -11,6 +11,7 @@
 #include <array>
 
 #include "control/math/types.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/trajectory/trajectory.hpp"
 #include "control/trajectory/trajectory_editor.hpp"
 
@@ -21,7 +22,11 @@ struct ForceCueParameters {
   double regularisation = 1e-6;       ///< ε of Q† = (QᵀQ + ε I)⁻¹ Qᵀ: finite when Q loses rank
   double maxForce = 30.0;             ///< N: each component clamped (device limit)
 
-  const char* validate() const noexcept;
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<ForceCueParameters> parameters();
+  /// Empty when valid, else "<key>: why".
+  std::string validate() const;
 };
 
 struct ForceCue {

@@ -25,9 +25,17 @@ int CollisionScene::add(const CollisionShape& shape) {
   return shape_count++;
 }
 
+ParameterList<CollisionCostParameters> CollisionCostParameters::parameters() {
+  using P = CollisionCostParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"weight", &P::k_C, "1/m²", Interval::closed(0.0, 1e9), 1.0, "k_C"},
+      {"safe_distance_m", &P::d_safe, "m", Interval::closed(1e-4, 5.0), 1.0, "d_safe: the cost acts on pairs closer than this"},
+  };
+  return kList;
+}
+
 std::string CollisionCostParameters::validate() const {
-  if (!std::isfinite(k_C) || k_C < 0.0) return "k_C: must be finite and >= 0";
-  if (!std::isfinite(d_safe) || d_safe <= 0.0) return "d_safe: must be finite and > 0";
+  if (std::string why = checkRanges(*this, parameters()); !why.empty()) return why;
   const Mat3& R = base_T_camera_base.R;
   if (!R.allFinite() || !base_T_camera_base.p.allFinite() ||
       (R.transpose() * R - Mat3::Identity()).norm() > 1e-9 || R.determinant() < 0.0) {

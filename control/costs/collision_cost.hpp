@@ -8,6 +8,7 @@
 #include "control/costs/collision_shape.hpp"
 #include "control/costs/convex_distance.hpp"
 #include "control/costs/cost_value.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/robot/viper_kinematics.hpp"
 
 namespace isc {
@@ -51,6 +52,9 @@ struct CollisionCostParameters {
   /// Camera arm base in the gripper arm's base frame (m): its link frames are given in its own base.
   Pose base_T_camera_base{};
 
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<CollisionCostParameters> parameters();
   std::string validate() const;
 };
 

@@ -6,8 +6,7 @@
 namespace isc {
 
 std::string CostParameters::validate() const {
-  if (!std::isfinite(joint_limits.k_JL) || joint_limits.k_JL < 0.0) return "joint_limits.k_JL: must be finite and >= 0";
-  if (!joint_limits.q_th.allFinite() || joint_limits.q_th.minCoeff() <= 0.0) return "joint_limits.q_th: must be finite and > 0";
+  if (std::string s = joint_limits.validate(); !s.empty()) return "joint_limits." + s;
   if (std::string s = singularity.validate(); !s.empty()) return "singularity." + s;
   if (std::string s = collision.validate(); !s.empty()) return "collision." + s;
   return {};

@@ -1,6 +1,7 @@
 #pragma once
 // H_JL of Sect. IV: a quadratic penalty inside a band q_th from each joint limit.
 #include "control/costs/cost_value.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/robot/joint_limits.hpp"
 
 namespace isc {
@@ -8,6 +9,12 @@ namespace isc {
 struct JointLimitCostParameters {
   double k_JL = 1.0;                               ///< scaling factor k_JL (1/rad^2)
   JointVector q_th = JointVector::Constant(0.3);   ///< activation band q_th per joint (rad), > 0
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<JointLimitCostParameters> parameters();
+  /// Empty when valid, else "<key>: why".
+  std::string validate() const;
 };
 
 /// H_JL(q) = k_JL Σ h_i(q_i) with h_i = (q_i − (q_i,max − q_th,i))² above the upper

@@ -8,10 +8,20 @@
 
 namespace isc {
 
+ParameterList<SingularityCostParameters> SingularityCostParameters::parameters() {
+  using P = SingularityCostParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"weight", &P::k_S, "m⁶ (barrier), m³ (paper)", Interval::closed(0.0, 1e9), 1.0, "k_S"},
+      {"epsilon_m3", &P::epsilon, "m³", Interval::closed(1e-9, 1.0), 1.0, "ε: the barrier acts where w = |det J| < ε"},
+      {"floor_m3", &P::w_min, "m³", Interval::closed(1e-12, 1.0), 1.0,
+       "w_min < ε, below which the barrier is continued so that H stays finite at w = 0"},
+  };
+  return kList;
+}
+
 std::string SingularityCostParameters::validate() const {
-  if (!std::isfinite(k_S) || k_S < 0.0) return "k_S: must be finite and >= 0";
-  if (!std::isfinite(epsilon) || epsilon <= 0.0) return "epsilon: must be finite and > 0";
-  if (!std::isfinite(w_min) || w_min <= 0.0 || w_min >= epsilon) return "w_min: must satisfy 0 < w_min < epsilon";
+  if (std::string why = checkRanges(*this, parameters()); !why.empty()) return why;
+  if (w_min >= epsilon) return "floor_m3: must be below epsilon_m3";
   return {};
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "control/costs/cost_value.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/robot/viper_kinematics.hpp"
 #include "control/robot/wrist_jacobian.hpp"
 
@@ -30,6 +31,9 @@ struct SingularityCostParameters {
   double w_min = 1e-4;
   SingularityBarrier barrier = SingularityBarrier::kInverseManipulability;
 
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<SingularityCostParameters> parameters();
   /// Empty when usable; otherwise the name of the bad parameter and why.
   std::string validate() const;
 };

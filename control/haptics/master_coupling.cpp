@@ -4,20 +4,20 @@
 #include <stdexcept>
 
 namespace isc {
-namespace {
 
-bool positiveFinite(const auto& v) noexcept { return v.allFinite() && v.minCoeff() > 0.0; }
-
-}  // namespace
-
-std::string MasterCouplingParameters::validate() const {
-  if (!K_lambda.allFinite()) return "K_lambda: must be finite";
-  if (!std::isfinite(k_u)) return "k_u: must be finite";
-  if (!positiveFinite(B_M)) return "B_M: must be finite and > 0";
-  if (!positiveFinite(K_M)) return "K_M: must be finite and > 0";
-  if (!positiveFinite(tau_max)) return "tau_max: must be finite and > 0";
-  return {};
+ParameterList<MasterCouplingParameters> MasterCouplingParameters::parameters() {
+  using P = MasterCouplingParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"k_lambda", &P::K_lambda, "1/m", Interval::closed(0.0, 1e4), 1.0, "K_λ of eq. (14): λ per m of handle travel, ×3"},
+      {"k_u", &P::k_u, "1/rad", Interval::closed(0.0, 1e4), 1.0, "λ_u per rad of the fourth DOF (motion along the trajectory)"},
+      {"damping", &P::B_M, "N·s/m, N·m·s/rad", Interval::closed(1e-6, 1e3), 1.0, "B_M of eq. (15), on the 4 DOFs"},
+      {"stiffness", &P::K_M, "N/m, N·m/rad", Interval::closed(1e-6, 1e5), 1.0, "K_M of eq. (15): the soft centring spring, on the 4 DOFs"},
+      {"max_force", &P::tau_max, "N, N·m", Interval::closed(1e-3, 100.0), 1.0, "the device's force limits, on the 4 DOFs"},
+  };
+  return kList;
 }
+
+std::string MasterCouplingParameters::validate() const { return checkRanges(*this, parameters()); }
 
 MasterCoupling::MasterCoupling(const MasterCouplingParameters& parameters) : p_(parameters) {
   if (const std::string problem = p_.validate(); !problem.empty()) throw std::invalid_argument(problem);

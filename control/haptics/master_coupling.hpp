@@ -5,6 +5,7 @@
 
 #include "control/haptics/master_types.hpp"
 #include "control/math/types.hpp"
+#include "control/parameters/parameter.hpp"
 
 namespace isc {
 
@@ -20,6 +21,9 @@ struct MasterCouplingParameters {
   /// Device limits (Virtuose 6D): 30 N on translations, 3 N·m on the rotation.
   MasterVector tau_max = (MasterVector() << 30.0, 30.0, 30.0, 3.0).finished();
 
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<MasterCouplingParameters> parameters();
   std::string validate() const;
 };
 

@@ -6,12 +6,21 @@
 
 namespace isc {
 
+ParameterList<PspmParameters> PspmParameters::parameters() {
+  using P = PspmParameters;
+  static constexpr Parameter<P> kList[] = {
+      {"max_energy_j", &P::E_max, "J", Interval::closed(0.0, 100.0), 1.0, "the reservoir's cap: stored energy cannot come back as a burst"},
+      {"initial_energy_j", &P::E_0, "J", Interval::closed(0.0, 100.0), 1.0, "E(0), at most max_energy_j"},
+  };
+  return kList;
+}
+
 std::string PspmParameters::validate() const {
   if (!K_M.allFinite() || K_M.minCoeff() <= 0.0) return "K_M: must be finite and > 0";
   if (!B_M.allFinite() || B_M.minCoeff() <= 0.0) return "B_M: must be finite and > 0";
   if (!std::isfinite(T) || T <= 0.0) return "T: must be finite and > 0";
-  if (!std::isfinite(E_max) || E_max < 0.0) return "E_max: must be finite and >= 0";
-  if (!std::isfinite(E_0) || E_0 < 0.0 || E_0 > E_max) return "E_0: must satisfy 0 <= E_0 <= E_max";
+  if (std::string why = checkRanges(*this, parameters()); !why.empty()) return why;
+  if (E_0 > E_max) return "initial_energy_j: must be at most max_energy_j";
   return {};
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "control/haptics/master_types.hpp"
+#include "control/parameters/parameter.hpp"
 
 namespace isc {
 
@@ -25,6 +26,9 @@ struct PspmParameters {
   double E_max = 0.5;   ///< reservoir cap (J): stored energy cannot come back as a burst
   double E_0 = 0.0;     ///< initial reservoir E(0) (J), 0 <= E_0 <= E_max
 
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<PspmParameters> parameters();
   std::string validate() const;
 };
 

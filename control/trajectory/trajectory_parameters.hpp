@@ -5,6 +5,7 @@
 #include <string>
 
 #include "control/math/types.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/trajectory/trajectory_capacities.hpp"
 
 namespace isc {
@@ -31,6 +32,9 @@ struct TrajectoryParameters {
   /// compares its correction measure (m/s) with it and sets correctionActive.
   double correctionHoldThreshold = 1e-3;
 
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<TrajectoryParameters> parameters();
   /// Empty when valid, otherwise the first problem found, naming the parameter.
   std::string validate() const;
 

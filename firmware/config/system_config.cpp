@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "firmware/config/declared_tables.hpp"
 #include "firmware/config/robot_config.hpp"
 
 namespace isc {
@@ -11,9 +12,6 @@ extern const char* const default_system_config;
 }
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kBig = 1e9;
 
 /// Roll, pitch, yaw about the fixed x, y, z axes: R = Rz(yaw) Ry(pitch) Rx(roll).
 Mat3 rpyToRotation(const std::array<double, 3>& rpy) {
@@ -27,9 +25,6 @@ JointVector joints(const std::array<double, 6>& a) {
   JointVector q;
   for (int i = 0; i < 6; ++i) q[i] = a[static_cast<std::size_t>(i)];
   return q;
-}
-MasterVector master(const std::array<double, 4>& a) {
-  return MasterVector(a[0], a[1], a[2], a[3]);
 }
 
 /// A pose from `<prefix>position_m` and `<prefix>rpy_rad` (both optional, default identity).
@@ -80,44 +75,23 @@ void readCameraArm(TomlReader& t, const std::string& dir, ControllerConfig& c) {
   c.cameraServo.flangeToCamera = readPose(t, "flange_to_camera_");
 }
 
-void readCameraServo(TomlReader& t, CameraServoParameters& s) {
-  s.gain = t.numberOr("gain_per_s", s.gain, {1e-3, 100.0});
-  s.spread = t.numberOr("spread", s.spread, {1e-3, 2.0});
-  s.damping = t.numberOr("damping", s.damping, {1e-6, 10.0});
-  s.maxJointSpeed = t.numberOr("max_joint_speed_rad_s", s.maxJointSpeed, {1e-3, 10.0});
-  s.jointLimitGain = t.numberOr("joint_limit_gain_per_s", s.jointLimitGain, {0.0, 100.0});
-  s.jointLimitBand = t.numberOr("joint_limit_band_rad", s.jointLimitBand, {1e-3, 3.0});
-  s.minDepth = t.numberOr("min_depth_m", s.minDepth, {1e-3, 10.0});
-}
-
-void readTrajectory(TomlReader& t, TrajectoryParameters& p) {
-  p.controlPointCount = static_cast<int>(t.integerOr("control_points", p.controlPointCount, kMinControlPoints, kMaxControlPoints));
+void readTrajectory(TomlReader& t, SystemConfig& c) {
+  TrajectoryParameters& p = c.controller.trajectory;
+  readDeclaredTable(t, "trajectory", c);
+  // K_H's length is n + 1, so it is read after control_points; its default fades in (i/n).
   p.operatorGains = TrajectoryParameters::linearGains(p.controlPointCount);
   if (t.has("operator_gains")) {
     const auto g = t.numbers("operator_gains", static_cast<std::size_t>(p.controlPointCount), {0.0, 1.0});
     for (std::size_t i = 0; i < g.size(); ++i) p.operatorGains[i] = g[i];
   }
-  p.approachDistance = t.numberOr("approach_distance_m", p.approachDistance, {0.01, 2.0});
-  if (t.has("approach_axis")) {
-    const Vec3 axis = vec3(t.numbers<3>("approach_axis", {-1.0, 1.0}));
-    if (std::fabs(axis.norm() - 1.0) > 1e-6) t.fail("approach_axis", "must be a unit vector");
-    p.approachAxis = axis;
-  }
-  p.maxSpeed = t.numberOr("max_speed_m_s", p.maxSpeed, {1e-4, 1.0});
-  p.maxAcceleration = t.numberOr("max_acceleration_m_s2", p.maxAcceleration, {1e-4, 10.0});
-  p.maxAngularSpeed = t.numberOr("max_angular_speed_rad_s", p.maxAngularSpeed, {1e-4, 5.0});
-  p.correctionHoldThreshold = t.numberOr("correction_hold_threshold_m_s", p.correctionHoldThreshold, {0.0, 10.0});
   check(t, "", [&] { return p.validate(); });
 }
 
-void readCorrector(TomlReader& t, CorrectorParameters& p) {
-  p.samples = static_cast<int>(t.integerOr("samples", p.samples, 2, kMaxSamples));
-  p.samplesPerTick = static_cast<int>(t.integerOr("samples_per_tick", p.samples, 1, p.samples));
-  p.gain = t.numberOr("gain", p.gain, {0.0, 1e6});
-  p.damping = t.numberOr("damping", p.damping, {0.0, 0.999});
-  p.dampingBand = t.numberOr("damping_band_m3", p.dampingBand, {1e-9, 0.999});
-  p.reachWeight = t.numberOr("reach_weight", p.reachWeight, {1e-9, 1e9});
-  p.reachMargin = t.numberOr("reach_margin_m", p.reachMargin, {1e-9, 0.099});
+void readCorrector(TomlReader& t, SystemConfig& c) {
+  CorrectorParameters& p = c.controller.corrector;
+  readDeclaredTable(t, "corrector", c);
+  // Unwritten, the share per tick is the whole pass.
+  if (!t.has("samples_per_tick")) p.samplesPerTick = p.samples;
 }
 
 CollisionShape readShape(TomlReader& s) {
@@ -159,11 +133,12 @@ CollisionShape readShape(TomlReader& s) {
   return shape;
 }
 
-void readCosts(TomlReader& t, CostParameters& p, CollisionScene& scene) {
+void readCosts(TomlReader& t, SystemConfig& config) {
+  CostParameters& p = config.controller.costs;
+  CollisionScene& scene = config.controller.scene;
   if (t.has("joint_limits")) {
     TomlReader jl = t.table("joint_limits");
-    p.joint_limits.k_JL = jl.numberOr("weight", p.joint_limits.k_JL, {0.0, kBig});
-    if (jl.has("band_deg")) p.joint_limits.q_th = joints(jl.numbers<6>("band_deg", {0.01, 90.0})) * kDeg;
+    readDeclaredTable(jl, "costs.joint_limits", config);
     jl.finish();
   }
   if (t.has("singularity")) {
@@ -173,16 +148,13 @@ void readCosts(TomlReader& t, CostParameters& p, CollisionScene& scene) {
                                   ? SingularityBarrier::kPaperInverseDeterminant
                                   : SingularityBarrier::kInverseManipulability;
     }
-    p.singularity.k_S = s.numberOr("weight", p.singularity.k_S, {0.0, kBig});
-    p.singularity.epsilon = s.numberOr("epsilon_m3", p.singularity.epsilon, {1e-9, 1.0});
-    p.singularity.w_min = s.numberOr("floor_m3", p.singularity.w_min, {1e-12, 1.0});
+    readDeclaredTable(s, "costs.singularity", config);
     check(s, "", [&] { return p.singularity.validate(); });
     s.finish();
   }
   if (t.has("collision")) {
     TomlReader c = t.table("collision");
-    p.collision.k_C = c.numberOr("weight", p.collision.k_C, {0.0, kBig});
-    p.collision.d_safe = c.numberOr("safe_distance_m", p.collision.d_safe, {1e-4, 1.0});
+    readDeclaredTable(c, "costs.collision", config);
     for (TomlReader& s : c.tables("shape")) {
       const CollisionShape shape = readShape(s);
       if (scene.shape_count >= kMaxCollisionShapes) {
@@ -194,68 +166,18 @@ void readCosts(TomlReader& t, CostParameters& p, CollisionScene& scene) {
   }
 }
 
-void readHaptics(TomlReader& t, ControllerConfig& c) {
-  MasterCouplingParameters& m = c.master;
-  if (t.has("k_lambda")) m.K_lambda = vec3(t.numbers<3>("k_lambda", {0.0, 1e4}));
-  m.k_u = t.numberOr("k_u", m.k_u, {0.0, 1e4});
-  if (t.has("damping")) m.B_M = master(t.numbers<4>("damping", {1e-6, 1e3}));
-  if (t.has("stiffness")) m.K_M = master(t.numbers<4>("stiffness", {1e-6, 1e5}));
-  if (t.has("max_force")) m.tau_max = master(t.numbers<4>("max_force", {1e-3, 100.0}));
-  check(t, "", [&] { return m.validate(); });
-}
-
-void readCue(TomlReader& t, ForceCueParameters& p) {
-  if (t.has("k_tau")) p.K_tau = vec3(t.numbers<3>("k_tau", {0.0, 1e6}));
-  p.regularisation = t.numberOr("regularisation", p.regularisation, {1e-12, 0.999});
-  p.maxForce = t.numberOr("max_force_n", p.maxForce, {1e-3, 100.0});
-}
-
-void readPspm(TomlReader& t, PspmParameters& p) {
-  p.E_max = t.numberOr("max_energy_j", p.E_max, {0.0, 100.0});
-  p.E_0 = t.numberOr("initial_energy_j", p.E_0, {0.0, p.E_max});
-}
-
-void readSafety(TomlReader& t, SafetyParameters& p) {
-  auto ms = [&](const char* key, double seconds, Range range) { return t.numberOr(key, seconds * 1e3, range) * 1e-3; };
-  p.visionFreezeAfter = ms("vision_freeze_ms", p.visionFreezeAfter, {1.0, 10000.0});
-  p.visionStopAfter = ms("vision_stop_ms", p.visionStopAfter, {1.0, 10000.0});
-  p.visionMaxFuture = ms("vision_max_future_ms", p.visionMaxFuture, {0.0, 100.0});
-  p.visionMaxAge = ms("vision_max_age_ms", p.visionMaxAge, {1.0, 10000.0});
-  p.deadlineMissLimit = static_cast<int>(t.integerOr("deadline_miss_limit", p.deadlineMissLimit, 1, 1000));
-  p.stallLimit = ms("stall_limit_ms", p.stallLimit, {0.1, 1000.0});
-  p.followingError = t.numberOr("following_error_rad", p.followingError, {1e-4, 0.999});
-  p.jointLimitTolerance = t.numberOr("joint_limit_tolerance_rad", p.jointLimitTolerance, {0.0, 0.199});
-  if (t.wants("device_range")) p.deviceRange = master(t.numbers<4>("device_range", {1e-3, 10.0}));
-  p.hapticLossStopAfter = ms("haptic_loss_stop_ms", p.hapticLossStopAfter, {1.0, 10000.0});
-  p.maxHapticRoundTrip = ms("max_haptic_round_trip_ms", p.maxHapticRoundTrip, {0.1, 1000.0});
-  p.writeFailureLimit = static_cast<int>(t.integerOr("write_failure_limit", p.writeFailureLimit, 1, 1000));
-  p.stop.quickStop = ms("quick_stop_timeout_ms", p.stop.quickStop, {1.0, 5000.0});
-  p.stop.disable = ms("disable_timeout_ms", p.stop.disable, {1.0, 5000.0});
-  check(t, "", [&] { return std::string(p.validate()); });
-}
-
-void readSim(TomlReader& t, SimConfig& s) {
-  if (t.has("gripper_q0_rad")) s.gripperQ0 = joints(t.numbers<6>("gripper_q0_rad", {-10.0, 10.0}));
-  if (t.has("camera_q0_rad")) s.cameraQ0 = joints(t.numbers<6>("camera_q0_rad", {-10.0, 10.0}));
+void readSim(TomlReader& t, SystemConfig& c) {
+  SimConfig& s = c.sim;
+  readDeclaredTable(t, "sim", c);
   s.baseToObject = readPose(t, "object_");
-  s.visionRate = t.numberOr("vision_rate_hz", s.visionRate, {1.0, 1000.0});
-  s.visionLatency = t.numberOr("vision_latency_s", s.visionLatency, {0.0, 1.0});
-  s.visionNoise = t.numberOr("vision_noise", s.visionNoise, {0.0, 0.1});
   s.seed = static_cast<std::uint64_t>(t.integerOr("seed", static_cast<long>(s.seed), 0, 1L << 62));
-  s.jointTimeConstant = t.numberOr("joint_time_constant_s", s.jointTimeConstant, {1e-4, 1.0});
-  if (t.has("device_mass")) s.deviceMass = master(t.numbers<4>("device_mass", {1e-3, 100.0}));
-  if (t.has("device_friction")) s.deviceFriction = master(t.numbers<4>("device_friction", {0.0, 1e3}));
-  if (t.has("hand_stiffness")) s.handStiffness = master(t.numbers<4>("hand_stiffness", {0.0, 1e5}));
-  if (t.has("hand_damping")) s.handDamping = master(t.numbers<4>("hand_damping", {0.0, 1e4}));
-  if (t.has("device_travel")) s.deviceTravel = master(t.numbers<4>("device_travel", {1e-3, 10.0}));
 }
 
 void readEndpoint(TomlReader& t, UdpEndpointConfig& e, const std::string& dir) {
-  e.localAddress = t.stringOr("local_address", e.localAddress);
-  e.localPort = static_cast<int>(t.integerOr("local_port", e.localPort, 0, 65535));
+  readParameters(t, e, UdpEndpointConfig::parameters());
+  // The peer has no default: a link goes where the file says.
   e.peerAddress = t.string("peer_address");
   e.peerPort = static_cast<int>(t.integer("peer_port", 1, 65535));
-  e.linkTimeout = t.numberOr("link_timeout_ms", e.linkTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
   e.authKeyFile = t.stringOr("auth_key_file", "");
   if (!e.authKeyFile.empty() && e.authKeyFile[0] != '/') e.authKeyFile = dir + "/" + e.authKeyFile;
 }
@@ -336,36 +258,32 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
       read(t);
     });
   };
-  strictSection("realtime", [&](TomlReader& t) {
-    c.realtime.enabled = t.booleanOr("enabled", c.realtime.enabled);
-    c.realtime.priority = static_cast<int>(t.integerOr("priority", c.realtime.priority, 1, 99));
-    c.realtime.cpu = static_cast<int>(t.integerOr("cpu", c.realtime.cpu, -1, 1023));
-    c.realtime.requirePreemptRt = t.booleanOr("require_preempt_rt", c.realtime.requirePreemptRt);
-    c.realtime.allowRefused = t.booleanOr("allow_refused", c.realtime.allowRefused);
-  });
+  strictSection("realtime", [&](TomlReader& t) { readDeclaredTable(t, "realtime", c); });
   section(r, "gripper_arm", [&](TomlReader& t) { readGripperArm(t, dir, cc); });
   section(r, "camera_arm", [&](TomlReader& t) { readCameraArm(t, dir, cc); });
-  section(r, "camera_servo", [&](TomlReader& t) { readCameraServo(t, cc.cameraServo); });
-  section(r, "estimator", [&](TomlReader& t) {
-    cc.estimator.timeConstant = t.numberOr("time_constant_s", cc.estimator.timeConstant, {1e-4, 10.0});
-    cc.estimator.maxJump = t.numberOr("max_jump_m", cc.estimator.maxJump, {1e-4, 10.0});
+  // Each table: its declared parameters, then what needs code (poses, shapes, files,
+  // choices), then the struct's own validate() for what relates two parameters.
+  section(r, "camera_servo", [&](TomlReader& t) { readDeclaredTable(t, "camera_servo", c); });
+  section(r, "estimator", [&](TomlReader& t) { readDeclaredTable(t, "estimator", c); });
+  section(r, "trajectory", [&](TomlReader& t) { readTrajectory(t, c); });
+  section(r, "corrector", [&](TomlReader& t) { readCorrector(t, c); });
+  section(r, "costs", [&](TomlReader& t) { readCosts(t, c); });
+  section(r, "haptics", [&](TomlReader& t) {
+    readDeclaredTable(t, "haptics", c);
+    check(t, "", [&] { return cc.master.validate(); });
   });
-  section(r, "trajectory", [&](TomlReader& t) { readTrajectory(t, cc.trajectory); });
-  section(r, "corrector", [&](TomlReader& t) { readCorrector(t, cc.corrector); });
-  section(r, "costs", [&](TomlReader& t) { readCosts(t, cc.costs, cc.scene); });
-  section(r, "haptics", [&](TomlReader& t) { readHaptics(t, cc); });
-  section(r, "cue", [&](TomlReader& t) { readCue(t, cc.cue); });
-  section(r, "pspm", [&](TomlReader& t) { readPspm(t, cc.pspm); });
-  strictSection("safety", [&](TomlReader& t) { readSafety(t, c.safety); });
+  section(r, "cue", [&](TomlReader& t) { readDeclaredTable(t, "cue", c); });
+  section(r, "pspm", [&](TomlReader& t) { readDeclaredTable(t, "pspm", c); });
+  strictSection("safety", [&](TomlReader& t) {
+    readDeclaredTable(t, "safety", c);
+    check(t, "", [&] { return c.safety.validate(); });
+  });
   section(r, "telemetry", [&](TomlReader& t) {
-    c.telemetry.enabled = t.booleanOr("enabled", c.telemetry.enabled);
-    c.telemetry.shmName = t.stringOr("shm_name", c.telemetry.shmName);
+    readDeclaredTable(t, "telemetry", c);
     c.telemetry.shmMode = static_cast<unsigned>(t.integerOr("shm_mode", c.telemetry.shmMode, 0, 0777));
     if (c.telemetry.shmMode & 0002) t.fail("shm_mode", "must not be world-writable");
-    c.telemetry.shmGroup = t.stringOr("shm_group", c.telemetry.shmGroup);
-    c.telemetry.blackBoxSeconds = t.numberOr("black_box_s", c.telemetry.blackBoxSeconds, {0.1, 600.0});
   });
-  section(r, "sim", [&](TomlReader& t) { readSim(t, c.sim); });
+  section(r, "sim", [&](TomlReader& t) { readSim(t, c); });
   strictSection("hardware", [&](TomlReader& t) { readHardware(t, c.hardware, dir); });
 
   // The passivity layer works on the master's own spring and damper, at the tick.
@@ -376,8 +294,8 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   if (!cc.cameraArm) cc.cameraArm.emplace(defaultViperModel());
   cc.costs.collision.base_T_camera_base = cc.cameraArmBase;
   check(r, "corrector", [&] { return cc.corrector.validate(); });
-  check(r, "cue", [&] { return std::string(cc.cue.validate()); });
-  check(r, "camera_servo", [&] { return std::string(cc.cameraServo.validate()); });
+  check(r, "cue", [&] { return cc.cue.validate(); });
+  check(r, "camera_servo", [&] { return cc.cameraServo.validate(); });
   check(r, "pspm", [&] { return cc.pspm.validate(); });
   check(r, "costs", [&] { return cc.costs.validate(); });
 }

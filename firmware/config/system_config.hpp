@@ -19,6 +19,10 @@ struct RealtimeConfig {
   /// With hal = "hardware" and enabled, a refused mlockall, SCHED_FIFO or affinity stops the
   /// start-up, unless this says a degraded loop is acceptable (a bench without privileges).
   bool allowRefused = false;
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<RealtimeConfig> parameters();
 };
 
 struct TelemetryConfig {
@@ -27,6 +31,10 @@ struct TelemetryConfig {
   std::string shmGroup;           ///< the ring's group (isc-record's), empty: the firmware's own
   double blackBoxSeconds = 10.0;  ///< ring capacity: the black box holds this much
   bool enabled = true;
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<TelemetryConfig> parameters();
 };
 
 /// Initial state of the simulated cell (hal = "sim").
@@ -44,6 +52,10 @@ struct SimConfig {
   MasterVector handStiffness = MasterVector::Constant(200.0); ///< N/m: the operator's grip
   MasterVector handDamping = MasterVector::Constant(10.0);    ///< N s/m
   MasterVector deviceTravel = (MasterVector() << 0.1, 0.1, 0.1, 1.0).finished();  ///< m, rad: λ = ±1 at full travel
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<SimConfig> parameters();
 };
 
 /// One UDP peer (the Virtuose link, or a joint bridge for cells without CAN).
@@ -54,6 +66,10 @@ struct UdpEndpointConfig {
   int peerPort = 0;
   double linkTimeout = 0.05;  ///< s
   std::string authKeyFile;    ///< authenticated mode: the shared key (empty: CRC only)
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<UdpEndpointConfig> parameters();
 };
 
 /// One arm's joint bus (hal = "hardware"): CiA 402 over SocketCAN, or the UDP joint link.

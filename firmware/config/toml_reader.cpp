@@ -13,12 +13,6 @@
 namespace isc {
 namespace {
 
-std::string describe(Range r) {
-  std::ostringstream s;
-  s << "[" << r.min << ", " << r.max << "]";
-  return s.str();
-}
-
 const char* typeName(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::table: return "a table";
@@ -178,9 +172,9 @@ double TomlReader::number(std::string_view key, Range range) {
   double v = 0.0;
   if (!asNumber(n, v)) fail(key, std::string("expected a number, found ") + typeName(n));
   if (!std::isfinite(v)) fail(key, "must be finite");
-  if (v < range.min || v > range.max) {
+  if (!range.contains(v)) {
     std::ostringstream s;
-    s << "value " << v << " out of range " << describe(range);
+    s << "value " << v << " out of range " << range.describe();
     fail(key, s.str());
   }
   return v;
@@ -250,9 +244,9 @@ std::vector<double> TomlReader::numbers(std::string_view key, std::size_t count,
     double v = 0.0;
     if (!asNumber((*arr)[i], v)) fail(where, std::string("expected a number, found ") + typeName((*arr)[i]));
     if (!std::isfinite(v)) fail(where, "must be finite");
-    if (v < range.min || v > range.max) {
+    if (!range.contains(v)) {
       std::ostringstream s;
-      s << "value " << v << " out of range " << describe(range);
+      s << "value " << v << " out of range " << range.describe();
       fail(where, s.str());
     }
     out[i] = v;

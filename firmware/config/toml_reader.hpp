@@ -11,14 +11,13 @@
 
 #include <toml++/toml.h>
 
+#include "control/parameters/parameter.hpp"
 #include "firmware/config/config_error.hpp"
 
 namespace isc {
 
-struct Range {
-  double min;
-  double max;
-};
+/// Closed unless it says otherwise ({min, max} reads as [min, max]).
+using Range = Interval;
 
 /// Configuration files are small: anything larger is not one (and /dev/zero never ends).
 inline constexpr std::size_t kMaxConfigBytes = 1 << 20;

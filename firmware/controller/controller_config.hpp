@@ -8,6 +8,7 @@
 #include "control/costs/cost_sum.hpp"
 #include "control/haptics/master_coupling.hpp"
 #include "control/haptics/pspm_modulator.hpp"
+#include "control/parameters/parameter.hpp"
 #include "control/robot/viper_model.hpp"
 #include "control/trajectory/trajectory_parameters.hpp"
 
@@ -23,6 +24,10 @@ struct CommandLimits {
 struct EstimatorParameters {
   double timeConstant = 0.1;  ///< s: first-order filter on bT_o (vision noise must not shake the target)
   double maxJump = 0.05;      ///< m: a new estimate farther than this from the filtered one is rejected
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<EstimatorParameters> parameters();
 };
 
 struct ControllerConfig {

@@ -24,7 +24,7 @@ FirmwareLoop::FirmwareLoop(const SystemConfig& config, Devices devices, Telemetr
       controller_(config_.controller),
       safety_(config_.safety, config_.controller.gripperArm->limits(), config_.controller.cameraArm->limits()),
       timer_(phaseClock) {
-  if (const char* why = config_.safety.validate(); why[0] != '\0') throw std::invalid_argument(std::string("safety.") + why);
+  if (const std::string why = config_.safety.validate(); !why.empty()) throw std::invalid_argument("safety." + why);
   const double dt = config_.controller.period;
   // A command may move each joint by at most its velocity limit per tick (plus rounding).
   maxStep_ = config_.controller.gripperCommand.maxVelocity.cwiseMax(

@@ -50,23 +50,41 @@ bool anyDrive(const DriveStatuses& d, Pred pred) noexcept {
 
 }  // namespace
 
-const char* SafetyParameters::validate() const noexcept {
-  if (!(visionFreezeAfter > 0.0 && visionFreezeAfter < visionStopAfter)) {
-    return "vision_freeze_ms: must be > 0 and below vision_stop_ms";
-  }
-  if (!(visionStopAfter < 10.0)) return "vision_stop_ms: must be below 10000";
-  if (!(visionMaxFuture >= 0.0 && visionMaxFuture <= 0.1)) return "vision_max_future_ms: must be in [0, 100]";
-  if (!(visionMaxAge > 0.0 && visionMaxAge <= visionStopAfter)) return "vision_max_age_ms: must be > 0 and at most vision_stop_ms";
-  if (deadlineMissLimit < 1 || deadlineMissLimit > 1000) return "deadline_miss_limit: must be in [1, 1000]";
-  if (!(stallLimit > 0.0 && stallLimit <= 1.0)) return "stall_limit_ms: must be in (0, 1000]";
-  if (!(followingError > 0.0 && followingError < 1.0)) return "following_error_rad: must be in (0, 1)";
-  if (!(jointLimitTolerance >= 0.0 && jointLimitTolerance < 0.2)) return "joint_limit_tolerance_rad: must be in [0, 0.2)";
-  if (!deviceRange.allFinite() || (deviceRange.array() <= 0.0).any()) return "device_range: must be > 0";
-  if (!(hapticLossStopAfter > 0.0 && hapticLossStopAfter <= 10.0)) return "haptic_loss_stop_ms: must be in (0, 10000]";
-  if (!(maxHapticRoundTrip > 0.0 && maxHapticRoundTrip <= 1.0)) return "max_haptic_round_trip_ms: must be in (0, 1000]";
-  if (writeFailureLimit < 1 || writeFailureLimit > 1000) return "write_failure_limit: must be in [1, 1000]";
-  if (!(stop.quickStop > 0.0 && stop.quickStop <= 5.0)) return "quick_stop_timeout_ms: must be in (0, 5000]";
-  if (!(stop.disable > 0.0 && stop.disable <= 5.0)) return "disable_timeout_ms: must be in (0, 5000]";
+ParameterList<SafetyParameters> SafetyParameters::parameters() {
+  using P = SafetyParameters;
+  static constexpr double kMs = 1e-3;
+  static constexpr Parameter<P> kList[] = {
+      {"vision_freeze_ms", &P::visionFreezeAfter, "ms", Interval::closed(1.0, 10000.0), kMs,
+       "without a new vision pose this long: edits and motion frozen (below vision_stop_ms)"},
+      {"vision_stop_ms", &P::visionStopAfter, "ms", Interval::openMax(1.0, 10000.0), kMs,
+       "without a new vision pose this long: safe stop of the arms (latched)"},
+      {"vision_max_future_ms", &P::visionMaxFuture, "ms", Interval::closed(0.0, 100.0), kMs,
+       "a capture time further ahead of now is rejected (the same clock)"},
+      {"vision_max_age_ms", &P::visionMaxAge, "ms", Interval::closed(1.0, 10000.0), kMs,
+       "a capture time older than this on arrival is rejected (at most vision_stop_ms)"},
+      {"deadline_miss_limit", &P::deadlineMissLimit, "", Interval::closed(1, 1000), 1.0, "late ticks in a row that stop the arms (latched)"},
+      {"stall_limit_ms", &P::stallLimit, "ms", Interval::closed(0.1, 1000.0), kMs,
+       "time between two ticks beyond which the loop stalled: safe stop (latched)"},
+      {"following_error_rad", &P::followingError, "rad", Interval::closed(1e-4, 0.999), 1.0,
+       "|commanded − measured| beyond which a drive is faulted"},
+      {"joint_limit_tolerance_rad", &P::jointLimitTolerance, "rad", Interval::closed(0.0, 0.199), 1.0,
+       "how far measured joints may exceed the hard limits (sensor noise)"},
+      {"device_range", &P::deviceRange, "m ×3, rad", Interval::closed(1e-3, 10.0), 1.0, "|y| bound of the haptic device on its 4 DOFs"},
+      {"haptic_loss_stop_ms", &P::hapticLossStopAfter, "ms", Interval::closed(1.0, 10000.0), kMs,
+       "a haptic link loss this long latches a stop (an e-stop may have gone unseen)"},
+      {"max_haptic_round_trip_ms", &P::maxHapticRoundTrip, "ms", Interval::closed(0.1, 1000.0), kMs,
+       "a longer round trip of the haptic link zeroes the force and holds the arm"},
+      {"write_failure_limit", &P::writeFailureLimit, "", Interval::closed(1, 1000), 1.0,
+       "ticks in a row with a failed HAL write that stop the arms (latched)"},
+  };
+  return kList;
+}
+
+std::string SafetyParameters::validate() const {
+  if (std::string why = checkRanges(*this, parameters()); !why.empty()) return why;
+  if (std::string why = checkRanges(stop, StopTimeouts::parameters()); !why.empty()) return why;
+  if (!(visionFreezeAfter < visionStopAfter)) return "vision_freeze_ms: must be below vision_stop_ms";
+  if (!(visionMaxAge <= visionStopAfter)) return "vision_max_age_ms: must be at most vision_stop_ms";
   return "";
 }
 

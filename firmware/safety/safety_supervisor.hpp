@@ -8,6 +8,7 @@
 // the drives. docs/safety.md lists every fault. Everything is noexcept and allocation-free.
 #include <array>
 #include <cstdint>
+#include <string>
 
 #include "firmware/controller/shared_controller.hpp"
 #include "firmware/safety/stop_sequence.hpp"
@@ -30,7 +31,11 @@ struct SafetyParameters {
   int writeFailureLimit = 3;         ///< consecutive ticks with a failed HAL write: safe stop (latched)
   StopTimeouts stop;                 ///< bounded waits of the stop sequence
 
-  const char* validate() const noexcept;
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<SafetyParameters> parameters();
+  /// Empty when valid, else "<key>: why" (the stop's timeouts included).
+  std::string validate() const;
 };
 
 /// One tick's view of the devices and of the loop itself, as the loop read them.

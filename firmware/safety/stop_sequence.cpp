@@ -1,6 +1,17 @@
 #include "firmware/safety/stop_sequence.hpp"
 
 namespace isc {
+
+ParameterList<StopTimeouts> StopTimeouts::parameters() {
+  using P = StopTimeouts;
+  static constexpr Parameter<P> kList[] = {
+      {"quick_stop_timeout_ms", &P::quickStop, "ms", Interval::closed(1.0, 5000.0), 1e-3,
+       "the stop sequence's bounded wait for the quick-stop acknowledgement"},
+      {"disable_timeout_ms", &P::disable, "ms", Interval::closed(1.0, 5000.0), 1e-3,
+       "and for the disable acknowledgement"},
+  };
+  return kList;
+}
 namespace {
 
 template <typename Pred>

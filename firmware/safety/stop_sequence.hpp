@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 
+#include "control/parameters/parameter.hpp"
 #include "hal/joint_drives.hpp"
 
 namespace isc {
@@ -38,6 +39,10 @@ enum class StopPhase : std::uint8_t {
 struct StopTimeouts {
   double quickStop = 0.1;  ///< s: at most this long waiting for the quick-stop acknowledgement
   double disable = 0.1;    ///< s: at most this long waiting for the disable acknowledgement
+
+  /// The file's keys for these members, with unit, range and doc (the initialisers are the
+  /// defaults).
+  static ParameterList<StopTimeouts> parameters();
 };
 
 /// Both arms' drive statuses, as read this tick.

@@ -179,7 +179,7 @@ TEST_F(CameraServo, DoesNotAllocate) {
 
 TEST(CameraServoParameters, ValidateNamesTheProblem) {
   CameraServoParameters p;
-  EXPECT_STREQ(p.validate(), "");
+  EXPECT_EQ(p.validate(), "");
   p.gain = -1.0;
   EXPECT_NE(std::string(p.validate()).find("gain"), std::string::npos);
 }

@@ -74,14 +74,14 @@ TEST_F(ConstraintCostTest, ParametersAreValidatedByName) {
   CostParameters p = test::workCellParameters();
   EXPECT_EQ(p.validate(), "");
   p.collision.d_safe = 0.0;
-  EXPECT_NE(p.validate().find("collision.d_safe"), std::string::npos);
+  EXPECT_NE(p.validate().find("collision.safe_distance_m"), std::string::npos);
   EXPECT_THROW(ConstraintCost(model, test::workCell(), p), std::invalid_argument);
   p = test::workCellParameters();
   p.singularity.k_S = std::nan("");
-  EXPECT_NE(p.validate().find("singularity.k_S"), std::string::npos);
+  EXPECT_NE(p.validate().find("singularity.weight"), std::string::npos);
   p = test::workCellParameters();
   p.joint_limits.q_th[0] = -0.1;
-  EXPECT_NE(p.validate().find("joint_limits.q_th"), std::string::npos);
+  EXPECT_NE(p.validate().find("joint_limits.band_deg"), std::string::npos);
 }
 
 TEST_F(ConstraintCostTest, EvaluateDoesNotAllocate) {

@@ -90,7 +90,7 @@ TEST_F(JointLimitCostTest, RejectsBadParametersByName) {
     JointLimitCost c(model.limits(), p);
     FAIL() << "accepted q_th = 0";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("q_th"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("band_deg"), std::string::npos);
   }
   p = params();
   p.q_th[2] = 10.0;  // wider than half the range

@@ -169,7 +169,7 @@ TEST_F(SingularityCostTest, RejectsBadParametersByName) {
     SingularityCost c(p);
     FAIL() << "accepted w_min = epsilon";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("w_min"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("floor_m3"), std::string::npos);
   }
   p = params();
   p.epsilon = -1.0;

@@ -77,11 +77,11 @@ TEST(MasterCoupling, RejectsBadParametersByName) {
     MasterCoupling m(p);
     FAIL() << "accepted B_M = 0";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("B_M"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("damping"), std::string::npos);
   }
   p = MasterCouplingParameters{};
   p.tau_max[3] = -1.0;
-  EXPECT_NE(p.validate().find("tau_max"), std::string::npos);
+  EXPECT_NE(p.validate().find("max_force"), std::string::npos);
 }
 
 TEST(MasterCoupling, PerTickCallsDoNotAllocate) {

@@ -170,10 +170,10 @@ TEST(PspmModulator, WithoutModulationTheSameRunsViolateTheBound) {
 }
 
 TEST(PspmModulator, PassesPsiThroughUnchangedWhenTheReservoirAllows) {
-  PspmModulator pspm(pspmParameters(1e9, 1e9));
+  PspmModulator pspm(pspmParameters(100.0, 100.0));
   SetPositionChannel channel(610);
   Simulation sim(611);
-  pspm.reset(sim.y, MasterVector::Zero(), 1e9);
+  pspm.reset(sim.y, MasterVector::Zero(), 100.0);
   for (int k = 0; k < 20000; ++k) {
     const MasterVector psi = channel.next();
     const MasterVector psi_bar = pspm.update(sim.y, psi);
@@ -262,7 +262,7 @@ TEST(PspmModulator, RejectsBadParametersByName) {
     PspmModulator m(p);
     FAIL() << "accepted E_0 > E_max";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("E_0"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("initial_energy_j"), std::string::npos);
   }
   p = pspmParameters();
   p.T = 0.0;

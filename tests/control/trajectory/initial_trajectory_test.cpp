@@ -81,7 +81,7 @@ TEST(InitialTrajectory, ParametersValidateEveryField) {
   EXPECT_NE(broken([](TrajectoryParameters& p) { p.maxAcceleration = std::nan(""); }), "");
   EXPECT_NE(broken([](TrajectoryParameters& p) { p.maxAngularSpeed = 0.0; }), "");
   EXPECT_NE(broken([](TrajectoryParameters& p) { p.correctionHoldThreshold = -1.0; }), "");
-  EXPECT_NE(broken([](TrajectoryParameters& p) { p.controlPointCount = 3; }).find("controlPointCount"),
+  EXPECT_NE(broken([](TrajectoryParameters& p) { p.controlPointCount = 3; }).find("control_points"),
             std::string::npos);
 }
 
