@@ -18,12 +18,19 @@ add_executable(isc-record record/main.cpp)
 target_link_libraries(isc-record PRIVATE isc::firmware isc::drivers isc_tool_common isc_warnings)
 install(TARGETS isc-record)
 
+# The cell's pictures (isc-sim's scene files, isc-view): poses from the real Viper model,
+# the geometry as JSON, the run's events.
+add_library(isc_cell_pictures STATIC common/cell_pose.cpp common/scene_json.cpp common/run_events.cpp)
+target_link_libraries(isc_cell_pictures PUBLIC isc::firmware nlohmann_json::nlohmann_json PRIVATE isc_warnings)
+target_include_directories(isc_cell_pictures PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+
 add_library(isc_scenario STATIC sim/scenario.cpp)
 target_link_libraries(isc_scenario PUBLIC isc::firmware PRIVATE isc_warnings)
 target_include_directories(isc_scenario PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 
-add_executable(isc-sim sim/main.cpp sim/plan_costs.cpp)
-target_link_libraries(isc-sim PRIVATE isc_scenario isc_tool_common nlohmann_json::nlohmann_json isc_warnings)
+add_executable(isc-sim sim/main.cpp sim/plan_costs.cpp sim/scene_rows.cpp)
+target_link_libraries(isc-sim PRIVATE isc_scenario isc_tool_common isc_cell_pictures nlohmann_json::nlohmann_json
+                                      isc_warnings)
 # GCC 12 reports a false -Wrestrict on std::string concatenation (GCC bug 105329).
 target_compile_options(isc-sim PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 # Debian's interpreter, where python3-matplotlib lives (a pyenv or venv python3 earlier in

@@ -16,9 +16,6 @@ hal::SimJointDrivesParams driveParams(const SimConfig& sim, double maxVelocity) 
   return p;
 }
 
-/// Half-angle of the simulated camera's field of view, as tan (normalised image units).
-constexpr double kHalfFieldOfView = 0.6;  // about 62° across
-
 }  // namespace
 
 SimCell::SimCell(const SystemConfig& config, const HandScript& hand)
@@ -104,7 +101,8 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
   }
   auto visible = [](const Vec3& point) {
     ImagePoint ip;
-    return projectPoint(point, 0.05, ip) && std::fabs(ip.x) < kHalfFieldOfView && std::fabs(ip.y) < kHalfFieldOfView;
+    return projectPoint(point, 0.05, ip) && std::fabs(ip.x) < kSimHalfFieldOfView &&
+           std::fabs(ip.y) < kSimHalfFieldOfView;
   };
   const bool objectSeen = visible(sample.cTo.p);
   const bool gripperSeen = visible(sample.cTg.p);

@@ -17,6 +17,11 @@
 
 namespace isc {
 
+/// Half-angle of the simulated camera's field of view, as tan (normalised image units):
+/// about 62° across. Public so the pictures of a run (isc-sim, isc-view) draw the frustum
+/// the tracker uses.
+inline constexpr double kSimHalfFieldOfView = 0.6;
+
 /// The operator's intended device position (m, m, m, rad) over time; the hand pulls the
 /// handle toward it through a spring-damper, so the cues really push the hand back.
 class HandScript {

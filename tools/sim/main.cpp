@@ -1,8 +1,9 @@
-// isc-sim --scenario FILE --out DIR [--every N] [--no-plots]
+// isc-sim --scenario FILE --out DIR [--every N] [--no-plots] [--animate]
 // The firmware's own tick against the simulated cell, lock-step on simulated time, as
 // fast as the machine allows. Writes DIR/telemetry.csv (every N-th tick), DIR/summary.json,
-// DIR/scene.json, DIR/plan_costs.csv and, through plot_run.py, the plots. Same scenario
-// and config: byte-identical telemetry (summary.json differs only in started_utc).
+// DIR/scene.json, DIR/plan_costs.csv, DIR/scene.csv and, through plot_run.py, the plots
+// (and with --animate the animation). Same scenario and config: byte-identical telemetry,
+// scene and plan files (summary.json differs only in started_utc and the host's timing).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -18,11 +19,15 @@
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/provenance.hpp"
 #include "firmware/sim/sim_cell.hpp"
+#include "tools/common/cell_pose.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/output_file.hpp"
+#include "tools/common/run_events.hpp"
+#include "tools/common/scene_json.hpp"
 #include "tools/common/spawn.hpp"
 #include "tools/sim/plan_costs.hpp"
 #include "tools/sim/scenario.hpp"
+#include "tools/sim/scene_rows.hpp"
 
 namespace {
 
@@ -31,18 +36,15 @@ using Json = nlohmann::ordered_json;
 const char* const kFooter =
     "Exit codes: 0 every output written (and the plots, unless --no-plots); 1 a run or output failed\n"
     "(the file and the reason on stderr), or plotting failed; 2 bad arguments or a bad scenario (the\n"
-    "key named). Outputs: telemetry.csv, summary.json, scene.json, plan_costs.csv, commands_cues_costs.png,\n"
-    "scene.png (docs/simulation.md).";
+    "key named). Outputs: telemetry.csv, summary.json, scene.json, plan_costs.csv, scene.csv,\n"
+    "commands_cues_costs.png, scene.png, joints.png, haptics.png, image_plane.png and, with --animate,\n"
+    "run.mp4 (run.gif without ffmpeg) (docs/simulation.md).";
 
 Json point(const isc::Vec3& p) { return Json::array({p.x(), p.y(), p.z()}); }
 
-/// Link origins of an arm (base, the six DH frames, the flange), in the gripper arm's base frame.
-Json armPolyline(const isc::ViperModel& model, const isc::JointVector& q, const isc::Pose& base, const isc::Pose& tool) {
-  isc::LinkFrames f;
-  isc::linkFrames(model, q, f);
-  Json line = Json::array({point(base.p)});
-  for (const isc::Pose& F : f.frame) line.push_back(point(base * F.p));
-  line.push_back(point(base * (f.flange() * tool).p));
+Json polyline(const isc::tools::ArmPoints& points) {
+  Json line = Json::array();
+  for (const isc::Vec3& p : points) line.push_back(point(p));
   return line;
 }
 
@@ -72,7 +74,7 @@ std::string plotScript() {
   return isc::tools::firstReadable({dir.empty() ? "" : dir + "/../share/isc/plot_run.py", ISC_PLOT_SCRIPT});
 }
 
-int runPlots(const std::string& out, const std::string& scenarioPath) {
+int runPlots(const std::string& out, const std::string& scenarioPath, bool animate) {
   const std::string script = plotScript();
   if (script.empty()) {
     std::fprintf(stderr, "isc-sim: plotting failed: plot_run.py found neither in share/isc/ nor in %s "
@@ -80,7 +82,9 @@ int runPlots(const std::string& out, const std::string& scenarioPath) {
     return isc::cli::kExitFailure;
   }
   try {
-    const int status = isc::tools::runProgram({ISC_PYTHON, script, out, scenarioPath});
+    std::vector<std::string> argv{ISC_PYTHON, script, out, scenarioPath};
+    if (animate) argv.push_back("--animate");
+    const int status = isc::tools::runProgram(argv);
     if (status == 0) return isc::cli::kExitOk;
     std::fprintf(stderr, "isc-sim: plotting failed (%s %s exited %d; python3-matplotlib missing?); the data "
                          "files are written (--no-plots to skip)\n", ISC_PYTHON, script.c_str(), status);
@@ -101,7 +105,10 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenarioPath, "Scenario (TOML, docs/simulation.md)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out, "Output directory (every missing level is created)")->required();
   app.add_option("--every", every, "Keep every N-th tick in telemetry.csv (default 10)")->check(isc::cli::atLeast(1));
+  bool animate = false;
   app.add_flag("--no-plots", noPlots, "Write the data files only");
+  app.add_flag("--animate", animate, "Also animate the run: run.mp4 through ffmpeg, run.gif without it")
+      ->excludes("--no-plots");
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
 
   isc::Scenario scenario;
@@ -116,6 +123,7 @@ int main(int argc, char** argv) {
     const isc::Provenance provenance = isc::makeProvenance(scenario.system.sourceText, scenario.text);
     isc::tools::OutputFile csv(out + "/telemetry.csv");
     isc::tools::OutputFile costs(out + "/plan_costs.csv");
+    isc::tools::OutputFile sceneRows(out + "/scene.csv");
     isc::SystemConfig& config = scenario.system;
     config.telemetry.enabled = false;  // isc-sim writes the CSV itself, lock-step
     const isc::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
@@ -132,6 +140,8 @@ int main(int argc, char** argv) {
     const isc::ConstraintCost probeCost(*cc.gripperArm, cc.scene, cc.costs);
     const isc::Corrector probe(*cc.gripperArm, probeCost, cc.corrector);
     costs.write("t,u,H_JL_traj,H_S_traj,H_C_traj,max_H_JL,max_H_S,min_margin_rad,margin_joint\n");
+    sceneRows.write(isc::tools::sceneCsvHeader(loop.controller().trajectory().controlPointCount()) + "\n");
+    isc::tools::RunEventDetector events;
     // 10 Hz: the plan changes on the operator's and the corrector's time scales (seconds).
     const auto probeEvery = static_cast<std::uint64_t>(std::max(1L, std::lround(0.1 / cc.period)));
     double maxPlanJl = 0.0, maxPlanS = 0.0;
@@ -164,6 +174,7 @@ int main(int argc, char** argv) {
         const std::size_t n = isc::formatTelemetryCsv(r, line, sizeof line);
         csv.write({line, n});
       }
+      events.add(r.t, r.H_traj, r.f, r.fault);
       maxH = std::max(maxH, r.H);
       maxHtraj = std::max(maxHtraj, r.H_traj);
       minMargin.add(cc.gripperArm->limits().minMargin(cell.gripperJoints()));
@@ -181,6 +192,8 @@ int main(int argc, char** argv) {
         maxPlanJl = std::max(maxPlanJl, p.maxJl);
         maxPlanS = std::max(maxPlanS, p.maxS);
         minPlanMargin.add(p.minMargin);
+        sceneRows.write(isc::tools::sceneCsvRow(cc, r, loop.controller().trajectory(),
+                                                loop.controller().telemetry().baseToObject, cell.objectPose()));
       }
       if (k % snapEvery == 0 || k + 1 == ticks) {
         const isc::Pose baseToObject = loop.controller().telemetry().baseToObject;
@@ -189,18 +202,20 @@ int main(int argc, char** argv) {
         Json snap;
         snap["t"] = t;
         snap["u"] = r.u;
-        snap["gripper_arm"] = armPolyline(*cc.gripperArm, cell.gripperJoints(), isc::Pose{}, cc.corrector.flangeToGripper);
-        snap["camera_arm"] = armPolyline(*cc.cameraArm, cameraJoints(r), cc.cameraArmBase, cc.cameraServo.flangeToCamera);
+        const isc::tools::CellPose arms = isc::tools::cellPose(cc, cell.gripperJoints(), cameraJoints(r));
+        snap["gripper_arm"] = polyline(arms.gripperArm);
+        snap["camera_arm"] = polyline(arms.cameraArm);
         snap["trajectory"] = std::move(traj);
         snap["gripper"] = point(cell.gripperPose().p);
         snap["gripper_z"] = point(cell.gripperPose().R.col(2));
         snapshots.push_back(std::move(snap));
       }
       cell.advance(isc::faultsAt(scenario.faults, t));
-      if (!csv.ok() || !costs.ok()) break;  // reported below, with the file's name
+      if (!csv.ok() || !costs.ok() || !sceneRows.ok()) break;  // reported below, with the file's name
     }
     if (!csv.close()) throw std::runtime_error(csv.error());
     if (!costs.close()) throw std::runtime_error(costs.error());
+    if (!sceneRows.close()) throw std::runtime_error(sceneRows.error());
 
     const isc::Pose g = cell.gripperPose();
     const isc::Pose& o = cell.objectPose();
@@ -249,10 +264,20 @@ int main(int argc, char** argv) {
     Json scene;
     scene["object"] = point(o.p);
     scene["snapshots"] = std::move(snapshots);
+    // Added keys (the ones above are unchanged): the geometry the pictures and isc-view draw.
+    scene["object_pose"] = isc::tools::poseJson(o);
+    const Json geometry = isc::tools::cellGeometryJson(cc, isc::kSimHalfFieldOfView);
+    for (auto it = geometry.begin(); it != geometry.end(); ++it) scene[it.key()] = it.value();
+    scene["control_points"] = loop.controller().trajectory().controlPointCount();
+    Json eventList = Json::array();
+    for (const isc::tools::RunEvent& e : events.events()) {
+      eventList.push_back(Json{{"t", e.t}, {"kind", e.kind}, {"category", e.category}, {"value", e.value}});
+    }
+    scene["events"] = std::move(eventList);
     isc::tools::writeWholeFile(out + "/scene.json", scene.dump(1) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isc-sim: %s\n", e.what());
     return isc::cli::kExitFailure;
   }
-  return noPlots ? isc::cli::kExitOk : runPlots(out, scenarioPath);
+  return noPlots ? isc::cli::kExitOk : runPlots(out, scenarioPath, animate);
 }

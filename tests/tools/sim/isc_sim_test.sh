@@ -11,7 +11,7 @@ trap 'rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$sim" --scenario "$here/short.toml" --out "$out/a" --every 1 --no-plots
 "$sim" --scenario "$here/short.toml" --out "$out/b" --every 1 --no-plots
-for f in telemetry.csv scene.json plan_costs.csv; do
+for f in telemetry.csv scene.json plan_costs.csv scene.csv; do
   cmp "$out/a/$f" "$out/b/$f" || fail "$f differs between two runs"
 done
 # The host's own timing (compute per tick) and the start time are the only keys that vary.
@@ -21,6 +21,26 @@ cmp <(grep -Ev "$varying" "$out/a/summary.json") <(grep -Ev "$varying" "$out/b/s
 lines=$(wc -l < "$out/a/telemetry.csv")
 [[ $lines -eq 3001 ]] || fail "expected 3001 telemetry lines, got $lines"
 grep -q '"kind": "vision_stale"' "$out/a/summary.json" || fail "the injected dropout is not in the summary"
+
+# The pictures' inputs: scene.csv at 10 Hz with the control points and the path; scene.json
+# keeps its first keys and adds the geometry and the events (the dropout among them).
+python3 - "$out/a" <<'PY'
+import csv, json, sys
+d = sys.argv[1]
+scene = json.load(open(d + "/scene.json"))
+assert list(scene)[:2] == ["object", "snapshots"], list(scene)[:2]
+for key in ("object_pose", "camera_arm_base", "flange_to_camera", "shapes", "joint_limits", "robot_models", "events"):
+    assert key in scene, "scene.json lacks " + key
+kinds = [e["kind"] for e in scene["events"]]
+assert "vision_stale" in kinds and kinds[-1] == "end", kinds
+rows = list(csv.DictReader(open(d + "/scene.csv")))
+n = scene["control_points"]
+assert f"cp_{n}_z" in rows[0] and "path_40_z" in rows[0] and "proj_o_y" in rows[0], list(rows[0])[:5]
+dt = [float(b["t"]) - float(a["t"]) for a, b in zip(rows, rows[1:])]
+assert all(abs(x - 0.1) < 1e-9 for x in dt), "scene.csv is not at 10 Hz"
+assert len(rows) >= 29, len(rows)
+print(f"scene files: {len(rows)} rows at 10 Hz, events {kinds}")
+PY
 
 # Provenance, valid JSON, no sentinel.
 python3 - "$out/a/summary.json" "$here/short.toml" <<'PY'
