@@ -1,0 +1,66 @@
+// The arithmetic of the time plots: ranges, ticks, the joint-limit bands and the image
+// plane's box. Pure, tested with `node --test`.
+
+/** [min, max] over the finite values of several series, padded by 5 %; a flat series gets ±1 (or ±10 %). */
+export function valueRange(seriesList, extra = []) {
+  let lo = Infinity;
+  let hi = -Infinity;
+  for (const s of seriesList) {
+    for (const v of s) {
+      if (v === null || !Number.isFinite(v)) continue;
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+  }
+  for (const v of extra) {
+    if (Number.isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  }
+  if (!Number.isFinite(lo)) return [-1, 1];
+  if (lo === hi) {
+    const d = lo === 0 ? 1 : Math.abs(lo) * 0.1;
+    return [lo - d, hi + d];
+  }
+  const pad = 0.05 * (hi - lo);
+  return [lo - pad, hi + pad];
+}
+
+/** About `count` round tick values covering [lo, hi] (steps of 1, 2 or 5 × 10^k). */
+export function niceTicks(lo, hi, count = 5) {
+  if (!(hi > lo)) return [lo];
+  const raw = (hi - lo) / Math.max(1, count);
+  const power = 10 ** Math.floor(Math.log10(raw));
+  const step = [1, 2, 5, 10].map((m) => m * power).find((s) => s >= raw) ?? 10 * power;
+  const ticks = [];
+  for (let v = Math.ceil(lo / step) * step; v <= hi + step * 1e-9; v += step) ticks.push(Math.abs(v) < step * 1e-9 ? 0 : v);
+  return ticks;
+}
+
+/** A tick's text: few digits, exponent form for very small or large values. */
+export function tickLabel(v) {
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  if (a < 1e-3 || a >= 1e5) return v.toExponential(0);
+  return Number(v.toPrecision(3)).toString();
+}
+
+/**
+ * The joint-limit picture of joint i (0-based): the hard limits, and the cost bands of
+ * width q_th inside them (eq. 18: H_JL is zero between the bands), rad.
+ */
+export function jointBands(limits, i) {
+  const lower = limits.lower[i];
+  const upper = limits.upper[i];
+  const band = limits.band ? limits.band[i] : 0;
+  return { lower, upper, lowerBand: [lower, lower + band], upperBand: [upper - band, upper] };
+}
+
+/** Normalised image point → pixel in a square of `size` px showing ±(halfFov × margin). */
+export function imageToPixel(x, y, halfFov, size, margin = 1.15) {
+  const extent = halfFov * margin;
+  return [((x + extent) / (2 * extent)) * size, ((y + extent) / (2 * extent)) * size];
+}
+
+/** Whether a normalised image point is inside the field of view. */
+export function inView(p, halfFov) {
+  return Array.isArray(p) && p.every((v) => v !== null && Number.isFinite(v)) && Math.abs(p[0]) < halfFov && Math.abs(p[1]) < halfFov;
+}
