@@ -84,7 +84,8 @@ if(ISC_BUILD_TESTS)
   add_test(NAME Tools.CommandLineContract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/cli_contract_test.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-audit>
-                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>)
+                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>
+                   $<TARGET_FILE:isc-view>)
   add_test(NAME IscFirmware.ExitCodes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_exit_test.sh
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)
@@ -103,4 +104,31 @@ if(ISC_BUILD_TESTS)
   add_test(NAME IscRecord.DrainsTheFirmwaresTelemetryRing
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/record/isc_record_test.sh
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-record> ${PROJECT_SOURCE_DIR}/config/sim.toml)
+endif()
+
+if(ISC_BUILD_TESTS)
+  # isc-view (docs/view.md): the page's JavaScript in Node's own runner, the API on a replay,
+  # and the page in Debian's headless Chromium on a replay and live against isc-firmware
+  # (skipped, 77, only where chromium is absent; tools/bootstrap installs it). Screenshots
+  # go to test-artifacts/view/ in the build tree.
+  set(view_tests ${CMAKE_CURRENT_SOURCE_DIR}/tools/view)
+  set(view_artifacts ${PROJECT_BINARY_DIR}/test-artifacts/view)
+  find_program(ISC_NODE node REQUIRED)
+  add_test(NAME IscView.Page.JavaScript COMMAND ${ISC_NODE} --test ${view_tests}/page/)
+  add_test(NAME IscView.ApiOnAReplay
+           COMMAND bash ${view_tests}/isc_view_api_test.sh $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-view>
+                   $<TARGET_FILE:isc-kin> ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/short.toml)
+  if(NOT ISC_SANITIZE)
+    # The browser is the slow part (~10 s a page load on a loaded 2-core machine): release only;
+    # the same server code runs under ASan in IscView.ApiOnAReplay and the LiveSource test.
+    add_test(NAME IscView.Browser.Replay
+             COMMAND bash ${view_tests}/browser_replay_test.sh $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-view>
+                     $<TARGET_FILE:isc-kin> ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/short.toml ${view_artifacts}
+                     ${ISC_PYTHON})
+    add_test(NAME IscView.Browser.Live
+             COMMAND bash ${view_tests}/browser_live_test.sh $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-view>
+                     ${PROJECT_SOURCE_DIR}/config/sim.toml ${view_artifacts} ${ISC_PYTHON})
+    set_tests_properties(IscView.Browser.Replay IscView.Browser.Live
+                         PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
+  endif()
 endif()

@@ -1,6 +1,7 @@
 #include "tools/view/view_server.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <cerrno>
 #include <chrono>
@@ -63,6 +64,12 @@ void ViewServer::routes() {
   s.new_task_queue = [] { return new httplib::ThreadPool(kServerThreads); };
   s.set_keep_alive_max_count(1000);
   s.set_keep_alive_timeout(2);
+  // httplib's default sets SO_REUSEPORT: a second viewer on the same port would bind too and
+  // share the connections silently. SO_REUSEADDR alone still allows a restart right away.
+  s.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   s.set_file_extension_and_mimetype_mapping("js", "text/javascript");
   s.set_file_extension_and_mimetype_mapping("mjs", "text/javascript");
   s.set_mount_point("/vendor", options_.vendorDirectory);
@@ -127,6 +134,10 @@ void ViewServer::routes() {
     sendJson(res, planCosts_->series(planCosts_->columns(), -1e300, 1e300, 100000));
   });
   s.Get("/api/live", [this](const httplib::Request&, httplib::Response& res) {
+    if (source_->status().value("mode", std::string()) != "live") {
+      sendJson(res, Json{{"error", "not live: a replay has no stream (isc-view --live)"}}, 404);
+      return;
+    }
     res.set_header("Cache-Control", "no-store");
     const auto period = std::chrono::duration<double>(1.0 / options_.liveRateHz);
     res.set_chunked_content_provider("text/event-stream", [this, period, sent = std::uint64_t{0},

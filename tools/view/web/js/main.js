@@ -156,7 +156,8 @@ class Page {
   show(t) {
     this.t = t;
     $('slider').value = t;
-    for (const p of this.plots) p.setCursor(t);
+    // One time axis for every plot (plan_costs.csv starts later than the telemetry).
+    for (const p of this.plots) p.setCursor(t, [this.status.t_first, this.status.t_last]);
     return this.fetcher.request(t);
   }
 
@@ -174,11 +175,13 @@ class Page {
     $('time').textContent = `t = ${frame.t.toFixed(3)} s   u = ${frame.u.toFixed(3)}`;
     $('fault').textContent = frame.fault ? `fault: ${FAULTS[frame.fault] ?? frame.fault}` : 'no fault';
     $('fault').className = frame.fault ? 'fault' : '';
-    const cells = (prefix, values, id) => {
-      $(id).innerHTML = values.map((v, i) => `<td data-joint="${i + 1}" data-rad="${v}">${(v * DEG).toFixed(2)}°</td>`).join('');
+    // The joints as shown, each cell also holding its value in rad (data-rad) for the tests.
+    const cells = (title, values, id) => {
+      $(id).innerHTML = `<th>${title}</th>` +
+        values.map((v, i) => `<td data-joint="${i + 1}" data-rad="${v}">${(v * DEG).toFixed(2)}°</td>`).join('');
     };
-    cells('q', pose.q, 'readout-q');
-    cells('qc', pose.qc, 'readout-qc');
+    cells('gripper arm q', pose.q, 'readout-q');
+    cells('camera arm qc', pose.qc, 'readout-qc');
     const f = [frame.f_1, frame.f_2, frame.f_3];
     $('readout-values').textContent = `λ = (${[frame.lambda_1, frame.lambda_2, frame.lambda_3].map((v) => v.toExponential(2)).join(', ')}), λu = ${frame.lambda_u.toFixed(2)}
 f = (${f.map((v) => v.toFixed(2)).join(', ')}) N, |f| = ${Math.hypot(...f).toFixed(2)} N
@@ -191,28 +194,40 @@ object: ${pose.object_source}${pose.trajectory ? '' : '   (no planned trajectory
     document.body.classList.add('live');
     this.liveFrames = 0;
     this.liveTimes = [];
+    // A test asks for N frames, drawn as they come, then the stream closes (a headless
+    // browser's virtual time stands still while a stream is open).
+    const limit = params.get('test') === 'live' ? Number(params.get('frames') ?? 30) : 0;
+    this.liveDone = new Promise((resolve) => { this.finishLive = resolve; });
     let pending = null;
     const source = new EventSource('/api/live');
-    source.addEventListener('frame', (e) => { pending = JSON.parse(e.data); this.liveFrames += 1; });
+    source.addEventListener('frame', (e) => {
+      pending = JSON.parse(e.data);
+      this.liveFrames += 1;
+      if (limit) {
+        drawLatest();
+        if (this.liveFrames >= limit) { source.close(); this.finishLive(); }
+      }
+    });
     source.addEventListener('status', (e) => {
       const s = JSON.parse(e.data);
       $('live-state').textContent = `${s.state}: ${s.detail} (received ${s.records_received}, lost ${s.records_lost}, attached ${s.attaches}×)`;
       $('live-state').className = s.state;
     });
-    source.onerror = () => { $('live-state').textContent = 'isc-view is not answering'; };
+    source.onerror = () => { if (source.readyState !== EventSource.CLOSED) $('live-state').textContent = 'isc-view is not answering'; };
     this.eventSource = source;
-    const draw = () => {
-      if (pending) {
-        const m = pending;
-        pending = null;
-        this.t = m.frame.t;
-        this.apply(m.frame, m.pose);
-        this.liveTimes.push({ t: m.frame.t, at: performance.now() });
-        const window = [m.frame.t - 60, m.frame.t + 0.5];
-        for (const p of this.plots) p.setCursor(m.frame.t, window);
-      }
-      requestAnimationFrame(draw);
+    const drawLatest = () => {
+      if (!pending) return;
+      const m = pending;
+      pending = null;
+      this.t = m.frame.t;
+      this.apply(m.frame, m.pose);
+      this.liveTimes.push({ t: m.frame.t, at: performance.now() });
+      const first = this.plots[0]?.series.t?.[0] ?? m.frame.t;
+      const window = [Math.max(m.frame.t - 60, Math.min(first, m.frame.t)), m.frame.t + 0.5];  // the last minute
+      for (const p of this.plots) p.setCursor(m.frame.t, window);
     };
+    // Once per animation frame, whatever arrived last: a slow browser drops frames.
+    const draw = () => { drawLatest(); requestAnimationFrame(draw); };
     requestAnimationFrame(draw);
     const refresh = async () => {
       const from = (this.t ?? 0) - 60;
@@ -259,15 +274,12 @@ async function runTest(page) {
     report.events = page.events.length;
     report.plots = page.plots.length;
   } else if (mode === 'live') {
-    const wanted = Number(params.get('frames') ?? 30);
-    const start = performance.now();
-    while (page.liveTimes.length < wanted && performance.now() - start < 8000) await new Promise((r) => setTimeout(r, 50));
+    await page.liveDone;
     const times = page.liveTimes;
     report.live = { frames_drawn: times.length, frames_received: page.liveFrames,
       t_first: times[0]?.t ?? null, t_last: times.at(-1)?.t ?? null,
       wall_s: times.length > 1 ? (times.at(-1).at - times[0].at) / 1000 : 0, state: $('live-state').textContent };
     report.steps.push(snapshot(page, 'live'));
-    page.eventSource.close();
   }
 }
 
