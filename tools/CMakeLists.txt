@@ -43,7 +43,7 @@ endif()
 target_compile_definitions(isc-sim PRIVATE ISC_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/sim/plot_run.py"
                                            ISC_PYTHON="${ISC_PYTHON}")
 install(TARGETS isc-sim)
-install(FILES sim/plot_run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/isc)
+install(FILES sim/plot_run.py sim/plot_scene.py DESTINATION ${CMAKE_INSTALL_DATADIR}/isc)
 
 # Heap accounting by malloc interposition: linked by isc-audit and the test executables.
 add_library(isc_heap_counter STATIC common/heap_counter.cpp)

@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
     const isc::ConstraintCost probeCost(*cc.gripperArm, cc.scene, cc.costs);
     const isc::Corrector probe(*cc.gripperArm, probeCost, cc.corrector);
     costs.write("t,u,H_JL_traj,H_S_traj,H_C_traj,max_H_JL,max_H_S,min_margin_rad,margin_joint\n");
-    sceneRows.write(isc::tools::sceneCsvHeader(loop.controller().trajectory().controlPointCount()) + "\n");
+    sceneRows.write(isc::tools::sceneCsvHeader(loop.controller().trajectory().controlPointCount(),
+                                                 cc.scene.shape_count) + "\n");
     isc::tools::RunEventDetector events;
     // 10 Hz: the plan changes on the operator's and the corrector's time scales (seconds).
     const auto probeEvery = static_cast<std::uint64_t>(std::max(1L, std::lround(0.1 / cc.period)));

@@ -44,7 +44,7 @@ const char* const kPose[] = {"_x", "_y", "_z", "_qw", "_qx", "_qy", "_qz"};
 
 }  // namespace
 
-std::string sceneCsvHeader(int controlPoints) {
+std::string sceneCsvHeader(int controlPoints, int shapes) {
   std::string h = "t,u";
   for (const char* arm : {"ga", "ca"}) {
     for (int i = 0; i < 9; ++i) names(h, std::string(arm) + "_" + std::to_string(i), kXyz, 3);
@@ -53,6 +53,7 @@ std::string sceneCsvHeader(int controlPoints) {
   for (int i = 1; i <= controlPoints; ++i) names(h, "cp_" + std::to_string(i), kXyz, 3);
   for (int k = 0; k <= kScenePathSegments; ++k) names(h, "path_" + std::to_string(k), kXyz, 3);
   h += ",proj_g_x,proj_g_y,proj_o_x,proj_o_y";
+  for (int i = 0; i < shapes; ++i) names(h, "shape_" + std::to_string(i + 1), kPose, 7);
   return h;
 }
 
@@ -82,6 +83,7 @@ std::string sceneCsvRow(const ControllerConfig& c, const TelemetryRecord& r, con
     number(line, seen ? ip.x : std::numeric_limits<double>::quiet_NaN());
     number(line, seen ? ip.y : std::numeric_limits<double>::quiet_NaN());
   }
+  for (int i = 0; i < c.scene.shape_count; ++i) pose(line, shapeWorldPose(c, c.scene.shapes[static_cast<std::size_t>(i)], cell));
   line += '\n';
   return line;
 }

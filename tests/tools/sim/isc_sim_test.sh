@@ -64,9 +64,25 @@ PY
 
 # A path with a space, quotes and shell syntax: created level by level, nothing executed.
 weird="$out/with space/it's \"quoted\" \$(touch $out/pwned) \`touch $out/pwned2\`/deeper"
-"$sim" --scenario "$here/short.toml" --out "$weird" --every 100 || fail "isc-sim failed on an odd --out"
+"$sim" --scenario "$here/short.toml" --out "$weird" --every 100 --animate || fail "isc-sim failed on an odd --out"
 [[ -s "$weird/summary.json" && -s "$weird/telemetry.csv" ]] || fail "outputs missing under the odd --out"
-[[ -s "$weird/commands_cues_costs.png" && -s "$weird/scene.png" ]] || fail "plots missing under the odd --out"
+for png in commands_cues_costs scene joints haptics image_plane; do
+  [[ -s "$weird/$png.png" ]] || fail "$png.png missing under the odd --out"
+done
+# --animate: an MP4 through ffmpeg (a GIF where there is none), with frames in it.
+anim=""
+for f in "$weird/run.mp4" "$weird/run.gif"; do [[ -f $f ]] && anim="$f" && break; done
+[[ -n $anim && $(stat -c %s "$anim") -gt 10000 ]] || fail "--animate wrote no animation"
+if command -v ffprobe >/dev/null; then
+  frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$anim")
+  (( frames >= 20 )) || fail "the animation has $frames frames"
+  echo "ok   --animate: $(basename "$anim"), $frames frames"
+fi
+set +e
+"$sim" --scenario "$here/short.toml" --out "$out/d" --no-plots --animate 2>/dev/null
+rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "--animate with --no-plots exited $rc, not 2"
 [[ ! -e $out/pwned && ! -e $out/pwned2 ]] || fail "a command in --out was executed"
 
 set +e

@@ -31,6 +31,16 @@ function lineOf(points, material) {
   return new THREE.Line(geometry, material);
 }
 
+/** A tube along the points (WebGL draws lines one pixel wide, too thin for a path). */
+function setTube(mesh, points, radius) {
+  mesh.geometry.dispose();
+  const usable = points.length >= 2;
+  mesh.visible = usable;
+  if (!usable) return;
+  const curve = new THREE.CatmullRomCurve3(points.map(vec), false, 'centripetal');
+  mesh.geometry = new THREE.TubeGeometry(curve, Math.max(8, 3 * points.length), radius, 6, false);
+}
+
 function setLine(line, points) {
   line.geometry.dispose();
   line.geometry = new THREE.BufferGeometry().setFromPoints(points.map(vec));
@@ -54,9 +64,11 @@ export class CellView {
     this.scene.background = new THREE.Color('#f4f6f8');
     this.camera = new THREE.PerspectiveCamera(45, 1, 0.01, 20);
     this.camera.up.set(0, 0, 1);
-    this.camera.position.set(1.9, -1.5, 1.3);
+    // Looking at the work area (object, path, gripper) from the front right, both arms in view.
+    const o = scene.object_pose?.position ?? [0.6, 0.05, 0.1];
+    this.camera.position.set(o[0] + 1.0, o[1] - 1.05, o[2] + 0.85);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.target.set(0.35, 0.3, 0.3);
+    this.controls.target.set(o[0] - 0.15, o[1] + 0.25, o[2] + 0.25);
     this.controls.update();
     this.controls.addEventListener('change', () => this.render());
     this.scene.add(new THREE.AmbientLight(0xffffff, 0.6));
@@ -131,8 +143,8 @@ export class CellView {
     this.scene.add(this.goal, this.goalMarker);
     this.gripperAxes = new THREE.AxesHelper(0.07);
     this.scene.add(this.gripperAxes);
-    this.path = lineOf([[0, 0, 0], [0, 0, 0]], new THREE.LineBasicMaterial({ color: '#00b3b3' }));
-    this.travelled = lineOf([[0, 0, 0], [0, 0, 0]], new THREE.LineBasicMaterial({ color: '#ff7f0e' }));
+    this.path = new THREE.Mesh(new THREE.BufferGeometry(), mat('#00b3b3'));
+    this.travelled = new THREE.Mesh(new THREE.BufferGeometry(), mat('#ff7f0e'));
     this.polygon = lineOf([[0, 0, 0], [0, 0, 0]], new THREE.LineDashedMaterial({ color: '#9467bd', dashSize: 0.01, gapSize: 0.008 }));
     this.controlPoints = [];
     for (let i = 0; i < (scene.control_points ?? 0); i++) {
@@ -165,12 +177,12 @@ export class CellView {
     for (const o of [this.path, this.travelled, this.polygon, this.goal, this.goalMarker]) o.visible = !!plan;
     this.controlPoints.forEach((cp) => { cp.visible = !!plan; });
     if (plan) {
-      setLine(this.path, plan.path);
+      setTube(this.path, plan.path, 0.003);
       // The travelled part: the path's samples up to the current u, then the current point.
       const k = Math.floor(pose.u * (plan.path.length - 1));
       const done = plan.path.slice(0, k + 1);
       done.push(pose.gripper.position);
-      setLine(this.travelled, done);
+      setTube(this.travelled, done, 0.0055);
       setLine(this.polygon, plan.control_points);
       plan.control_points.forEach((p, i) => { if (this.controlPoints[i]) this.controlPoints[i].position.copy(vec(p)); });
       if (plan.goal) {
