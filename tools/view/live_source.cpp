@@ -25,6 +25,7 @@ void nap(long nanoseconds) {
 
 /// The segment's identity: a firmware that restarts creates a new one under the same name.
 ino_t inodeOf(const std::string& name) {
+  if (name.empty()) return 0;
   struct stat st {};
   return ::stat(("/dev/shm/" + name.substr(name.front() == '/' ? 1 : 0)).c_str(), &st) == 0 ? st.st_ino : 0;
 }

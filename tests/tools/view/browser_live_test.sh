@@ -44,7 +44,7 @@ print(f"ok   /api/live: {len(frames)} frames in 2 s ({rate:.0f} Hz), t {t[0]:.3f
 PY
 
 # The page in a real browser draws frames whose time advances.
-run_chromium --virtual-time-budget=15000 --dump-dom "$view_url/?test=live&frames=40" | test_report > "$work/report.json"
+open_page "$view_url/?test=live&frames=40" "$work/report.json" "$artifacts/live.png" || fail "the live page did not finish its test"
 python3 - "$work/report.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
@@ -55,7 +55,6 @@ assert live["t_last"] > live["t_first"], f"the page's time does not advance: {li
 assert len(r["steps"][-1]["q_shown"]) == 6 and r["webgl"], r
 print(f"ok   the page drew {live['frames_drawn']} frames ({live['frames_received']} received), t {live['t_first']:.3f} -> {live['t_last']:.3f} s")
 PY
-run_chromium --virtual-time-budget=6000 --screenshot="$artifacts/live.png" "$view_url/?test=live&frames=10" >/dev/null
 check_screenshot "$artifacts/live.png"
 
 # The firmware stops: reported, no crash; started again: followed again.

@@ -19,9 +19,8 @@ mkdir -p "$artifacts"
 
 "$sim" --scenario "$scenario" --out "$work/run" --every 10 --no-plots
 start_view "$work/view.log" --replay "$work/run"
-steps="0.5,1.26,1.9,next,next,0.3,play:2"
-run_chromium --virtual-time-budget=30000 --dump-dom "$view_url/?test=steps&steps=$steps" | test_report > "$work/report.json"
-[[ -s $work/report.json ]] || fail "the page wrote no test report"
+steps="0.5,1.26,1.9,next,next,0.3,play:10"
+open_page "$view_url/?test=steps&steps=$steps" "$work/report.json" || fail "the page did not finish its test"
 python3 - "$work/report.json" "$work/run/telemetry.csv" "$kin" "$view_url" <<'PY'
 import csv, json, math, subprocess, sys, urllib.request
 report, rows, kin, url = json.load(open(sys.argv[1])), list(csv.DictReader(open(sys.argv[2]))), sys.argv[3], sys.argv[4]
@@ -56,7 +55,7 @@ kinds = [e["kind"] for e in events]
 assert report["events"] == len(events) and "vision_stale" in kinds, kinds
 print(f"page: {report['plots']} plots, events {kinds}")
 PY
-run_chromium --virtual-time-budget=20000 --screenshot="$artifacts/replay.png" "$view_url/?t=2.5" >/dev/null
+open_page "$view_url/?t=2.5&test=steps&steps=2.5" "$work/shot.json" "$artifacts/replay.png" || fail "no screenshot"
 check_screenshot "$artifacts/replay.png"
 stop_view
 echo "isc-view in the browser (replay): ok"

@@ -1,6 +1,6 @@
 # Headless Chromium for isc-view's browser tests: Debian's /usr/bin/chromium, as root with no
 # sandbox, a fresh profile, no network of its own; WebGL through SwiftShader (no GPU here).
-#   run_chromium ARGS... URL      (find_chromium first: exits 77, skipped, when it is absent)
+# find_chromium first: it exits 77 (skipped) when chromium is absent.
 find_chromium() {
   chromium_bin="${ISC_CHROMIUM:-/usr/bin/chromium}"
   if [[ ! -x $chromium_bin ]]; then
@@ -8,21 +8,13 @@ find_chromium() {
     exit 77
   fi
 }
-run_chromium() {
-  local profile
-  profile="$(mktemp -d)"
-  timeout 90 "$chromium_bin" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-    --disable-background-networking --disable-component-update --disable-sync --user-data-dir="$profile" \
-    --use-angle=swiftshader --enable-unsafe-swiftshader --window-size=1600,1000 --hide-scrollbars "$@" 2>"$profile.log"
-  local rc=$?
-  rm -rf "$profile" "$profile.log"
-  return $rc
+# open_page URL REPORT [SCREENSHOT]: the page in Chromium, driven over the DevTools protocol in
+# real time until its test is done (cdp_page.mjs); its report JSON into REPORT.
+open_page() {
+  local node_ws=(node --experimental-websocket)
+  "${node_ws[@]}" -e 'WebSocket' 2>/dev/null || node_ws=(node)
+  "${node_ws[@]}" "$(dirname "${BASH_SOURCE[0]}")/cdp_page.mjs" "$chromium_bin" "$@"
 }
-# The page's test report (the <pre id="isc-test-report"> it fills) from a DOM dump on stdin.
-test_report() { python3 -c '
-import html, re, sys
-m = re.search(r"<pre id=\"isc-test-report\"[^>]*>(.*?)</pre>", sys.stdin.read(), re.S)
-print(html.unescape(m.group(1)) if m else "")'; }
 # A screenshot that shows something: many colours, and the 3D view (left half) not one flat colour.
 check_screenshot() {
   "$python_pil" - "$1" <<'PY'

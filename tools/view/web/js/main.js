@@ -128,8 +128,9 @@ class Page {
     if (this.clock.playing) return;
     this.clock.play();
     let last = performance.now();
-    const tick = (now) => {
-      this.clock.advance(Math.min(0.25, (now - last) / 1000));  // a stalled tab resumes, it does not leap
+    const tick = () => {
+      const now = performance.now();
+      this.clock.advance(Math.min(0.25, Math.max(0, now - last) / 1000));  // a stalled tab resumes, it does not leap
       last = now;
       this.show(this.clock.t);
       if (this.clock.playing) requestAnimationFrame(tick); else this.showControls();
@@ -194,8 +195,7 @@ object: ${pose.object_source}${pose.trajectory ? '' : '   (no planned trajectory
     document.body.classList.add('live');
     this.liveFrames = 0;
     this.liveTimes = [];
-    // A test asks for N frames, drawn as they come, then the stream closes (a headless
-    // browser's virtual time stands still while a stream is open).
+    // A test asks for N frames, drawn as they come, then the stream closes and the test ends.
     const limit = params.get('test') === 'live' ? Number(params.get('frames') ?? 30) : 0;
     this.liveDone = new Promise((resolve) => { this.finishLive = resolve; });
     let pending = null;
@@ -259,10 +259,10 @@ async function runTest(page) {
       if (step === 'next') {
         await page.jump(nextEvent(page.events, page.t));
       } else if (step.startsWith('play')) {
-        // play:SPEED for half a second of the page's time, then pause: the clock must have moved.
+        // play:SPEED for ten animation frames, then pause: the clock must have moved.
         page.clock.speed = Number(step.split(':')[1] ?? 1);
         page.play();
-        await new Promise((r) => setTimeout(r, 500));
+        for (let k = 0; k < 10; k++) await new Promise((r) => requestAnimationFrame(r));
         page.clock.pause();
         await page.fetcher.request(page.clock.t);
       } else {
