@@ -57,19 +57,21 @@ print(f"ok   the page drew {live['frames_drawn']} frames ({live['frames_received
 PY
 check_screenshot "$artifacts/live.png"
 
-# The firmware stops: reported, no crash; started again: followed again.
+# The firmware stops: reported, no crash; started again: followed again, as a new run.
+t_before=$(status t_last)
 kill -INT "$fw"
 wait "$fw" || true
 fw=""
 wait_state waiting
-"$firmware" --config "$work/cell.toml" --duration 3 > "$work/firmware2.log" 2>&1 &
+"$firmware" --config "$work/cell.toml" --duration 60 > "$work/firmware2.log" 2>&1 &
 fw=$!
 wait_state following
 [[ $(status attaches) -eq 2 ]] || fail "not attached again: $(status attaches) attaches"
 t1=$(status t_last); sleep 0.5; t2=$(status t_last)
-python3 -c "import sys; a, b = map(float, sys.argv[1:]); assert b > a and a < 3.0, (a, b)" "$t1" "$t2" ||
-  fail "after the restart the time does not advance from the new run's start ($t1 -> $t2)"
+python3 -c "import sys; a, b, before = map(float, sys.argv[1:]); assert a < before < 1e9 and b > a, (a, b, before)" \
+  "$t1" "$t2" "$t_before" || fail "after the restart ($t_before s) the new run's time does not advance ($t1 -> $t2)"
 echo "ok   firmware stopped and restarted: reported, followed again (t $t1 -> $t2 s)"
+kill -INT "$fw"
 wait "$fw" || true
 fw=""
 stop_view || fail "isc-view did not stop with 0 on SIGTERM"
