@@ -18,7 +18,7 @@
 #include "control/robot/viper_kinematics.hpp"
 #include "firmware/loop/firmware_loop.hpp"
 #include "firmware/runtime/provenance.hpp"
-#include "firmware/sim/sim_cell.hpp"
+#include "firmware/simulated_loop.hpp"
 #include "tools/common/cell_pose.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/output_file.hpp"
@@ -125,10 +125,10 @@ int main(int argc, char** argv) {
     isc::tools::OutputFile costs(out + "/plan_costs.csv");
     isc::tools::OutputFile sceneRows(out + "/scene.csv");
     isc::SystemConfig& config = scenario.system;
-    config.telemetry.enabled = false;  // isc-sim writes the CSV itself, lock-step
-    const isc::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
-    isc::SimCell cell(config, hand);
-    isc::FirmwareLoop loop(config, cell.devices(), nullptr);
+    const isc::sim::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
+    isc::SimulatedLoop sim(config, hand);
+    isc::FirmwareLoop& loop = sim.loop();
+    const isc::sim::SimCell& cell = sim.cell();
     const isc::ControllerConfig& cc = config.controller;
     const auto ticks = static_cast<std::uint64_t>(std::llround(scenario.duration / cc.period));
     const std::string_view header = isc::telemetryCsvHeader();
@@ -159,7 +159,7 @@ int main(int argc, char** argv) {
         // The firmware's process stopped: the world goes on without a tick, and the next tick
         // is told how many periods it missed, as the real-time runner would.
         const auto missed = static_cast<std::uint64_t>(std::llround(stall / cc.period));
-        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) cell.advance(isc::faultsAt(scenario.faults, cell.time()));
+        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) sim.advanceCell(isc::faultsAt(scenario.faults, cell.time()));
         if (k >= ticks) break;
         timing.missedPeriods = missed;
       }
@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
         snap["gripper_z"] = point(cell.gripperPose().R.col(2));
         snapshots.push_back(std::move(snap));
       }
-      cell.advance(isc::faultsAt(scenario.faults, t));
+      sim.advanceCell(isc::faultsAt(scenario.faults, t));
       if (!csv.ok() || !costs.ok() || !sceneRows.ok()) break;  // reported below, with the file's name
     }
     if (!csv.close()) throw std::runtime_error(csv.error());
@@ -267,7 +267,7 @@ int main(int argc, char** argv) {
     scene["snapshots"] = std::move(snapshots);
     // Added keys (the ones above are unchanged): the geometry the pictures and isc-view draw.
     scene["object_pose"] = isc::tools::poseJson(o);
-    const Json geometry = isc::tools::cellGeometryJson(cc, isc::kSimHalfFieldOfView);
+    const Json geometry = isc::tools::cellGeometryJson(cc, isc::sim::kHalfFieldOfView);
     for (auto it = geometry.begin(); it != geometry.end(); ++it) scene[it.key()] = it.value();
     scene["control_points"] = loop.controller().trajectory().controlPointCount();
     Json eventList = Json::array();

@@ -4,7 +4,7 @@ find_program(ISC_NPM npm)
 
 add_library(isc_view_core STATIC run_table.cpp view_geometry.cpp frame_pose.cpp run_source.cpp replay_source.cpp
                                  live_source.cpp view_server.cpp)
-target_link_libraries(isc_view_core PUBLIC isc_cell_pictures isc::drivers PkgConfig::HTTPLIB Threads::Threads
+target_link_libraries(isc_view_core PUBLIC isc_cell_pictures isc::drivers isc::sim PkgConfig::HTTPLIB Threads::Threads
                                      PRIVATE isc_warnings)
 target_include_directories(isc_view_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "firmware/sim/sim_cell.hpp"
+#include "drivers/sim/sim_cell.hpp"
 
 namespace isc::view {
 
@@ -103,7 +103,7 @@ Pose poseFromJson(const Json& j, const std::string& what) {
 ViewGeometry viewGeometry(const SystemConfig& system) {
   ViewGeometry g;
   g.config = system.controller;
-  g.halfFieldOfView = kSimHalfFieldOfView;
+  g.halfFieldOfView = sim::kHalfFieldOfView;
   g.scene = tools::cellGeometryJson(g.config, g.halfFieldOfView);
   return g;
 }
