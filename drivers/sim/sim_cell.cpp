@@ -22,9 +22,6 @@ SimCellParameters checked(SimCellParameters p) {
   return p;
 }
 
-/// Half-angle of the simulated camera's field of view, as tan (normalised image units).
-constexpr double kHalfFieldOfView = 0.6;  // about 62° across
-
 }  // namespace
 
 SimCell::SimCell(SimCellParameters parameters, const HandScript& hand)

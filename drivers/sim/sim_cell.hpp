@@ -19,6 +19,11 @@
 
 namespace isc::sim {
 
+/// Half-angle of the simulated camera's field of view, as tan (normalised image units):
+/// about 62° across. Public so the pictures of a run (isc-sim, isc-view) draw the frustum
+/// the tracker uses.
+inline constexpr double kHalfFieldOfView = 0.6;
+
 /// Faults a scenario injects (all off by default).
 struct SimFaults {
   bool visionDropout = false;
