@@ -16,6 +16,7 @@ add_library(isc_control
   costs/convex_distance.cpp
   costs/collision_cost.cpp
   costs/cost_sum.cpp
+  haptics/device_coupling.cpp
   haptics/master_coupling.cpp
   haptics/pspm_modulator.cpp
   robot/viper_model.cpp

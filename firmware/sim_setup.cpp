@@ -24,6 +24,9 @@ sim::SimCellParameters simCellParameters(const SystemConfig& config) {
   p.deviceFriction = s.deviceFriction;
   p.handStiffness = s.handStiffness;
   p.handDamping = s.handDamping;
+  p.couplingAtDevice = c.couplingAtDevice;
+  p.coupling = c.master;
+  p.pspm = c.pspm;  // K_M, B_M the coupling's, T the tick (readSystemConfig)
   return p;
 }
 

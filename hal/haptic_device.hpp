@@ -47,6 +47,10 @@ struct HapticCommand {
   HapticVector force = HapticVector::Zero();  ///< tau: N, N, N, Nm on the 4 DOFs (layout above)
   /// false: the device must apply no force at all, whatever `force` says (stopping, safe stop).
   bool forcesEnabled = true;
+  /// ψ = K_M⁻¹ f: the set-point of the coupling spring (m, m, m, rad), for a device end that
+  /// renders the coupling and its PSPM on its own samples (docs/haptics.md); such a device
+  /// ignores `force`. A device end that only applies forces ignores it.
+  HapticVector setPoint = HapticVector::Zero();
 };
 
 enum class [[nodiscard]] HapticWriteResult : std::uint8_t {

@@ -29,6 +29,7 @@ if(ISC_BUILD_TESTS)
     control/costs/cost_sum_test.cpp
     control/costs/joint_limit_cost_test.cpp
     control/costs/singularity_cost_test.cpp
+    control/haptics/device_coupling_test.cpp
     control/haptics/master_coupling_test.cpp
     control/haptics/pspm_modulator_test.cpp
     control/math/fast_trig_test.cpp
@@ -62,6 +63,7 @@ if(ISC_BUILD_TESTS)
     drivers/joint_udp/joint_udp_test.cpp
     drivers/sim/cia402_sim_node_test.cpp
     drivers/sim/inprocess_can_transport_test.cpp
+    drivers/sim/sim_cell_test.cpp
     drivers/sim/sim_devices_test.cpp
     drivers/virtuose/virtuose_link_test.cpp
     drivers/vision_shm/vision_shm_test.cpp
@@ -120,17 +122,51 @@ if(ISC_BUILD_TESTS)
   if(NOT ISC_SANITIZE)
     add_test(NAME IscSim.Experiment1
              COMMAND ${sim_check} ${scenarios}/experiment1.toml
-                     final safety energy cues-off push:7:34:2:2 push:51:57:3:1 no-jump)
+                     final safety energy device-energy cues-off push:7:34:2:2 push:51:57:3:1 no-jump)
     add_test(NAME IscSim.Experiment2
              COMMAND ${sim_check} ${scenarios}/experiment2.toml
-                     final safety energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump)
+                     final safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump)
     set_tests_properties(IscSim.Experiment1 IscSim.Experiment2 PROPERTIES LABELS experiment TIMEOUT 300)
+    # Issue #20: the experiments with the haptic link late, jittered and lossy during the
+    # pushes (tests/tools/sim/link_*.toml, appended to the scenario); the work at the device
+    # within the reservoir at every tick, and the cues still felt (docs/haptics.md).
+    set(sim_link bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/run_with_faults.sh $<TARGET_FILE:isc-sim>)
+    set(links ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim)
+    add_test(NAME IscSim.Experiment1.Link.delay100_jitter5_loss50
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay100_jitter5_loss50.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:2:2 push:51:57:3:1)
+    add_test(NAME IscSim.Experiment2.Link.delay100_jitter5_loss50
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay100_jitter5_loss50.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:3:13 push:40:47:2:1)
+    add_test(NAME IscSim.Experiment1.Link.delay124
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay124.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:2:2 push:51:57:3:1)
+    add_test(NAME IscSim.Experiment2.Link.delay124
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay124.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:3:13 push:40:47:2:1)
+    add_test(NAME IscSim.Experiment2.Link.delay110_loss50
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay110_loss50.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:3:13 push:40:47:2:1)
+    add_test(NAME IscSim.Experiment2.Link.delay140_beyond
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay140_beyond.toml
+                     safety device-energy link fault:haptic_delay:20:25)
+    set_tests_properties(IscSim.Experiment1.Link.delay100_jitter5_loss50 IscSim.Experiment2.Link.delay100_jitter5_loss50
+                         IscSim.Experiment1.Link.delay124 IscSim.Experiment2.Link.delay124
+                         IscSim.Experiment2.Link.delay110_loss50 IscSim.Experiment2.Link.delay140_beyond
+                         PROPERTIES LABELS experiment TIMEOUT 400)
   endif()
-  foreach(kind vision_dropout haptic_link_loss haptic_delay drive_fault)
+  foreach(kind vision_dropout haptic_link_loss drive_fault)
     add_test(NAME IscSim.Fault.${kind}
              COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_${kind}.toml
                      fault:${kind}:2.0:2.3 safety energy)
   endforeach()
+  # The delay and the loss reach both ends: the energy is checked at the device.
+  add_test(NAME IscSim.Fault.haptic_delay
+           COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_haptic_delay.toml
+                   fault:haptic_delay:2.0:2.5 safety device-energy link)
+  add_test(NAME IscSim.Fault.haptic_loss
+           COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_haptic_loss.toml
+                   safety device-energy link no-fault:haptic_link_lost no-fault:haptic_delay)
   add_test(NAME IscSim.Fault.loop_stall
            COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/fault_loop_stall.toml
                    fault:loop_stall:1.5:2.2 safety energy)

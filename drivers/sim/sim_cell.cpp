@@ -33,12 +33,12 @@ SimCell::SimCell(SimCellParameters parameters, const HandScript& hand)
       gripper_(driveParams(p_, 2.0), p_.gripperQ0),
       camera_(driveParams(p_, 2.0), p_.cameraQ0),
       rng_(p_.seed),
-      gripperQ_(p_.gripperQ0) {
+      gripperQ_(p_.gripperQ0),
+      deviceCoupling_(p_.coupling, p_.pspm) {
   hal::HapticState s;
   s.status = hal::HapticLinkStatus::ok;
   s.buttons.deadman = hand_.deadman(0.0);
   haptic_.setState(s);
-  delayed_.fill(s);
   nextCapture_ = 0.0;
   stepVision(SimFaults{});
 }
@@ -47,9 +47,94 @@ Pose SimCell::gripperPose() const noexcept {
   return flangePose(*p_.gripperArm, gripperQ_) * p_.flangeToGripper;
 }
 
+double SimCell::linkDraw() noexcept {
+  return static_cast<double>(linkRng_() >> 11) * 0x1.0p-53;  // the same bits on every platform
+}
+
+void SimCell::sendCommand(const SimFaults& faults, double t) noexcept {
+  CommandDatagram& d = down_[downSent_ % kLinkRing];
+  ++downSent_;
+  d.command = haptic_.lastCommand();
+  d.sent = t;
+  d.lost = faults.hapticLinkLoss || (faults.hapticLoss > 0.0 && linkDraw() < faults.hapticLoss);
+  const double jitter = faults.hapticJitter > 0.0 ? faults.hapticJitter * linkDraw() : 0.0;
+  d.arrival = t + faults.hapticDelayDown + jitter;
+  if (d.lost) ++downDropped_;
+}
+
+void SimCell::receiveCommand(double t) noexcept {
+  // The newest datagram that has arrived is taken; older ones still in flight are stale.
+  for (std::uint64_t i = downSent_; i > downAccepted_ && downSent_ - i < kLinkRing; --i) {
+    const CommandDatagram& d = down_[(i - 1) % kLinkRing];
+    if (d.lost || d.arrival > t + 1e-12) continue;
+    deviceCommand_ = d.command;
+    deviceCommandSent_ = d.sent;
+    deviceCommandAccepted_ = t;
+    downAccepted_ = i;
+    return;
+  }
+}
+
+void SimCell::sendState(const SimFaults& faults, const hal::HapticState& state, double t) noexcept {
+  StateDatagram& d = up_[upSent_ % kLinkRing];
+  ++upSent_;
+  d.state = state;
+  d.echo = deviceCommandSent_;
+  d.lost = faults.hapticLinkLoss || (faults.hapticLoss > 0.0 && linkDraw() < faults.hapticLoss);
+  const double jitter = faults.hapticJitter > 0.0 ? faults.hapticJitter * linkDraw() : 0.0;
+  d.arrival = t + faults.hapticDelayUp + jitter;
+  if (d.lost) ++upDropped_;
+}
+
+void SimCell::receiveState(double t) noexcept {
+  for (std::uint64_t i = upSent_; i > upAccepted_ && upSent_ - i < kLinkRing; --i) {
+    const StateDatagram& d = up_[(i - 1) % kLinkRing];
+    if (d.lost || d.arrival > t + 1e-12) continue;
+    hal::HapticState seen = d.state;
+    seen.timestamp = t;
+    upAccepted_ = i;
+    stateAccepted_ = t;
+    if (d.echo >= 0.0) {
+      // What the driver measures: now − the echoed send time of our command (the simulated
+      // device answers within its period, counted in the round trip).
+      roundTrips_[static_cast<std::size_t>(roundTripHead_)] = t - d.echo;
+      roundTripHead_ = (roundTripHead_ + 1) % kRoundTripWindow;
+      if (roundTripCount_ < kRoundTripWindow) ++roundTripCount_;
+      double m = roundTrips_[0];
+      for (int k = 1; k < roundTripCount_; ++k) m = roundTrips_[static_cast<std::size_t>(k)] > m ? roundTrips_[static_cast<std::size_t>(k)] : m;
+      roundTripMax_ = m;
+    }
+    seen.roundTripDelay = roundTripMax_;
+    haptic_.setState(seen);
+    return;
+  }
+}
+
 void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   const double t = clock_.now();
-  const MasterVector tau = faults.hapticLinkLoss ? MasterVector::Zero() : haptic_.lastCommand().force;
+  if (faults.hapticLinkSeed != linkSeed_) {
+    linkSeed_ = faults.hapticLinkSeed;
+    linkRng_.seed(linkSeed_);
+  }
+  // PC → device: this tick's command leaves now; the device takes the newest that arrived.
+  sendCommand(faults, t);
+  receiveCommand(t);
+  const bool fresh = deviceCommandAccepted_ >= 0.0 && t - deviceCommandAccepted_ <= p_.linkTimeout + 1e-12 &&
+                     !faults.hapticLinkLoss;
+  sample_.y = y_;
+  sample_.commandFresh = fresh;
+  MasterVector tau = MasterVector::Zero();
+  if (p_.couplingAtDevice) {
+    // The coupling on the device's own sample y_k, from the newest set-point received; the
+    // device's deadman and its command watchdog switch it off locally.
+    const bool enabled = fresh && deviceCommand_.forcesEnabled && hand_.deadman(t);
+    tau = deviceCoupling_.step(y_, deviceCommand_.setPoint, enabled);
+    sample_.psiBar = deviceCoupling_.psiBar();
+    sample_.reservoir = deviceCoupling_.reservoir();
+  } else if (fresh) {
+    tau = deviceCommand_.force;  // zero unless forces were enabled (SimHapticDevice::write)
+  }
+  sample_.tau = tau;
   const MasterVector target = hand_.target(t);
   const SimCellParameters& s = p_;
   // Eq. (13) with a diagonal inertia and viscous friction; the hand is a spring-damper
@@ -60,10 +145,12 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   ydot_ += accel * dt;
   const MasterVector dy = ydot_ * dt;
   actuatorWork_ += tau.dot(dy);
+  sample_.work = actuatorWork_;
   dissipated_ += (s.deviceFriction.array() * ydot_.array().square()).sum() * dt +
                  (s.handDamping.array() * ydot_.array().square()).sum() * dt;
   y_ += dy;
 
+  // Device → PC: the state at the end of the period; the PC side takes the newest arrived.
   hal::HapticState state;
   state.position = y_;
   state.velocity = ydot_;
@@ -71,19 +158,11 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   state.sequence = ++hapticSequence_;
   state.status = hal::HapticLinkStatus::ok;
   state.buttons.deadman = hand_.deadman(t + dt);
-  const int lag = static_cast<int>(std::lround(faults.hapticDelay / dt));
-  const int clampedLag = lag < 0 ? 0 : (lag >= kDelayRing ? kDelayRing - 1 : lag);
-  // What the device driver would measure: the state answering a command comes back a tick
-  // later, plus the injected delay.
-  state.roundTripDelay = (clampedLag + 1) * dt;
-  delayed_[static_cast<std::size_t>(delayHead_)] = state;
-  hal::HapticState seen = delayed_[static_cast<std::size_t>((delayHead_ - clampedLag + kDelayRing) % kDelayRing)];
-  delayHead_ = (delayHead_ + 1) % kDelayRing;
-  if (faults.hapticLinkLoss) {
-    seen = haptic_.state();  // nothing new arrives
-    seen.status = hal::HapticLinkStatus::linkLost;
+  sendState(faults, state, t + dt);
+  receiveState(t + dt);
+  if (faults.hapticLinkLoss || t + dt - stateAccepted_ > p_.linkTimeout + 1e-12) {
+    haptic_.state().status = hal::HapticLinkStatus::linkLost;  // nothing new arrives
   }
-  haptic_.setState(seen);
 }
 
 void SimCell::stepVision(const SimFaults& faults) noexcept {

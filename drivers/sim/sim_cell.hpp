@@ -9,6 +9,7 @@
 #include <optional>
 #include <random>
 
+#include "control/haptics/device_coupling.hpp"
 #include "control/robot/viper_model.hpp"
 #include "drivers/sim/hand_script.hpp"
 #include "drivers/sim/sim_haptic_device.hpp"
@@ -19,12 +20,30 @@
 
 namespace isc::sim {
 
-/// Faults a scenario injects (all off by default).
+/// Faults a scenario injects (all off by default). The haptic link's condition applies to
+/// the datagrams sent while it holds (one each way per tick): a datagram keeps the delay it
+/// was sent with, so a delay that rises by Δ is a silence of Δ, and one that falls lets the
+/// newer datagrams overtake the older, which the receiver then drops as stale.
 struct SimFaults {
   bool visionDropout = false;
-  bool hapticLinkLoss = false;
-  double hapticDelay = 0.0;  ///< s: the device's state reaches the PC this late
-  bool driveFault = false;   ///< joint 1 of the gripper arm faults (latched in the drive)
+  bool hapticLinkLoss = false;     ///< the link cut: nothing either way, the state marked lost at once
+  double hapticDelayUp = 0.0;      ///< s: device → PC (states)
+  double hapticDelayDown = 0.0;    ///< s: PC → device (commands)
+  double hapticJitter = 0.0;       ///< s: each datagram is late by a further uniform [0, jitter]
+  double hapticLoss = 0.0;         ///< fraction of datagrams dropped, each way, in [0, 1]
+  std::uint64_t hapticLinkSeed = 1;///< the loss and jitter draws' seed (re-seeded when it changes)
+  bool driveFault = false;         ///< joint 1 of the gripper arm faults (latched in the drive)
+};
+
+/// The device's own view of the haptic port, sampled each period (the ground truth behind
+/// the link: what isc-sim writes to device.csv).
+struct SimDeviceSample {
+  MasterVector y = MasterVector::Zero();       ///< the handle at the start of the period (m, rad)
+  MasterVector tau = MasterVector::Zero();     ///< the force applied over the period (N, N m)
+  MasterVector psiBar = MasterVector::Zero();  ///< the device's ψ̄ (device rendering; else 0)
+  double reservoir = 0.0;                      ///< the device's PSPM reservoir (J; device rendering)
+  double work = 0.0;                           ///< W = Σ τ·Δy up to the end of the period (J)
+  bool commandFresh = false;                   ///< a command was received within the link timeout
 };
 
 /// What the simulated cell is made of: the arms and where they stand, the camera, the
@@ -49,6 +68,12 @@ struct SimCellParameters {
   MasterVector deviceFriction = MasterVector::Constant(2.0);  ///< N s/m (N m s/rad)
   MasterVector handStiffness = MasterVector::Constant(200.0); ///< N/m: the operator's grip
   MasterVector handDamping = MasterVector::Constant(10.0);    ///< N s/m
+  /// Where the coupling spring and PSPM run: true, at the device on its own samples, from the
+  /// commands' set-point ψ (docs/haptics.md); false, the commands' forces are applied as sent.
+  bool couplingAtDevice = false;
+  MasterCouplingParameters coupling;      ///< the device's coupling (couplingAtDevice)
+  PspmParameters pspm;                    ///< the device's PSPM (couplingAtDevice; T = period)
+  double linkTimeout = 0.05;              ///< s: silence after which either end counts the link lost
 };
 
 class SimCell {
@@ -71,6 +96,13 @@ class SimCell {
   double dissipated() const noexcept { return dissipated_; }
   const MasterVector& devicePosition() const noexcept { return y_; }
   bool visionLost() const noexcept { return lost_; }
+  /// The device's port over the last advance().
+  const SimDeviceSample& deviceSample() const noexcept { return sample_; }
+  /// Datagrams the link dropped (loss), each way, since start.
+  std::uint64_t commandsDropped() const noexcept { return downDropped_; }
+  std::uint64_t statesDropped() const noexcept { return upDropped_; }
+  /// The round trip the PC side measures (the largest of the last 64, s; < 0 before the first).
+  double measuredRoundTrip() const noexcept { return roundTripMax_; }
 
  private:
   void stepDevice(const SimFaults& faults, double dt) noexcept;
@@ -98,10 +130,43 @@ class SimCell {
   double pendingRelease_ = 0.0;
   bool lost_ = false;
   bool driveFaultInjected_ = false;
-  /// Delayed device states for haptic_delay faults: a ring of past states.
-  static constexpr int kDelayRing = 256;
-  std::array<hal::HapticState, kDelayRing> delayed_{};
-  int delayHead_ = 0;
+  // The haptic link, one datagram each way per period, in flight in a ring (older ones than
+  // the ring holds count as lost: 512 periods, more than the largest delay + jitter at 1 kHz).
+  static constexpr std::uint64_t kLinkRing = 512;
+  static constexpr int kRoundTripWindow = 64;  // as the driver: the largest of the last 64
+  struct CommandDatagram {
+    hal::HapticCommand command;
+    double sent = 0.0;
+    double arrival = 0.0;
+    bool lost = true;
+  };
+  struct StateDatagram {
+    hal::HapticState state;
+    double echo = -1.0;  // the send time of the newest command the device had accepted
+    double arrival = 0.0;
+    bool lost = true;
+  };
+  double linkDraw() noexcept;  // uniform [0, 1) from the link's generator
+  void sendCommand(const SimFaults& faults, double t) noexcept;
+  void receiveCommand(double t) noexcept;
+  void sendState(const SimFaults& faults, const hal::HapticState& state, double t) noexcept;
+  void receiveState(double t) noexcept;
+
+  std::array<CommandDatagram, kLinkRing> down_{};
+  std::array<StateDatagram, kLinkRing> up_{};
+  std::uint64_t downSent_ = 0, downAccepted_ = 0, upSent_ = 0, upAccepted_ = 0;
+  std::uint64_t downDropped_ = 0, upDropped_ = 0;
+  std::mt19937_64 linkRng_{1};
+  std::uint64_t linkSeed_ = 1;
+  hal::HapticCommand deviceCommand_{};  // the newest command the device accepted
+  double deviceCommandSent_ = -1.0;     // its send time (echoed), < 0: none yet
+  double deviceCommandAccepted_ = -1.0; // when the device accepted it
+  double stateAccepted_ = 0.0;          // when the PC side last accepted a state
+  std::array<double, kRoundTripWindow> roundTrips_{};
+  int roundTripHead_ = 0, roundTripCount_ = 0;
+  double roundTripMax_ = -1.0;
+  DeviceCoupling deviceCoupling_;
+  SimDeviceSample sample_;
 };
 
 }  // namespace isc::sim

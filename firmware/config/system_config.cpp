@@ -201,6 +201,7 @@ void readHaptics(TomlReader& t, ControllerConfig& c) {
   if (t.has("damping")) m.B_M = master(t.numbers<4>("damping", {1e-6, 1e3}));
   if (t.has("stiffness")) m.K_M = master(t.numbers<4>("stiffness", {1e-6, 1e5}));
   if (t.has("max_force")) m.tau_max = master(t.numbers<4>("max_force", {1e-3, 100.0}));
+  if (t.has("coupling")) c.couplingAtDevice = t.choice("coupling", {"device", "firmware"}) == "device";
   check(t, "", [&] { return m.validate(); });
 }
 
@@ -380,6 +381,22 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   check(r, "camera_servo", [&] { return std::string(cc.cameraServo.validate()); });
   check(r, "pspm", [&] { return cc.pspm.validate(); });
   check(r, "costs", [&] { return cc.costs.validate(); });
+  // docs/haptics.md: the device end must render the coupling for it to run there, which only
+  // the simulated cell does so far; computed in the firmware, the coupling is passive only
+  // while the round trip stays within the firmware's bound for it (enforced on the cell).
+  check(r, "haptics", [&] {
+    return cell && cc.couplingAtDevice
+               ? std::string("coupling: \"device\" needs a device end that renders the coupling, and neither the "
+                             "Virtuose UDP link nor the API backend does yet (docs/haptics.md); use \"firmware\"")
+               : std::string();
+  });
+  check(r, "safety", [&] {
+    // On the cell only: the simulated cell may study the firmware's coupling over a longer one.
+    return cell && !cc.couplingAtDevice && c.safety.maxHapticRoundTrip > kMaxFirmwareCouplingRoundTrip + 1e-12
+               ? std::string("max_haptic_round_trip_ms: at most 20 with [haptics] coupling = \"firmware\" "
+                             "(the firmware's coupling is not passive over a longer round trip, docs/haptics.md)")
+               : std::string();
+  });
 }
 
 SystemConfig parseSystemConfig(std::string_view text, const std::string& file, const std::string& directory) {

@@ -37,6 +37,11 @@ struct ControllerConfig {
   ForceCueParameters cue;
   MasterCouplingParameters master;
   PspmParameters pspm;
+  /// [haptics] coupling: true ("device"), the device end renders the coupling spring and
+  /// PSPM on its own samples from the set-point ψ the firmware sends (passive whatever the
+  /// link's delay, docs/haptics.md); false ("firmware"), the firmware computes τ and the
+  /// device applies it as received (passive only for a short round trip).
+  bool couplingAtDevice = false;
   CameraServoParameters cameraServo;  ///< includes flangeToCamera
   CommandLimits gripperCommand;
   EstimatorParameters estimator;

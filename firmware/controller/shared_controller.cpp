@@ -104,6 +104,7 @@ void SharedController::haptics(const ControllerInputs& in, ControllerOutputs& ou
   const MasterVector yDot = (in.y - yPrev) / config_.period;
   yPrev_ = in.y;
   out.tau = in.allow.force ? coupling_.force(in.y, yDot, psiBar) : MasterVector::Zero();
+  out.psi = psi;
   telemetry_.f = cue.f;
   telemetry_.psi = psi;
   telemetry_.psiBar = psiBar;

@@ -54,6 +54,8 @@ enum class ControllerPhase : std::uint8_t {
 
 struct ControllerOutputs {
   MasterVector tau = MasterVector::Zero();          ///< N, N, N, Nm
+  /// ψ = K_M⁻¹ f, the coupling's set-point (m, m, m, rad), for a device that renders the coupling.
+  MasterVector psi = MasterVector::Zero();
   JointVector qGripperCommand = JointVector::Zero();
   JointVector qCameraCommand = JointVector::Zero();
   bool gripperIkFailed = false;                     ///< the pose at u had no IK solution: command held

@@ -188,6 +188,7 @@ void FirmwareLoop::writeOutputs(const SafetyDecision& decision, const Controller
   hal::HapticCommand force;
   force.force = out.tau;
   force.forcesEnabled = decision.forcesEnabled;
+  force.setPoint = out.psi;
   checked(dev_.haptic.write(force));
   consecutiveWriteFailures_ = writeFailedThisTick_ ? consecutiveWriteFailures_ + 1 : 0;
   writeFailedThisTick_ = false;

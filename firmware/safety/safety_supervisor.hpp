@@ -15,6 +15,10 @@
 
 namespace isc {
 
+/// s: the longest round trip allowed with the coupling computed in the firmware
+/// ([haptics] coupling = "firmware"; docs/haptics.md, measured there).
+inline constexpr double kMaxFirmwareCouplingRoundTrip = 0.02;
+
 struct SafetyParameters {
   double visionFreezeAfter = 0.1;   ///< s without a new vision pose: edits and motion frozen
   double visionStopAfter = 0.5;     ///< s: safe stop of the arms (latched)
@@ -26,7 +30,11 @@ struct SafetyParameters {
   double jointLimitTolerance = 0.01;  ///< rad: measured joints may exceed the hard limits this much (sensor noise)
   Eigen::Matrix<double, 4, 1> deviceRange = (Eigen::Matrix<double, 4, 1>() << 0.5, 0.5, 0.5, 3.2).finished();  ///< |y| bound (m, rad)
   double hapticLossStopAfter = 0.1;  ///< s of haptic link loss after which the stop latches (an e-stop may have gone unseen)
-  double maxHapticRoundTrip = 0.02;  ///< s: a longer round trip breaks passivity's assumptions: force zero, slave held
+  /// s: a longer round trip is the fault haptic_delay: force zero, slave held. With the
+  /// coupling rendered at the device passivity holds at any delay and the bound is the cue's
+  /// (docs/haptics.md: 250 ms in the simulated cell's configs); with the coupling in the
+  /// firmware it is passivity's, at most kMaxFirmwareCouplingRoundTrip.
+  double maxHapticRoundTrip = 0.02;
   int writeFailureLimit = 3;         ///< consecutive ticks with a failed HAL write: safe stop (latched)
   StopTimeouts stop;                 ///< bounded waits of the stop sequence
 

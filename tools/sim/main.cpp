@@ -116,6 +116,7 @@ int main(int argc, char** argv) {
     const isc::Provenance provenance = isc::makeProvenance(scenario.system.sourceText, scenario.text);
     isc::tools::OutputFile csv(out + "/telemetry.csv");
     isc::tools::OutputFile costs(out + "/plan_costs.csv");
+    isc::tools::OutputFile device(out + "/device.csv");
     isc::SystemConfig& config = scenario.system;
     const isc::sim::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
     isc::SimulatedLoop sim(config, hand);
@@ -126,6 +127,25 @@ int main(int argc, char** argv) {
     const std::string_view header = isc::telemetryCsvHeader();
     csv.write(header);
     csv.write("\n");
+    // The device's own port, one row per period of the cell (every N-th): the ground truth
+    // behind the haptic link (docs/simulation.md, "device.csv").
+    device.write("t,y_1,y_2,y_3,y_4,tau_1,tau_2,tau_3,tau_4,psibar_1,psibar_2,psibar_3,psibar_4,tank,W,command_fresh\n");
+    std::uint64_t advances = 0;
+    double deviceMinTank = std::numeric_limits<double>::infinity();
+    double maxRoundTrip = -1.0;
+    auto advance = [&](const isc::sim::SimFaults& faults) {
+      const double at = cell.time();
+      sim.advanceCell(faults);
+      const isc::sim::SimDeviceSample& d = cell.deviceSample();
+      deviceMinTank = std::min(deviceMinTank, d.reservoir);
+      if (advances++ % static_cast<std::uint64_t>(every) != 0) return;
+      std::string row = number(at);
+      for (const isc::MasterVector* v : {&d.y, &d.tau, &d.psiBar}) {
+        for (int i = 0; i < isc::kMasterDofs; ++i) row += "," + number((*v)[i]);
+      }
+      row += "," + number(d.reservoir) + "," + number(d.work) + "," + (d.commandFresh ? "1" : "0") + "\n";
+      device.write(row);
+    };
 
     double maxH = 0.0, maxHtraj = 0.0, initialTank = 0.0;
     Minimum minMargin, minTank, minPlanMargin;
@@ -148,7 +168,7 @@ int main(int argc, char** argv) {
         // The firmware's process stopped: the world goes on without a tick, and the next tick
         // is told how many periods it missed, as the real-time runner would.
         const auto missed = static_cast<std::uint64_t>(std::llround(stall / cc.period));
-        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) sim.advanceCell(isc::faultsAt(scenario.faults, cell.time()));
+        for (std::uint64_t m = 0; m < missed && k < ticks; ++m, ++k) advance(isc::faultsAt(scenario.faults, cell.time()));
         if (k >= ticks) break;
         timing.missedPeriods = missed;
       }
@@ -196,11 +216,13 @@ int main(int argc, char** argv) {
         snap["gripper_z"] = point(cell.gripperPose().R.col(2));
         snapshots.push_back(std::move(snap));
       }
-      sim.advanceCell(isc::faultsAt(scenario.faults, t));
-      if (!csv.ok() || !costs.ok()) break;  // reported below, with the file's name
+      maxRoundTrip = std::max(maxRoundTrip, cell.measuredRoundTrip());
+      advance(isc::faultsAt(scenario.faults, t));
+      if (!csv.ok() || !costs.ok() || !device.ok()) break;  // reported below, with the file's name
     }
     if (!csv.close()) throw std::runtime_error(csv.error());
     if (!costs.close()) throw std::runtime_error(costs.error());
+    if (!device.close()) throw std::runtime_error(device.error());
 
     const isc::Pose g = cell.gripperPose();
     const isc::Pose& o = cell.objectPose();
@@ -226,6 +248,12 @@ int main(int argc, char** argv) {
     summary["min_tank_J"] = minTank.json();
     summary["energy_to_operator_J"] = cell.actuatorWork();
     summary["energy_dissipated_J"] = cell.dissipated();
+    // Where the coupling ran, and the link as the firmware saw it (docs/haptics.md).
+    summary["haptic_coupling"] = cc.couplingAtDevice ? "device" : "firmware";
+    summary["device_min_tank_J"] = cc.couplingAtDevice && advances > 0 ? Json(deviceMinTank) : Json(nullptr);
+    summary["max_haptic_round_trip_ms"] = maxRoundTrip >= 0.0 ? Json(maxRoundTrip * 1e3) : Json(nullptr);
+    summary["haptic_commands_dropped"] = cell.commandsDropped();
+    summary["haptic_states_dropped"] = cell.statesDropped();
     // Lock-step has no deadline: the loop's own count (late ticks, as telemetry shows it) is
     // 0 by construction; stalls injected by the scenario show in missed_periods. What the
     // host took per tick is measured (and is the one thing here that differs between runs).

@@ -1,5 +1,6 @@
 #include "tools/sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -80,17 +81,36 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     FaultWindow w;
     w.at = f.number("at_s", {0.0, 86400.0});
     w.duration = f.number("duration_s", {0.0, 86400.0});
-    const std::string kind =
-        f.choice("kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "drive_fault", "loop_stall"});
+    const std::string kind = f.choice(
+        "kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "haptic_loss", "drive_fault", "loop_stall"});
     w.kind = kind == "vision_dropout"     ? FaultKind::kVisionDropout
              : kind == "haptic_link_loss" ? FaultKind::kHapticLinkLoss
              : kind == "haptic_delay"     ? FaultKind::kHapticDelay
+             : kind == "haptic_loss"      ? FaultKind::kHapticLoss
              : kind == "loop_stall"       ? FaultKind::kLoopStall
                                           : FaultKind::kDriveFault;
-    if (w.kind == FaultKind::kHapticDelay) {
-      w.delay = f.number("delay_ms", {0.0, 250.0}) * 1e-3;
-    } else if (f.has("delay_ms")) {
-      f.fail("delay_ms", "only for kind = \"haptic_delay\"");
+    const bool delayKind = w.kind == FaultKind::kHapticDelay;
+    const bool linkKind = delayKind || w.kind == FaultKind::kHapticLoss;
+    // Every key belongs to some kinds; on another kind it is an error naming it.
+    auto only = [&](const char* key, bool allowed, const char* kinds) {
+      if (!allowed && f.has(key)) f.fail(key, std::string("only for kind = ") + kinds);
+      return allowed;
+    };
+    const Range delayRange{0.0, kMaxScenarioDelayMs};
+    if (only("delay_ms", delayKind, "\"haptic_delay\"")) {
+      const bool apart = f.has("delay_up_ms") || f.has("delay_down_ms");
+      const double both = apart ? f.numberOr("delay_ms", 0.0, delayRange) : f.number("delay_ms", delayRange);
+      w.delayUp = f.numberOr("delay_up_ms", both, delayRange) * 1e-3;
+      w.delayDown = f.numberOr("delay_down_ms", both, delayRange) * 1e-3;
+    }
+    only("delay_up_ms", delayKind, "\"haptic_delay\"");
+    only("delay_down_ms", delayKind, "\"haptic_delay\"");
+    if (only("loss", w.kind == FaultKind::kHapticLoss, "\"haptic_loss\"")) w.loss = f.number("loss", {0.0, 1.0});
+    if (only("jitter_ms", linkKind, "\"haptic_delay\" or \"haptic_loss\"")) {
+      w.jitter = f.numberOr("jitter_ms", 0.0, {0.0, kMaxScenarioJitterMs}) * 1e-3;
+    }
+    if (only("seed", linkKind, "\"haptic_delay\" or \"haptic_loss\"")) {
+      w.seed = static_cast<std::uint64_t>(f.integerOr("seed", 1, 1, 1000000000));
     }
     f.finish();
     s.faults.push_back(w);
@@ -120,7 +140,17 @@ sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexce
     switch (w.kind) {
       case FaultKind::kVisionDropout: f.visionDropout = true; break;
       case FaultKind::kHapticLinkLoss: f.hapticLinkLoss = true; break;
-      case FaultKind::kHapticDelay: f.hapticDelay = w.delay; break;
+      case FaultKind::kHapticDelay:
+        f.hapticDelayUp = std::max(f.hapticDelayUp, w.delayUp);
+        f.hapticDelayDown = std::max(f.hapticDelayDown, w.delayDown);
+        f.hapticJitter = std::max(f.hapticJitter, w.jitter);
+        f.hapticLinkSeed = w.seed;
+        break;
+      case FaultKind::kHapticLoss:
+        f.hapticLoss = std::max(f.hapticLoss, w.loss);
+        f.hapticJitter = std::max(f.hapticJitter, w.jitter);
+        f.hapticLinkSeed = w.seed;
+        break;
       case FaultKind::kDriveFault: f.driveFault = true; break;
       case FaultKind::kLoopStall: break;  // not a device condition: stallStartingAt
     }

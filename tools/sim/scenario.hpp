@@ -2,6 +2,7 @@
 // A scenario for isc-sim: the system config it starts from, the cell's initial state,
 // the operator's scripted hand and injected faults (issue "simulated cell": the TOML
 // format is a contract integrators' scripts rely on; docs/simulation.md).
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,14 +15,23 @@ namespace isc {
 
 using sim::HandWindow;
 
-enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kDriveFault, kLoopStall };
+enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kHapticLoss, kDriveFault, kLoopStall };
 
 struct FaultWindow {
   double at = 0.0;        ///< s
   double duration = 0.0;  ///< s
   FaultKind kind = FaultKind::kVisionDropout;
-  double delay = 0.0;     ///< s (haptic_delay)
+  double delayUp = 0.0;   ///< s, device → PC (haptic_delay: delay_up_ms, else delay_ms)
+  double delayDown = 0.0; ///< s, PC → device (haptic_delay: delay_down_ms, else delay_ms)
+  double jitter = 0.0;    ///< s (haptic_delay, haptic_loss: jitter_ms)
+  double loss = 0.0;      ///< fraction of datagrams dropped each way (haptic_loss)
+  std::uint64_t seed = 1; ///< the loss and jitter draws (haptic_delay, haptic_loss: seed)
 };
+
+/// Largest one-way delay and jitter a scenario may ask for (ms): with the cell's 512-period
+/// link ring at 1 kHz, every datagram in flight is still held.
+inline constexpr double kMaxScenarioDelayMs = 250.0;
+inline constexpr double kMaxScenarioJitterMs = 50.0;
 
 struct Scenario {
   std::string file;

@@ -18,6 +18,12 @@ Checks (each prints what it measured; any failure exits 1):
   fault:KIND:FROM:TO    the fault injected over FROM..TO s is visible in the `fault` column and in the
                         summary, and does what docs/safety.md says (KIND: vision_dropout,
                         haptic_link_loss, haptic_delay, drive_fault, loop_stall)
+  device-energy         at the device (device.csv, the cell's own samples): W = sum tau_k . (y_k+1 - y_k)
+                        matches the cell's W column and the summary, and W_k <= E(0) + phi(y_0, psibar_0) + Z_k
+                        at every tick (docs/haptics.md); the coupling ran at the device, its reservoir >= 0
+  link                  the scenario's haptic_delay / haptic_loss really happened: the round trip the firmware
+                        measured reached the delays, the datagrams dropped are the loss fraction (+-20 %)
+  no-fault:KIND         KIND never appears in the `fault` column
 Reads the scenario's system config (or config/sim.toml, the embedded default) for the limits and gains.
 """
 import csv
@@ -33,6 +39,36 @@ DEG = math.pi / 180.0
 
 FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_fault": 5, "loop_stall": 11,
          "haptic_delay": 13}
+
+
+def read_device(out):
+    with open(os.path.join(out, "device.csv"), newline="") as f:
+        r = csv.reader(f)
+        header = next(r)
+        cols = {name: [] for name in header}
+        lists = [cols[name] for name in header]
+        for row in r:
+            for lst, v in zip(lists, row):
+                lst.append(float(v))
+    return cols
+
+
+def zoh_bound_check(y, tau, K, B, period, bound0):
+    """max over k of W_k - (bound0 + Z_k), its time index, W at the end, Z at the end (check 'energy')."""
+    n = len(y[0])
+    W = spring = damper_dd = 0.0
+    worst, worst_k = -math.inf, 0
+    Z = 0.0
+    for k in range(n - 1):
+        dy_k = [y[i][k] - y[i][k - 1] for i in range(4)] if k else [0.0] * 4
+        Z = spring + (0.5 * sum(B[i] * dy_k[i] ** 2 for i in range(4)) + 0.5 * damper_dd) / period
+        if W - (bound0 + Z) > worst:
+            worst, worst_k = W - (bound0 + Z), k
+        dy = [y[i][k + 1] - y[i][k] for i in range(4)]
+        W += sum(tau[i][k] * dy[i] for i in range(4))
+        spring += 0.5 * sum(K[i] * dy[i] ** 2 for i in range(4))
+        damper_dd += sum(B[i] * (dy[i] - dy_k[i]) ** 2 for i in range(4))
+    return worst, worst_k, W, Z
 
 failures = []
 
@@ -155,6 +191,45 @@ def main():
             check(worst <= 1e-9, f"max over ticks of W_k - (E(0) + phi_0 + Z_k) = {worst:.3g} J (at {worst_t:.3f} s) <= 1e-9 J")
             check(Z <= 0.05 * max(s["energy_dissipated_J"], 1e-12) or Z < 1e-6,
                   f"the zero-order-hold term Z = {Z:.4g} J is small next to the dissipated {s['energy_dissipated_J']:.4g} J")
+        elif name == "device-energy":
+            hap = system.get("haptics", {})
+            K = hap.get("stiffness", [150.0, 150.0, 150.0, 1.5])
+            B = hap.get("damping", [5.0, 5.0, 5.0, 0.05])
+            E0 = system.get("pspm", {}).get("initial_energy_j", 0.0)
+            dev = read_device(out)
+            dt_rows = dev["t"][1] - dev["t"][0]
+            check(abs(dt_rows - period) < 1e-9, "device.csv has one row per period")
+            check(s.get("haptic_coupling") == "device", f"the coupling ran at the device ({s.get('haptic_coupling')})")
+            y = [dev[f"y_{i + 1}"] for i in range(4)]
+            tau = [dev[f"tau_{i + 1}"] for i in range(4)]
+            # The spring is connected at psibar = y (docs/haptics.md): phi(y_0, psibar_0) = 0.
+            worst, wk, W, Z = zoh_bound_check(y, tau, K, B, period, E0)
+            cell_W = dev["W"][-2] if len(dev["W"]) > 1 else 0.0
+            check(abs(W - cell_W) <= 1e-9 + 1e-9 * abs(W), f"W from the device rows {W:.9g} J = the cell's own {cell_W:.9g} J")
+            check(abs(dev["W"][-1] - s["energy_to_operator_J"]) <= 1e-12 + 1e-12 * abs(W),
+                  f"the summary's energy_to_operator_J {s['energy_to_operator_J']:.9g} J is the device's")
+            check(worst <= 1e-9, f"max over ticks of W_k - (E(0) + Z_k) = {worst:.4g} J at {dev['t'][wk]:.3f} s <= 1e-9 J "
+                                 f"(E(0) = {E0} J, W_max = {max(dev['W']):.4g} J, Z = {Z:.4g} J)")
+            check(min(dev["tank"]) >= 0.0, f"the device's reservoir >= 0 (min {min(dev['tank']):.4g} J)")
+            check(max(abs(v) for i in range(4) for v in tau[i]) > 0.0, "the device applied forces in this run")
+        elif name == "link":
+            faults = scenario.get("fault", [])
+            delays = [f for f in faults if f["kind"] == "haptic_delay"]
+            losses = [f for f in faults if f["kind"] == "haptic_loss"]
+            check(bool(delays or losses), f"{len(delays)} haptic_delay and {len(losses)} haptic_loss windows")
+            rtt = s.get("max_haptic_round_trip_ms")
+            for f in delays:
+                up = f.get("delay_up_ms", f.get("delay_ms", 0.0))
+                down = f.get("delay_down_ms", f.get("delay_ms", 0.0))
+                check(rtt is not None and rtt >= up + down, f"measured round trip {rtt} ms >= {up} + {down} ms")
+            end = scenario["duration_s"]
+            expected = sum(f["loss"] * max(0.0, min(f["at_s"] + f["duration_s"], end) - f["at_s"]) / period for f in losses)
+            for key in ("haptic_commands_dropped", "haptic_states_dropped"):
+                check(abs(s[key] - expected) <= 0.2 * expected + 10, f"{key} = {s[key]} ~ {expected:.0f} (the loss asked)")
+        elif name == "no-fault":
+            code = FAULT[args[0]]
+            rows = [k for k in range(n) if d["fault"][k] == code]
+            check(not rows, f"no {args[0]} in the fault column" + (f" (first at {t[rows[0]]:.3f} s)" if rows else ""))
         elif name == "cues-off":
             free = [k for k in range(n) if d["H_traj"][k] == 0.0]
             bad = [k for k in free if fnorm[k] != 0.0]
@@ -251,16 +326,27 @@ def main():
                 rows = [k for k in range(n) if codes[k] == FAULT["haptic_delay"]]
                 check(len(rows) > 0 and "haptic_delay" in kinds, f"haptic_delay in {len(rows)} rows and in the summary ({kinds})")
                 if rows:
-                    # A longer delay is seen when the first answer that went through it arrives.
-                    delay = max(f.get("delay_ms", 0.0) for f in scenario.get("fault", []) if f["kind"] == "haptic_delay") * 1e-3
-                    check(a <= t[rows[0]] <= a + delay + 0.01,
-                          f"seen within the delay + 10 ms of the slow-down ({t[rows[0]] - a:.3f} s after it)")
+                    # A longer round trip is seen when the first answer that went through it arrives:
+                    # the measured round trip rises by a period per period from the slow-down on.
+                    bound = safety.get("max_haptic_round_trip_ms", 20.0) * 1e-3
+                    check(a <= t[rows[0]] <= a + bound + 0.01,
+                          f"seen within the bound + 10 ms of the slow-down ({t[rows[0]] - a:.3f} s after it)")
                     check(all(d[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in rows), "tau = 0 while the delay is beyond the bound")
-                    # The device's states arrive late: the slowed states still in flight show the delay too.
+                    # The round trip is the largest of the last 64 measured: it clears 64 periods
+                    # after the link is fast again.
                     check(t[rows[-1]] <= b + 0.2, f"it clears after the slow-down ({t[rows[-1]]:.3f} s)")
                     after = window(b + 0.3, b + 1.0)
                     check(all(codes[k] != FAULT["haptic_delay"] for k in after) and any(
                         d["tau_1"][k] != 0.0 or d["tau_2"][k] != 0.0 for k in after), "forces come back once it cleared")
+                    if os.path.exists(os.path.join(out, "device.csv")):
+                        # At the device the force is zero from when "forces off" reaches it (the
+                        # command delay later) for as long as the fault lasts.
+                        dev = read_device(out)
+                        down = max(f.get("delay_down_ms", f.get("delay_ms", 0.0)) + f.get("jitter_ms", 0.0)
+                                   for f in scenario.get("fault", []) if f["kind"] == "haptic_delay") * 1e-3
+                        off = [k for k in range(len(dev["t"])) if t[rows[0]] + down + 0.002 <= dev["t"][k] <= t[rows[-1]]]
+                        check(len(off) > 0 and all(dev[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in off),
+                              f"the device applies no force from {down * 1e3:.0f} ms after the fault to its end ({len(off)} periods)")
             elif kind == "loop_stall":
                 rows = [k for k in range(n) if codes[k] == FAULT["loop_stall"]]
                 check(len(rows) > 0 and "loop_stall" in kinds, f"loop_stall in {len(rows)} rows and in the summary ({kinds})")

@@ -11,9 +11,18 @@ trap 'rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$sim" --scenario "$here/short.toml" --out "$out/a" --every 1 --no-plots
 "$sim" --scenario "$here/short.toml" --out "$out/b" --every 1 --no-plots
-for f in telemetry.csv scene.json plan_costs.csv; do
+for f in telemetry.csv scene.json plan_costs.csv device.csv; do
   cmp "$out/a/$f" "$out/b/$f" || fail "$f differs between two runs"
 done
+# The lossy, jittered link is seeded: the same scenario, the same bytes; another seed, others.
+"$sim" --scenario "$here/fault_haptic_loss.toml" --out "$out/l1" --every 1 --no-plots
+"$sim" --scenario "$here/fault_haptic_loss.toml" --out "$out/l2" --every 1 --no-plots
+sed 's/^seed = 11$/seed = 12/' "$here/fault_haptic_loss.toml" > "$out/other_seed.toml"
+"$sim" --scenario "$out/other_seed.toml" --out "$out/l3" --every 1 --no-plots
+for f in telemetry.csv device.csv; do
+  cmp "$out/l1/$f" "$out/l2/$f" || fail "$f differs between two runs of a lossy link"
+done
+! cmp -s "$out/l1/device.csv" "$out/l3/device.csv" || fail "another loss seed gave the same run"
 # The host's own timing (compute per tick) and the start time are the only keys that vary.
 varying='"started_utc"|"compute_over_period_ticks"|"max_tick_compute_us"'
 cmp <(grep -Ev "$varying" "$out/a/summary.json") <(grep -Ev "$varying" "$out/b/summary.json") ||
@@ -55,6 +64,30 @@ rc=$?
 set -e
 [[ $rc -eq 2 ]] || fail "bad scenario exit code $rc"
 grep -q 'hand\[0\].lamda' <<<"$msg" || fail "message does not name the key: $msg"
+
+# The haptic link's keys: each validated, each only on its kinds, the key named (exit 2).
+bad_fault() {  # bad_fault KEY TOML-LINES...
+  local key="$1"; shift
+  printf 'duration_s = 1.0\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\n' > "$out/bad_fault.toml"
+  printf '%s\n' "$@" >> "$out/bad_fault.toml"
+  set +e
+  msg=$("$sim" --scenario "$out/bad_fault.toml" --out "$out/d" --no-plots 2>&1)
+  rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || fail "bad fault ($*): exit code $rc"
+  grep -qF "fault[0].$key" <<<"$msg" || fail "bad fault ($*): message does not name fault[0].$key: $msg"
+}
+bad_fault loss 'kind = "haptic_loss"' 'loss = 1.5'
+bad_fault loss 'kind = "haptic_loss"'
+bad_fault loss 'kind = "haptic_delay"' 'delay_ms = 10.0' 'loss = 0.2'
+bad_fault jitter_ms 'kind = "haptic_loss"' 'loss = 0.2' 'jitter_ms = 80.0'
+bad_fault jitter_ms 'kind = "vision_dropout"' 'jitter_ms = 1.0'
+bad_fault delay_up_ms 'kind = "haptic_delay"' 'delay_up_ms = 300.0'
+bad_fault delay_down_ms 'kind = "haptic_loss"' 'loss = 0.1' 'delay_down_ms = 5.0'
+bad_fault delay_ms 'kind = "haptic_delay"'
+bad_fault seed 'kind = "haptic_loss"' 'loss = 0.1' 'seed = 0'
+bad_fault seed 'kind = "drive_fault"' 'seed = 3'
+echo "haptic link keys: validated, each named"
 
 set +e
 msg=$("$sim" --scenario "$here/short.toml" --out /proc/isc-sim-cannot-write --no-plots 2>&1)
