@@ -214,16 +214,16 @@ def main():
             check(max(abs(v) for i in range(4) for v in tau[i]) > 0.0, "the device applied forces in this run")
         elif name == "link":
             faults = scenario.get("fault", [])
-            delays = [f for f in faults if f["kind"] == "haptic_delay"]
-            losses = [f for f in faults if f["kind"] == "haptic_loss"]
+            delays = [fw for fw in faults if fw["kind"] == "haptic_delay"]
+            losses = [fw for fw in faults if fw["kind"] == "haptic_loss"]
             check(bool(delays or losses), f"{len(delays)} haptic_delay and {len(losses)} haptic_loss windows")
             rtt = s.get("max_haptic_round_trip_ms")
-            for f in delays:
-                up = f.get("delay_up_ms", f.get("delay_ms", 0.0))
-                down = f.get("delay_down_ms", f.get("delay_ms", 0.0))
+            for fw in delays:
+                up = fw.get("delay_up_ms", fw.get("delay_ms", 0.0))
+                down = fw.get("delay_down_ms", fw.get("delay_ms", 0.0))
                 check(rtt is not None and rtt >= up + down, f"measured round trip {rtt} ms >= {up} + {down} ms")
             end = scenario["duration_s"]
-            expected = sum(f["loss"] * max(0.0, min(f["at_s"] + f["duration_s"], end) - f["at_s"]) / period for f in losses)
+            expected = sum(fw["loss"] * max(0.0, min(fw["at_s"] + fw["duration_s"], end) - fw["at_s"]) / period for fw in losses)
             for key in ("haptic_commands_dropped", "haptic_states_dropped"):
                 check(abs(s[key] - expected) <= 0.2 * expected + 10, f"{key} = {s[key]} ~ {expected:.0f} (the loss asked)")
         elif name == "no-fault":
@@ -342,8 +342,8 @@ def main():
                         # At the device the force is zero from when "forces off" reaches it (the
                         # command delay later) for as long as the fault lasts.
                         dev = read_device(out)
-                        down = max(f.get("delay_down_ms", f.get("delay_ms", 0.0)) + f.get("jitter_ms", 0.0)
-                                   for f in scenario.get("fault", []) if f["kind"] == "haptic_delay") * 1e-3
+                        down = max(fw.get("delay_down_ms", fw.get("delay_ms", 0.0)) + fw.get("jitter_ms", 0.0)
+                                   for fw in scenario.get("fault", []) if fw["kind"] == "haptic_delay") * 1e-3
                         off = [k for k in range(len(dev["t"])) if t[rows[0]] + down + 0.002 <= dev["t"][k] <= t[rows[-1]]]
                         check(len(off) > 0 and all(dev[f"tau_{i + 1}"][k] == 0.0 for i in range(4) for k in off),
                               f"the device applies no force from {down * 1e3:.0f} ms after the fault to its end ({len(off)} periods)")
