@@ -233,14 +233,23 @@ TEST(DeviceCoupling, DisabledItAppliesNothingAndReconnectsWithoutStoredEnergy) {
   EXPECT_EQ(device.step(y, MasterVector::Constant(0.05), true), MasterVector::Zero());
   EXPECT_EQ(device.psiBar(), y);
   EXPECT_TRUE(device.active());
-  // Moving, the damper acts on the true backward difference, and the next sample harvests it.
+  // Moving, with the set-point brought to the handle: the damper acts on the backward
+  // difference from the reconnection; PSPM harvests what it dissipates, D = Δyᵀ B_M Δy / T, and
+  // takes back what the spring had stored as the handle moved away from ψ̄, φ(y2, y).
   const MasterVector y2 = y + MasterVector::Constant(0.001);
-  const MasterVector tau = device.step(y2, MasterVector::Constant(0.05), true);
-  EXPECT_GT(device.reservoir(), 0.0);
+  const MasterVector tau = device.step(y2, y2, true);
+  const MasterVector dy = y2 - y;
+  const double D = dy.dot(MasterCouplingParameters{}.B_M.cwiseProduct(dy)) / kT;
+  EXPECT_NEAR(device.reservoir(), D + device.pspm().springEnergy(y2, y), 1e-15);
   for (int i = 0; i < kMasterDofs; ++i) EXPECT_LT(tau[i], 0.0) << i;  // damping opposes the motion
   const double E = device.reservoir();
-  device.step(y2, MasterVector::Constant(0.05), false);
+  device.step(y2 + MasterVector::Constant(0.01), MasterVector::Constant(0.05), false);
   EXPECT_EQ(device.reservoir(), E) << "switching off neither spends nor refills the reservoir";
+  // Reconnected after the handle moved while off: nothing harvested for the motion while off.
+  const MasterVector y3 = y2 + MasterVector::Constant(0.01);
+  device.step(y3, y3, true);
+  EXPECT_EQ(device.reservoir(), E);
+  EXPECT_EQ(device.psiBar(), y3);
 }
 
 TEST(DeviceCoupling, NonFiniteSamplesOrSetPointsApplyNoForce) {

@@ -95,7 +95,8 @@ TEST(SimCellHapticLink, LossDropsTheFractionAskedTheSameSeedGivesTheSameRunAndSt
       cell.advance(f);
       seen.push_back(pc.read().sequence);
     }
-    return std::array<double, 2>{cell.commandsDropped() / 20000.0, cell.statesDropped() / 20000.0};
+    return std::array<double, 2>{static_cast<double>(cell.commandsDropped()) / 20000.0,
+                                 static_cast<double>(cell.statesDropped()) / 20000.0};
   };
   std::vector<std::uint64_t> a, b, c;
   const auto dropped = run(7, a);

@@ -22,7 +22,7 @@ sed 's/^seed = 11$/seed = 12/' "$here/fault_haptic_loss.toml" > "$out/other_seed
 for f in telemetry.csv device.csv; do
   cmp "$out/l1/$f" "$out/l2/$f" || fail "$f differs between two runs of a lossy link"
 done
-! cmp -s "$out/l1/device.csv" "$out/l3/device.csv" || fail "another loss seed gave the same run"
+! cmp -s "$out/l1/telemetry.csv" "$out/l3/telemetry.csv" || fail "another loss seed gave the same run"
 # The host's own timing (compute per tick) and the start time are the only keys that vary.
 varying='"started_utc"|"compute_over_period_ticks"|"max_tick_compute_us"'
 cmp <(grep -Ev "$varying" "$out/a/summary.json") <(grep -Ev "$varying" "$out/b/summary.json") ||
