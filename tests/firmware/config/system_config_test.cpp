@@ -135,6 +135,11 @@ TEST(ConfigFile, OnlyARegularFileWithSettingsIsAConfig) {
 std::string cellConfig() {
   std::string text = shippedSim();
   text.replace(text.find("\nhal = \"sim\""), 12, "\nhal = \"hardware\"");
+  // No device end renders the coupling on the cell yet: it stays in the firmware, with its
+  // short round-trip bound (docs/haptics.md).
+  text.replace(text.find("coupling = \"device\""), 19, "coupling = \"firmware\"");
+  const std::string roundTrip = "max_haptic_round_trip_ms = 250";
+  text.replace(text.find(roundTrip), roundTrip.size(), "max_haptic_round_trip_ms = 20");
   text += R"(
 [hardware.haptic]
 local_address = "127.0.0.1"
@@ -189,6 +194,32 @@ TEST(CellConfig, ACompleteCellConfigLoads) {
   EXPECT_EQ(c.hal, "hardware");
   EXPECT_EQ(c.hardware.visionWriterUser, "isc-vision");
   EXPECT_EQ(c.hardware.haptic.localAddress, "127.0.0.1");
+}
+
+/// GIVEN the cell WHEN the coupling is asked at the device, or in the firmware with a round trip
+/// beyond 20 ms THEN the error names the key (docs/haptics.md); in simulation both load.
+TEST(CellConfig, TheCouplingAtTheDeviceAndALongRoundTripForTheFirmwaresAreRefusedOnTheCell) {
+  auto errorOf = [](const std::string& text) {
+    try {
+      (void)parseSystemConfig(text, "cell.toml", ".");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string device = cellConfig();
+  device.replace(device.find("coupling = \"firmware\""), 21, "coupling = \"device\"");
+  EXPECT_NE(errorOf(device).find("haptics.coupling"), std::string::npos) << errorOf(device);
+  std::string longTrip = cellConfig();
+  longTrip.replace(longTrip.find("max_haptic_round_trip_ms = 20"), 29, "max_haptic_round_trip_ms = 21");
+  EXPECT_NE(errorOf(longTrip).find("safety.max_haptic_round_trip_ms"), std::string::npos) << errorOf(longTrip);
+  std::string bogus = shippedSim();
+  bogus.replace(bogus.find("coupling = \"device\""), 19, "coupling = \"bench\"");
+  EXPECT_NE(errorOf(bogus).find("haptics.coupling"), std::string::npos) << errorOf(bogus);
+  const SystemConfig sim = parseSystemConfig(shippedSim(), "sim.toml", ".");
+  EXPECT_TRUE(sim.controller.couplingAtDevice);
+  EXPECT_DOUBLE_EQ(sim.safety.maxHapticRoundTrip, 0.25);
+  EXPECT_FALSE(parseSystemConfig(cellConfig(), "cell.toml", ".").controller.couplingAtDevice);
 }
 
 /// GIVEN hal = "hardware" WHEN any key of [safety], [realtime] or [hardware] is left out THEN
