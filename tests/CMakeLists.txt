@@ -150,7 +150,10 @@ if(ISC_BUILD_TESTS)
     add_test(NAME IscSim.Experiment2.Link.delay140_beyond
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay140_beyond.toml
                      safety device-energy link fault:haptic_delay:20:25)
-    set_tests_properties(IscSim.Experiment1.Link.delay100_jitter5_loss50 IscSim.Experiment2.Link.delay100_jitter5_loss50
+    add_test(NAME IscSim.Experiment1.Link.delay140_beyond
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay140_beyond.toml
+                     safety device-energy link fault:haptic_delay:20:25)
+    set_tests_properties(IscSim.Experiment1.Link.delay140_beyond IscSim.Experiment1.Link.delay100_jitter5_loss50 IscSim.Experiment2.Link.delay100_jitter5_loss50
                          IscSim.Experiment1.Link.delay124 IscSim.Experiment2.Link.delay124
                          IscSim.Experiment2.Link.delay110_loss50 IscSim.Experiment2.Link.delay140_beyond
                          PROPERTIES LABELS experiment TIMEOUT 400)

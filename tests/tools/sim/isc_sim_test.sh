@@ -44,7 +44,8 @@ assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", s["started_utc"]), s["st
 for key in ("ticks", "u_final", "final_distance_error_m", "final_pointing_error_rad", "max_H", "max_H_traj",
             "min_joint_margin_rad", "initial_tank_J", "min_tank_J", "energy_to_operator_J", "energy_dissipated_J",
             "deadline_misses", "faults", "faults_dropped", "object_position_m", "approach_distance_m",
-            "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad"):
+            "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad", "haptic_coupling",
+            "device_min_tank_J", "max_haptic_round_trip_ms", "haptic_commands_dropped", "haptic_states_dropped"):
     assert key in s, "missing key " + key
 for key, v in s.items():
     assert not (isinstance(v, float) and abs(v) >= 1e8), f"{key} = {v}: a sentinel reached the output"
