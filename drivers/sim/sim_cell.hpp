@@ -20,6 +20,10 @@
 
 namespace isc::sim {
 
+/// Datagrams the cell's haptic link holds in flight each way, one per period: a datagram later
+/// than this many periods counts as lost (512: 250 ms of delay + 50 ms of jitter at 1 kHz).
+inline constexpr std::uint64_t kHapticLinkRing = 512;
+
 /// Faults a scenario injects (all off by default). The haptic link's condition applies to
 /// the datagrams sent while it holds (one each way per tick): a datagram keeps the delay it
 /// was sent with, so a delay that rises by Δ is a silence of Δ, and one that falls lets the
@@ -132,7 +136,7 @@ class SimCell {
   bool driveFaultInjected_ = false;
   // The haptic link, one datagram each way per period, in flight in a ring (older ones than
   // the ring holds count as lost: 512 periods, more than the largest delay + jitter at 1 kHz).
-  static constexpr std::uint64_t kLinkRing = 512;
+  static constexpr std::uint64_t kLinkRing = kHapticLinkRing;
   static constexpr int kRoundTripWindow = 64;  // as the driver: the largest of the last 64
   struct CommandDatagram {
     hal::HapticCommand command;

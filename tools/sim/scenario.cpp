@@ -112,6 +112,18 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     if (only("seed", linkKind, "\"haptic_delay\" or \"haptic_loss\"")) {
       w.seed = static_cast<std::uint64_t>(f.integerOr("seed", 1, 1, 1000000000));
     }
+    // The cell's link holds kHapticLinkRing periods in flight: a shorter period holds less time.
+    const double inFlight = static_cast<double>(sim::kHapticLinkRing - 1) * c.controller.period;
+    if (std::max(w.delayUp, w.delayDown) + w.jitter >= inFlight) {
+      const bool upLonger = w.delayUp >= w.delayDown;
+      const char* key = upLonger && f.has("delay_up_ms")    ? "delay_up_ms"
+                        : !upLonger && f.has("delay_down_ms") ? "delay_down_ms"
+                        : f.has("delay_ms")                  ? "delay_ms"
+                                                             : "jitter_ms";
+      f.fail(key,
+             "delay + jitter must stay below " + std::to_string(inFlight * 1e3) + " ms at period_s = " +
+                 std::to_string(c.controller.period) + " (the simulated link's capacity)");
+    }
     f.finish();
     s.faults.push_back(w);
   }

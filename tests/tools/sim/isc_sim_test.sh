@@ -88,6 +88,15 @@ bad_fault delay_down_ms 'kind = "haptic_loss"' 'loss = 0.1' 'delay_down_ms = 5.0
 bad_fault delay_ms 'kind = "haptic_delay"'
 bad_fault seed 'kind = "haptic_loss"' 'loss = 0.1' 'seed = 0'
 bad_fault seed 'kind = "drive_fault"' 'seed = 3'
+# At a shorter period the simulated link holds less time in flight (511 periods).
+sed 's/^period_s = .*/period_s = 0.0002/' "$here/../../../config/sim.toml" > "$out/fast_system.toml"
+printf 'duration_s = 1.0\nsystem = "%s"\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\nkind = "haptic_delay"\ndelay_ms = 150.0\n' \
+  "$out/fast_system.toml" > "$out/fast.toml"
+set +e
+msg=$("$sim" --scenario "$out/fast.toml" --out "$out/e" --no-plots 2>&1)
+rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -qF "fault[0].delay_ms" <<<"$msg" || fail "a delay beyond the link's capacity at 5 kHz: exit $rc: $msg"
 echo "haptic link keys: validated, each named"
 
 set +e
