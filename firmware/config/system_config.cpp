@@ -270,6 +270,7 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   section(r, "costs", [&](TomlReader& t) { readCosts(t, c); });
   section(r, "haptics", [&](TomlReader& t) {
     readDeclaredTable(t, "haptics", c);
+    if (t.has("coupling")) cc.couplingAtDevice = t.choice("coupling", {"device", "firmware"}) == "device";
     check(t, "", [&] { return cc.master.validate(); });
   });
   section(r, "cue", [&](TomlReader& t) { readDeclaredTable(t, "cue", c); });
@@ -298,6 +299,22 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   check(r, "camera_servo", [&] { return cc.cameraServo.validate(); });
   check(r, "pspm", [&] { return cc.pspm.validate(); });
   check(r, "costs", [&] { return cc.costs.validate(); });
+  // docs/haptics.md: the device end must render the coupling for it to run there, which only
+  // the simulated cell does so far; computed in the firmware, the coupling is passive only
+  // while the round trip stays within the firmware's bound for it (enforced on the cell).
+  check(r, "haptics", [&] {
+    return cell && cc.couplingAtDevice
+               ? std::string("coupling: \"device\" needs a device end that renders the coupling, and neither the "
+                             "Virtuose UDP link nor the API backend does yet (docs/haptics.md); use \"firmware\"")
+               : std::string();
+  });
+  check(r, "safety", [&] {
+    // On the cell only: the simulated cell may study the firmware's coupling over a longer one.
+    return cell && !cc.couplingAtDevice && c.safety.maxHapticRoundTrip > kMaxFirmwareCouplingRoundTrip + 1e-12
+               ? std::string("max_haptic_round_trip_ms: at most 20 with [haptics] coupling = \"firmware\" "
+                             "(the firmware's coupling is not passive over a longer round trip, docs/haptics.md)")
+               : std::string();
+  });
 }
 
 SystemConfig parseSystemConfig(std::string_view text, const std::string& file, const std::string& directory) {

@@ -11,9 +11,18 @@ trap 'rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 "$sim" --scenario "$here/short.toml" --out "$out/a" --every 1 --no-plots
 "$sim" --scenario "$here/short.toml" --out "$out/b" --every 1 --no-plots
-for f in telemetry.csv scene.json plan_costs.csv scene.csv; do
+for f in telemetry.csv scene.json plan_costs.csv scene.csv device.csv; do
   cmp "$out/a/$f" "$out/b/$f" || fail "$f differs between two runs"
 done
+# The lossy, jittered link is seeded: the same scenario, the same bytes; another seed, others.
+"$sim" --scenario "$here/fault_haptic_loss.toml" --out "$out/l1" --every 1 --no-plots
+"$sim" --scenario "$here/fault_haptic_loss.toml" --out "$out/l2" --every 1 --no-plots
+sed 's/^seed = 11$/seed = 12/' "$here/fault_haptic_loss.toml" > "$out/other_seed.toml"
+"$sim" --scenario "$out/other_seed.toml" --out "$out/l3" --every 1 --no-plots
+for f in telemetry.csv device.csv; do
+  cmp "$out/l1/$f" "$out/l2/$f" || fail "$f differs between two runs of a lossy link"
+done
+! cmp -s "$out/l1/telemetry.csv" "$out/l3/telemetry.csv" || fail "another loss seed gave the same run"
 # The host's own timing (compute per tick) and the start time are the only keys that vary.
 varying='"started_utc"|"compute_over_period_ticks"|"max_tick_compute_us"'
 cmp <(grep -Ev "$varying" "$out/a/summary.json") <(grep -Ev "$varying" "$out/b/summary.json") ||
@@ -55,7 +64,8 @@ assert re.fullmatch(r"\d{4}-\d\d-\d\dT\d\d:\d\d:\d\dZ", s["started_utc"]), s["st
 for key in ("ticks", "u_final", "final_distance_error_m", "final_pointing_error_rad", "max_H", "max_H_traj",
             "min_joint_margin_rad", "initial_tank_J", "min_tank_J", "energy_to_operator_J", "energy_dissipated_J",
             "deadline_misses", "faults", "faults_dropped", "object_position_m", "approach_distance_m",
-            "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad"):
+            "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad", "haptic_coupling",
+            "device_min_tank_J", "max_haptic_round_trip_ms", "haptic_commands_dropped", "haptic_states_dropped"):
     assert key in s, "missing key " + key
 for key, v in s.items():
     assert not (isinstance(v, float) and abs(v) >= 1e8), f"{key} = {v}: a sentinel reached the output"
@@ -91,6 +101,39 @@ rc=$?
 set -e
 [[ $rc -eq 2 ]] || fail "bad scenario exit code $rc"
 grep -q 'hand\[0\].lamda' <<<"$msg" || fail "message does not name the key: $msg"
+
+# The haptic link's keys: each validated, each only on its kinds, the key named (exit 2).
+bad_fault() {  # bad_fault KEY TOML-LINES...
+  local key="$1"; shift
+  printf 'duration_s = 1.0\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\n' > "$out/bad_fault.toml"
+  printf '%s\n' "$@" >> "$out/bad_fault.toml"
+  set +e
+  msg=$("$sim" --scenario "$out/bad_fault.toml" --out "$out/d" --no-plots 2>&1)
+  rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || fail "bad fault ($*): exit code $rc"
+  grep -qF "fault[0].$key" <<<"$msg" || fail "bad fault ($*): message does not name fault[0].$key: $msg"
+}
+bad_fault loss 'kind = "haptic_loss"' 'loss = 1.5'
+bad_fault loss 'kind = "haptic_loss"'
+bad_fault loss 'kind = "haptic_delay"' 'delay_ms = 10.0' 'loss = 0.2'
+bad_fault jitter_ms 'kind = "haptic_loss"' 'loss = 0.2' 'jitter_ms = 80.0'
+bad_fault jitter_ms 'kind = "vision_dropout"' 'jitter_ms = 1.0'
+bad_fault delay_up_ms 'kind = "haptic_delay"' 'delay_up_ms = 300.0'
+bad_fault delay_down_ms 'kind = "haptic_loss"' 'loss = 0.1' 'delay_down_ms = 5.0'
+bad_fault delay_ms 'kind = "haptic_delay"'
+bad_fault seed 'kind = "haptic_loss"' 'loss = 0.1' 'seed = 0'
+bad_fault seed 'kind = "drive_fault"' 'seed = 3'
+# At a shorter period the simulated link holds less time in flight (511 periods).
+sed 's/^period_s = .*/period_s = 0.0002/' "$here/../../../config/sim.toml" > "$out/fast_system.toml"
+printf 'duration_s = 1.0\nsystem = "%s"\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\nkind = "haptic_delay"\ndelay_ms = 150.0\n' \
+  "$out/fast_system.toml" > "$out/fast.toml"
+set +e
+msg=$("$sim" --scenario "$out/fast.toml" --out "$out/e" --no-plots 2>&1)
+rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -qF "fault[0].delay_ms" <<<"$msg" || fail "a delay beyond the link's capacity at 5 kHz: exit $rc: $msg"
+echo "haptic link keys: validated, each named"
 
 set +e
 msg=$("$sim" --scenario "$here/short.toml" --out /proc/isc-sim-cannot-write --no-plots 2>&1)
