@@ -27,6 +27,8 @@ add_library(isc_drivers STATIC
   can/cia402.cpp
   can/cia402_bus.cpp
   can/socketcan_transport.cpp
+  can/cannelloni_wire.cpp
+  can/udp_can_transport.cpp
   can/candump_recorder.cpp
   vision_shm/vision_shm_reader.cpp)
 add_library(isc::drivers ALIAS isc_drivers)
@@ -42,6 +44,7 @@ if(ISC_WITH_VIRTUOSE_API)
     target_include_directories(isc_drivers SYSTEM PRIVATE ${VIRTUOSE_API_INCLUDE_DIR})
     target_link_libraries(isc_drivers PRIVATE ${VIRTUOSE_API_LIBRARY})
     target_compile_definitions(isc_drivers PUBLIC ISC_HAVE_VIRTUOSE_API=1)
+    set(ISC_HAVE_VIRTUOSE_API ON PARENT_SCOPE)  # the config parser (isc_firmware) accepts the backend
   else()
     message(WARNING "isc: ISC_WITH_VIRTUOSE_API=ON but virtuoseAPI.h or its library was not found "
                     "(set VIRTUOSE_API_DIR to the Haption SDK); skipping the VirtuoseAPI backend. "

@@ -54,8 +54,10 @@ if(ISC_BUILD_TESTS)
 
   isc_test_executable(isc_drivers_tests drivers
     drivers/can/candump_socketcan_test.cpp
+    drivers/can/cannelloni_wire_test.cpp
     drivers/can/cia402_bus_test.cpp
     drivers/can/cia402_test.cpp
+    drivers/can/udp_can_transport_test.cpp
     drivers/clock/monotonic_clock_test.cpp
     drivers/common/datagram_test.cpp
     drivers/common/shared_memory_test.cpp
