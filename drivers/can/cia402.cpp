@@ -105,4 +105,48 @@ bool decodeEmcy(const CanFrame& f, Emcy& emcy) noexcept {
   return true;
 }
 
+CanFrame makeSdoDownload(std::uint8_t nodeId, std::uint16_t index, std::uint8_t sub, std::uint32_t value) noexcept {
+  CanFrame f = frame(kSdoRxBase + nodeId, 8);
+  f.data[0] = 0x23;  // initiate download, expedited, size indicated, 4 bytes
+  f.data[1] = static_cast<std::uint8_t>(index);
+  f.data[2] = static_cast<std::uint8_t>(index >> 8);
+  f.data[3] = sub;
+  for (int i = 0; i < 4; ++i) f.data[static_cast<std::size_t>(4 + i)] = static_cast<std::uint8_t>(value >> (8 * i));
+  return f;
+}
+
+bool decodeSdoDownload(const CanFrame& f, SdoDownload& sdo) noexcept {
+  if (f.dlc != 8 || f.extended) return false;
+  const std::uint8_t cmd = f.data[0];
+  // ccs = 1 (bits 5-7), expedited (bit 1) and size indicated (bit 0); n (bits 2-3) unused bytes.
+  if ((cmd & 0xE3) != 0x23) return false;
+  const int unused = (cmd >> 2) & 0x3;
+  if (unused == 1) return false;  // 3-byte values: no such object here
+  sdo.index = static_cast<std::uint16_t>(f.data[1] | (f.data[2] << 8));
+  sdo.sub = f.data[3];
+  sdo.value = 0;
+  for (int i = 0; i < 4 - unused; ++i) sdo.value |= static_cast<std::uint32_t>(f.data[static_cast<std::size_t>(4 + i)]) << (8 * i);
+  return true;
+}
+
+CanFrame makeSdoResponse(std::uint8_t nodeId, std::uint16_t index, std::uint8_t sub, bool ok,
+                         std::uint32_t abortCode) noexcept {
+  CanFrame f = frame(kSdoTxBase + nodeId, 8);
+  f.data[0] = ok ? 0x60 : 0x80;
+  f.data[1] = static_cast<std::uint8_t>(index);
+  f.data[2] = static_cast<std::uint8_t>(index >> 8);
+  f.data[3] = sub;
+  if (!ok) {
+    for (int i = 0; i < 4; ++i) f.data[static_cast<std::size_t>(4 + i)] = static_cast<std::uint8_t>(abortCode >> (8 * i));
+  }
+  return f;
+}
+
+int decodeSdoResponse(const CanFrame& f, std::uint16_t& index, std::uint8_t& sub) noexcept {
+  if (f.dlc != 8 || f.extended || (f.data[0] != 0x60 && f.data[0] != 0x80)) return 0;
+  index = static_cast<std::uint16_t>(f.data[1] | (f.data[2] << 8));
+  sub = f.data[3];
+  return f.data[0] == 0x60 ? 1 : -1;
+}
+
 }  // namespace isc::drivers::cia402

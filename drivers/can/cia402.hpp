@@ -14,6 +14,14 @@ inline constexpr std::uint32_t kEmcyBase = 0x080;       // + node id
 inline constexpr std::uint32_t kTpdo1Base = 0x180;      // + node id
 inline constexpr std::uint32_t kRpdo1Base = 0x200;      // + node id
 inline constexpr std::uint32_t kHeartbeatBase = 0x700;  // + node id
+inline constexpr std::uint32_t kSdoTxBase = 0x580;      // + node id: server (drive) -> client (host)
+inline constexpr std::uint32_t kSdoRxBase = 0x600;      // + node id: client (host) -> server (drive)
+
+/// CiA 301 object 0x1016 sub 1, consumer heartbeat time: bits 16-23 the producer's node
+/// id, bits 0-15 the time (ms; 0 = off). On a missed heartbeat the drive takes its
+/// communication-error reaction (here: quick stop, then switch-on disabled; EMCY 0x8130).
+inline constexpr std::uint16_t kConsumerHeartbeatIndex = 0x1016;
+inline constexpr std::uint16_t kEmcyHeartbeatError = 0x8130;
 
 enum NmtCommand : std::uint8_t {
   kNmtStart = 0x01,
@@ -80,6 +88,21 @@ CanFrame makeRpdo1(std::uint8_t nodeId, const Rpdo1& pdo) noexcept;
 CanFrame makeTpdo1(std::uint8_t nodeId, const Tpdo1& pdo) noexcept;
 CanFrame makeEmcy(std::uint8_t nodeId, const Emcy& emcy) noexcept;
 CanFrame makeHeartbeat(std::uint8_t nodeId, NmtState state) noexcept;
+
+/// SDO expedited download (host -> drive, 0x600 + id, 8 bytes): a 4-byte value into index:sub.
+CanFrame makeSdoDownload(std::uint8_t nodeId, std::uint16_t index, std::uint8_t sub, std::uint32_t value) noexcept;
+struct SdoDownload {
+  std::uint16_t index = 0;
+  std::uint8_t sub = 0;
+  std::uint32_t value = 0;
+};
+/// False unless an expedited download of 1, 2 or 4 bytes with the size indicated.
+bool decodeSdoDownload(const CanFrame& frame, SdoDownload& sdo) noexcept;
+/// The drive's answer (0x580 + id): download confirmed (0x60) or aborted (0x80, abort code).
+CanFrame makeSdoResponse(std::uint8_t nodeId, std::uint16_t index, std::uint8_t sub, bool ok,
+                         std::uint32_t abortCode = 0) noexcept;
+/// 1 confirmed, -1 aborted, 0 not an SDO download response (or the wrong length).
+int decodeSdoResponse(const CanFrame& frame, std::uint16_t& index, std::uint8_t& sub) noexcept;
 
 /// Decoders return false when the frame has the wrong length.
 bool decodeRpdo1(const CanFrame& frame, Rpdo1& pdo) noexcept;

@@ -26,6 +26,18 @@ Cia402Bus::Cia402Bus(const Cia402BusConfig& config, CanTransport& transport, con
                                   ": countsPerRad must be > 0 and direction +1 or -1");
     }
   }
+  if (config.consumerHeartbeatTime != 0.0) {
+    const double ms = config.consumerHeartbeatTime * 1e3;
+    if (!(ms >= 1.0 && ms <= 65535.0) || !(config.hostHeartbeatPeriod > 0.0) ||
+        !(config.hostHeartbeatPeriod < config.consumerHeartbeatTime) || config.hostNodeId < 1 ||
+        config.hostNodeId > 127) {
+      throw std::invalid_argument("Cia402Bus: consumerHeartbeatTime must be 1 ms … 65.535 s and above "
+                                  "hostHeartbeatPeriod (> 0), hostNodeId 1..127");
+    }
+    for (const std::uint8_t id : config.nodeIds) {
+      if (id == config.hostNodeId) throw std::invalid_argument("Cia402Bus: hostNodeId is a drive's node id");
+    }
+  }
   if (!(config.heartbeatTimeout > 0.0) || !(config.cyclePeriod > 0.0) || config.maxFramesPerTick < 1) {
     throw std::invalid_argument("Cia402Bus: heartbeatTimeout and cyclePeriod must be > 0, maxFramesPerTick >= 1");
   }
@@ -61,10 +73,18 @@ bool Cia402Bus::sendFrame(const CanFrame& frame) noexcept {
   return true;
 }
 
+bool Cia402Bus::configureConsumer(std::size_t j) noexcept {
+  if (config_.consumerHeartbeatTime == 0.0) return true;
+  const auto ms = static_cast<std::uint32_t>(std::lround(config_.consumerHeartbeatTime * 1e3));
+  return sendFrame(cia402::makeSdoDownload(config_.nodeIds[j], cia402::kConsumerHeartbeatIndex, 1,
+                                           (static_cast<std::uint32_t>(config_.hostNodeId) << 16) | ms));
+}
+
 hal::DriveResult Cia402Bus::start() noexcept {
   bool ok = true;
-  for (const std::uint8_t id : config_.nodeIds) {
-    ok = sendFrame(cia402::makeNmt(cia402::kNmtStart, id)) && ok;
+  for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
+    ok = configureConsumer(j) && ok;
+    ok = sendFrame(cia402::makeNmt(cia402::kNmtStart, config_.nodeIds[j])) && ok;
     ++counters_.nmtStartsSent;
   }
   return ok ? hal::DriveResult::ok : hal::DriveResult::ioError;
@@ -110,7 +130,9 @@ void Cia402Bus::handle(const CanFrame& f, double now) noexcept {
     n.operational = f.data[0] == cia402::kNmtOperational;
     ++counters_.heartbeatsReceived;
     if (!n.operational && f.data[0] != cia402::kNmtStopped) {
-      // Booted or fell back to pre-operational: bring it back (bounded: once per heartbeat).
+      // Booted or fell back to pre-operational: bring it back (bounded: once per heartbeat),
+      // its watchdog configured again (a reboot resets it).
+      configureConsumer(static_cast<std::size_t>(h));
       sendFrame(cia402::makeNmt(cia402::kNmtStart, config_.nodeIds[static_cast<std::size_t>(h)]));
       ++counters_.nmtStartsSent;
       n.haveTpdo = false;
@@ -127,6 +149,17 @@ void Cia402Bus::handle(const CanFrame& f, double now) noexcept {
       n.emcyFault = true;
       n.emcyCode = emcy.errorCode;
     }
+  } else if (const int d = indexOf(f.id, cia402::kSdoTxBase); d >= 0) {
+    std::uint16_t index = 0;
+    std::uint8_t sub = 0;
+    const int r = cia402::decodeSdoResponse(f, index, sub);
+    if (r == 0 || index != cia402::kConsumerHeartbeatIndex || sub != 1) {
+      ++counters_.unknownFrames;  // nothing else is asked of the drives
+      return;
+    }
+    Node& n = nodes_[static_cast<std::size_t>(d)];
+    n.consumerRefused = r < 0;
+    ++(r > 0 ? counters_.sdoConfirmed : counters_.sdoAborted);
   } else {
     ++counters_.unknownFrames;
   }
@@ -167,7 +200,7 @@ hal::JointDriveState Cia402Bus::read() noexcept {
     s.velocity[i] = n.velocity;
     if (!up) {
       s.status[j] = hal::DriveStatus::linkLost;
-    } else if (n.emcyFault || n.state == State::fault || n.state == State::faultReactionActive) {
+    } else if (n.emcyFault || n.consumerRefused || n.state == State::fault || n.state == State::faultReactionActive) {
       s.status[j] = hal::DriveStatus::fault;
     } else if (n.state == State::operationEnabled) {
       s.status[j] = hal::DriveStatus::enabled;
@@ -220,6 +253,15 @@ hal::DriveResult Cia402Bus::writePositionTargets(const JointVector& target) noex
     n.lastControlword = c;
   }
   ok = sendFrame(cia402::makeSync()) && ok;
+  if (config_.consumerHeartbeatTime != 0.0) {
+    // The host's heartbeat, which the drives' consumers watch: a host that stops, stops them.
+    const double now = clock_.now();
+    if (now - lastHostHeartbeat_ >= config_.hostHeartbeatPeriod) {
+      ok = sendFrame(cia402::makeHeartbeat(config_.hostNodeId, cia402::kNmtOperational)) && ok;
+      ++counters_.hostHeartbeatsSent;
+      lastHostHeartbeat_ = now;
+    }
+  }
   return ok ? hal::DriveResult::ok : hal::DriveResult::ioError;
 }
 

@@ -29,6 +29,12 @@ struct Cia402BusConfig {
       0.05;                    ///< s without a heartbeat (or a TPDO) before a drive is link-lost (> producer period)
   double cyclePeriod = 0.001;  ///< SYNC period (s): velocity = position difference / cyclePeriod
   int maxFramesPerTick = 64;   ///< receive() calls per read() at most
+  /// The drives' own watchdog: start() writes each node's consumer heartbeat time (0x1016:01,
+  /// SDO) for the host's heartbeat, which writePositionTargets() then produces every
+  /// hostHeartbeatPeriod. 0 (default): neither (drives configured at commissioning).
+  double consumerHeartbeatTime = 0.0;  ///< s, 0 or 0.001 … 65.535, > hostHeartbeatPeriod
+  double hostHeartbeatPeriod = 0.01;   ///< s
+  std::uint8_t hostNodeId = 0x7F;      ///< the host's heartbeat COB-ID 0x700 + this, 1..127, not a drive's
 };
 
 struct Cia402BusCounters {
@@ -45,6 +51,9 @@ struct Cia402BusCounters {
   std::uint64_t ignoredFrames = 0;      ///< remote requests and error frames the transport passed up
   std::uint64_t receiveErrors = 0;      ///< receive() failures (the tick's reading stops there)
   std::uint64_t busOffEvents = 0;       ///< transitions into bus-off
+  std::uint64_t sdoConfirmed = 0;       ///< consumer heartbeat time writes the drives confirmed
+  std::uint64_t sdoAborted = 0;         ///< and refused (such a drive reads as faulted until confirmed)
+  std::uint64_t hostHeartbeatsSent = 0;
 };
 
 class Cia402Bus final : public hal::JointDrives {
@@ -83,6 +92,7 @@ class Cia402Bus final : public hal::JointDrives {
     bool linkUp = false;
     bool emcyFault = false;
     bool faultResetPending = false;
+    bool consumerRefused = false;
     std::uint16_t emcyCode = 0;
     std::uint16_t lastControlword = 0;
     std::int32_t actualCounts = 0;
@@ -96,6 +106,7 @@ class Cia402Bus final : public hal::JointDrives {
   void handle(const CanFrame& frame, double now) noexcept;
   std::uint16_t controlwordFor(Node& node) noexcept;
   bool sendFrame(const CanFrame& frame) noexcept;
+  bool configureConsumer(std::size_t joint) noexcept;
 
   Cia402BusConfig config_;
   CanTransport& transport_;
@@ -103,6 +114,7 @@ class Cia402Bus final : public hal::JointDrives {
   std::array<Node, hal::kJointsPerArm> nodes_{};
   Mode mode_ = Mode::disable;
   bool busOff_ = false;
+  double lastHostHeartbeat_ = -1e9;
   Cia402BusCounters counters_{};
 };
 

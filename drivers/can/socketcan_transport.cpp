@@ -56,10 +56,10 @@ SocketCanTransport::SocketCanTransport(const std::string& name, std::span<const 
     throw std::runtime_error(name + ": " + what + " (" + reason + ")");
   };
   if (!nodeIds.empty()) {
-    // Only what the bus reads: each node's EMCY, TPDO1 and heartbeat (standard ids).
+    // Only what the bus reads: each node's EMCY, TPDO1, heartbeat and SDO answers (standard ids).
     std::vector<can_filter> filters;
     for (const std::uint8_t id : nodeIds) {
-      for (const std::uint32_t base : {cia402::kEmcyBase, cia402::kTpdo1Base, cia402::kHeartbeatBase}) {
+      for (const std::uint32_t base : {cia402::kEmcyBase, cia402::kTpdo1Base, cia402::kHeartbeatBase, cia402::kSdoTxBase}) {
         filters.push_back({base + id, CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG});
       }
     }

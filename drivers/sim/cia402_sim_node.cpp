@@ -24,6 +24,10 @@ void Cia402SimNode::reboot() noexcept {
   bootUpSent_ = false;
   sinceHeartbeat_ = 0.0;
   lastControlword_ = 0;
+  consumerTime_ = 0.0;  // 0x1016 back to its default: the host writes it again after a reboot
+  producerSeen_ = false;
+  heartbeatEventActive_ = false;
+  inReaction_ = -1.0;
 }
 
 void Cia402SimNode::onFrame(const drivers::CanFrame& f, CanFrameSink& out) noexcept {
@@ -34,6 +38,29 @@ void Cia402SimNode::onFrame(const drivers::CanFrame& f, CanFrameSink& out) noexc
       case drivers::cia402::kNmtEnterPreOperational: nmt_ = drivers::cia402::kNmtPreOperational; break;
       case drivers::cia402::kNmtResetNode: reboot(); break;
       default: break;
+    }
+    return;
+  }
+  if (consumerTime_ > 0.0 && f.id == drivers::cia402::kHeartbeatBase + consumerProducer_ && f.dlc == 1) {
+    producerSeen_ = true;
+    sinceProducer_ = 0.0;
+    heartbeatEventActive_ = false;
+    return;
+  }
+  if (f.id == drivers::cia402::kSdoRxBase + params_.nodeId) {
+    // SDO in pre-operational and operational: only the consumer heartbeat time is writable.
+    if (nmt_ == drivers::cia402::kNmtStopped) return;
+    drivers::cia402::SdoDownload sdo;
+    if (!drivers::cia402::decodeSdoDownload(f, sdo)) {
+      send(drivers::cia402::makeSdoResponse(params_.nodeId, 0, 0, false, 0x05040001u), out);  // unknown command
+    } else if (sdo.index == drivers::cia402::kConsumerHeartbeatIndex && sdo.sub == 1) {
+      consumerProducer_ = static_cast<std::uint8_t>((sdo.value >> 16) & 0x7F);
+      consumerTime_ = static_cast<double>(sdo.value & 0xFFFF) * 1e-3;
+      producerSeen_ = false;
+      sinceProducer_ = 0.0;
+      send(drivers::cia402::makeSdoResponse(params_.nodeId, sdo.index, sdo.sub, true), out);
+    } else {
+      send(drivers::cia402::makeSdoResponse(params_.nodeId, sdo.index, sdo.sub, false, 0x06020000u), out);  // no object
     }
     return;
   }
@@ -62,6 +89,14 @@ void Cia402SimNode::applyControlword(std::uint16_t c) noexcept {
   const bool shutdown = (c & 0x0087) == cw::kShutdown;
   const bool switchOn = (c & 0x008F) == cw::kSwitchOn;
   const bool enableOp = (c & 0x008F) == cw::kEnableOperation;
+  const State before = state_;
+  transition(disableVoltage, quickStop, shutdown, switchOn, enableOp);
+  // No operation while the master's heartbeat is missing: it must be heard again first.
+  if (heartbeatEventActive_ && state_ == State::operationEnabled && before != State::operationEnabled) state_ = before;
+}
+
+void Cia402SimNode::transition(bool disableVoltage, bool quickStop, bool shutdown, bool switchOn,
+                               bool enableOp) noexcept {
   switch (state_) {
     case State::notReadyToSwitchOn: break;
     case State::switchOnDisabled:
@@ -111,6 +146,30 @@ void Cia402SimNode::advance(double dt, CanFrameSink& out) noexcept {
   if (sinceHeartbeat_ >= params_.heartbeatPeriod) {
     sinceHeartbeat_ = 0.0;
     send(drivers::cia402::makeHeartbeat(params_.nodeId, nmt_), out);
+  }
+  if (consumerTime_ > 0.0 && producerSeen_) {
+    sinceProducer_ += dt;
+    if (sinceProducer_ > consumerTime_ && !heartbeatEventActive_) {
+      heartbeatEventActive_ = true;
+      ++heartbeatEvents_;
+      send(drivers::cia402::makeEmcy(params_.nodeId, {drivers::cia402::kEmcyHeartbeatError, 0x11}), out);
+      if (state_ == State::operationEnabled) {
+        state_ = State::quickStopActive;
+        latchedTarget_ = position();
+        inReaction_ = 0.0;
+      } else if (state_ != State::fault && state_ != State::faultReactionActive) {
+        state_ = State::switchOnDisabled;
+      }
+    }
+  }
+  if (inReaction_ >= 0.0) {
+    inReaction_ += dt;
+    if (state_ != State::quickStopActive) {
+      inReaction_ = -1.0;
+    } else if (inReaction_ >= params_.quickStopTime) {
+      state_ = State::switchOnDisabled;  // the quick stop ramp is over: power off
+      inReaction_ = -1.0;
+    }
   }
   if (state_ == State::operationEnabled) {
     const double v =

@@ -1,7 +1,11 @@
 #pragma once
 // A simulated CiA 402 drive node in cyclic synchronous position mode: NMT, the power
 // state machine driven by the controlword, SYNC-triggered TPDO1, heartbeat producer,
-// EMCY on an injected fault, position following the target with a first-order lag.
+// EMCY on an injected fault, position following the target with a first-order lag, and the
+// heartbeat consumer (object 0x1016:01, written by the host over SDO at start-up): once
+// the producer's first heartbeat came, a gap longer than the consumer time is a heartbeat
+// event — EMCY 0x8130, quick stop, then switch-on disabled after quickStopTime (CiA 402
+// abort connection option "quick stop"), as a drive whose master died must stop.
 #include <cstdint>
 
 #include "drivers/can/cia402.hpp"
@@ -21,6 +25,7 @@ struct Cia402SimNodeParams {
   double maxVelocity = 1.0e6;        ///< |velocity| bound (counts/s)
   double heartbeatPeriod = 0.01;     ///< heartbeat producer time (s)
   std::int32_t initialPosition = 0;  ///< counts
+  double quickStopTime = 0.05;       ///< s in quick stop active after a heartbeat event, then switch-on disabled
 };
 
 class Cia402SimNode {
@@ -44,9 +49,15 @@ class Cia402SimNode {
   drivers::cia402::NmtState nmtState() const noexcept { return nmt_; }
   std::int32_t position() const noexcept;
   std::int32_t latchedTarget() const noexcept { return latchedTarget_; }
+  /// The consumer heartbeat time the host configured (s, 0: off) and its producer.
+  double consumerTime() const noexcept { return consumerTime_; }
+  std::uint8_t consumerProducer() const noexcept { return consumerProducer_; }
+  /// Heartbeat events so far (the producer fell silent for longer than the consumer time).
+  unsigned heartbeatEvents() const noexcept { return heartbeatEvents_; }
 
  private:
   void applyControlword(std::uint16_t cw) noexcept;
+  void transition(bool disableVoltage, bool quickStop, bool shutdown, bool switchOn, bool enableOp) noexcept;
   void send(const drivers::CanFrame& f, CanFrameSink& out) const noexcept {
     if (!silent_) out.deliver(f);
   }
@@ -61,6 +72,13 @@ class Cia402SimNode {
   double sinceHeartbeat_ = 0.0;
   bool bootUpSent_ = false;
   bool silent_ = false;
+  double consumerTime_ = 0.0;
+  std::uint8_t consumerProducer_ = 0;
+  bool producerSeen_ = false;
+  double sinceProducer_ = 0.0;
+  bool heartbeatEventActive_ = false;
+  double inReaction_ = -1.0;  // s in the heartbeat event's quick stop, < 0: none
+  unsigned heartbeatEvents_ = 0;
 };
 
 }  // namespace isc::sim

@@ -324,3 +324,92 @@ TEST(Cia402BusTransport, BusOffIsReportedAsEveryDriveLostUntilFramesArriveAgain)
 
 }  // namespace
 }  // namespace isc::drivers
+
+namespace isc::drivers {
+namespace {
+
+/// The drives' own watchdog (docs/bench.md): start() writes each node's consumer heartbeat
+/// time over SDO and the host produces the heartbeat with its frames. GIVEN drives in
+/// operation WHEN the host stops (kill -9: no frame at all any more) THEN every drive quick
+/// stops by itself after the consumer time and powers off after its quick stop, in
+/// simulated time (no real clock involved): 50 ms consumer time, 50 ms quick stop.
+TEST(Cia402Watchdog, ConfiguredAtStartUpTheDrivesStopByThemselvesWhenTheHostFallsSilent) {
+  Cia402BusConfig c = busConfig();
+  c.consumerHeartbeatTime = 0.05;
+  c.hostHeartbeatPeriod = 0.01;
+  c.hostNodeId = 0x7F;
+  std::array<sim::Cia402SimNodeParams, 6> params = nodeParams();
+  sim::InProcessCanTransport transport{params};
+  sim::SimulatedClock clock{1.0};
+  Cia402Bus bus(c, transport, clock);
+  auto tick = [&](const JointVector& q) {
+    (void)bus.read();
+    EXPECT_EQ(bus.writePositionTargets(q), hal::DriveResult::ok);
+    transport.advance(kDt);
+    clock.advance(kDt);
+  };
+  ASSERT_EQ(bus.start(), hal::DriveResult::ok);
+  JointVector hold = JointVector::Zero();
+  for (int k = 0; k < 15; ++k) tick(hold);
+  hold = bus.read().position;
+  ASSERT_EQ(bus.enable(), hal::DriveResult::ok);
+  for (int k = 0; k < 200; ++k) tick(hold);  // 200 ms: heartbeats every 10 ms keep them up
+  // Every NMT start (start(), and again for a node still booting) goes with its configuration.
+  EXPECT_GE(bus.counters().sdoConfirmed, 6u);
+  EXPECT_EQ(bus.counters().sdoConfirmed, bus.counters().nmtStartsSent);
+  EXPECT_EQ(bus.counters().sdoAborted, 0u);
+  EXPECT_GE(bus.counters().hostHeartbeatsSent, 19u);
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_NEAR(transport.node(j).consumerTime(), 0.05, 1e-9);
+    EXPECT_EQ(transport.node(j).consumerProducer(), 0x7F);
+    EXPECT_EQ(transport.node(j).state(), cia402::State::operationEnabled);
+  }
+  // The host is gone: only the drives' time passes.
+  // The last heartbeat went out 0-10 ms before the host stopped: 35 ms later it is < 50 ms old.
+  for (int k = 0; k < 35; ++k) transport.advance(kDt);
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(transport.node(j).state(), cia402::State::operationEnabled);
+  for (int k = 0; k < 30; ++k) transport.advance(kDt);  // 65 ms: 50-60 ms old at the event, < 50 ms of quick stop
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_EQ(transport.node(j).state(), cia402::State::quickStopActive);
+    EXPECT_EQ(transport.node(j).heartbeatEvents(), 1u);
+  }
+  for (int k = 0; k < 60; ++k) transport.advance(kDt);
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(transport.node(j).state(), cia402::State::switchOnDisabled);
+}
+
+/// GIVEN the consumer configured WHEN the host's heartbeat is missing but its controlwords
+/// still come (a lost heartbeat, not a dead host) THEN the drive does not re-enter operation
+/// until the heartbeat is back; and an unknown SDO object is refused with an abort.
+TEST(Cia402Watchdog, NoOperationWithoutTheHeartbeatAndUnknownObjectsAreRefused) {
+  sim::Cia402SimNodeParams p;
+  p.nodeId = 5;
+  sim::Cia402SimNode node(p);
+  struct Sink : sim::CanFrameSink {
+    std::vector<CanFrame> frames;
+    void deliver(const CanFrame& f) noexcept override { frames.push_back(f); }
+  } sink;
+  node.onFrame(cia402::makeSdoDownload(5, 0x1017, 0, 100), sink);  // producer time: not writable here
+  ASSERT_FALSE(sink.frames.empty());
+  std::uint16_t index = 0;
+  std::uint8_t sub = 0;
+  EXPECT_EQ(cia402::decodeSdoResponse(sink.frames.back(), index, sub), -1);
+  node.onFrame(cia402::makeSdoDownload(5, cia402::kConsumerHeartbeatIndex, 1, (0x7Fu << 16) | 20u), sink);
+  EXPECT_EQ(cia402::decodeSdoResponse(sink.frames.back(), index, sub), 1);
+  node.onFrame(cia402::makeNmt(cia402::kNmtStart, 5), sink);
+  node.onFrame(cia402::makeHeartbeat(0x7F, cia402::kNmtOperational), sink);
+  for (std::uint16_t cw : {cia402::controlword::kShutdown, cia402::controlword::kSwitchOn,
+                           cia402::controlword::kEnableOperation}) {
+    node.onFrame(cia402::makeRpdo1(5, {cw, 0}), sink);
+  }
+  ASSERT_EQ(node.state(), cia402::State::operationEnabled);
+  for (int k = 0; k < 25; ++k) node.advance(kDt, sink);  // 25 ms > 20 ms without the heartbeat
+  EXPECT_EQ(node.state(), cia402::State::quickStopActive);
+  node.onFrame(cia402::makeRpdo1(5, {cia402::controlword::kEnableOperation, 0}), sink);
+  EXPECT_EQ(node.state(), cia402::State::quickStopActive);  // refused while it is missing
+  node.onFrame(cia402::makeHeartbeat(0x7F, cia402::kNmtOperational), sink);
+  node.onFrame(cia402::makeRpdo1(5, {cia402::controlword::kEnableOperation, 0}), sink);
+  EXPECT_EQ(node.state(), cia402::State::operationEnabled);
+}
+
+}  // namespace
+}  // namespace isc::drivers
