@@ -25,6 +25,10 @@ target_include_directories(isc_firmware PUBLIC
 target_link_libraries(isc_firmware PUBLIC isc::control isc::hal isc_build_info tomlplusplus::tomlplusplus
                                    PRIVATE PkgConfig::SODIUM PkgConfig::SYSTEMD Threads::Threads isc_warnings)
 set_target_properties(isc_firmware PROPERTIES EXPORT_NAME firmware)
+# [hardware.haptic] backend = "virtuose_api" is accepted only by a build that has it.
+if(ISC_HAVE_VIRTUOSE_API)
+  target_compile_definitions(isc_firmware PRIVATE ISC_HAVE_VIRTUOSE_API=1)
+endif()
 install(TARGETS isc_firmware EXPORT iscTargets)
 
 # The simulated cell as a system config describes it: for the composition roots that run

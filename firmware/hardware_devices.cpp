@@ -9,9 +9,13 @@
 
 #include "drivers/can/cia402_bus.hpp"
 #include "drivers/can/socketcan_transport.hpp"
+#include "drivers/can/udp_can_transport.hpp"
 #include "drivers/clock/monotonic_clock.hpp"
 #include "drivers/joint_udp/joint_udp_drives.hpp"
 #include "drivers/virtuose/virtuose_udp_device.hpp"
+#ifdef ISC_HAVE_VIRTUOSE_API
+#include "drivers/virtuose/virtuose_api_device.hpp"
+#endif
 #include "drivers/vision_shm/vision_shm_reader.hpp"
 
 namespace isc {
@@ -34,9 +38,9 @@ bool numeric(const std::string& s, unsigned long& out) {
   return !s.empty() && *end == '\0';
 }
 
-/// One arm's bus: CiA 402 over SocketCAN, or the UDP joint link.
+/// One arm's bus: CiA 402 over SocketCAN or CAN over UDP (cannelloni), or the UDP joint link.
 struct ArmBus {
-  std::unique_ptr<drivers::SocketCanTransport> can;
+  std::unique_ptr<drivers::CanTransport> can;
   std::unique_ptr<drivers::Cia402Bus> cia402;
   std::unique_ptr<drivers::JointUdpDrives> udp;
 
@@ -50,10 +54,25 @@ struct ArmBus {
         c.scaling[i].direction = b.directions[i];
       }
       c.heartbeatTimeout = b.heartbeatTimeout;
-      can = std::make_unique<drivers::SocketCanTransport>(b.interface, c.nodeIds);
+      c.consumerHeartbeatTime = b.consumerHeartbeatTime;
+      c.hostHeartbeatPeriod = b.hostHeartbeatPeriod;
+      c.hostNodeId = static_cast<std::uint8_t>(b.hostNodeId);
+      std::string where = b.interface;
+      if (b.canTransport == "udp") {
+        drivers::UdpCanConfig u;
+        u.localAddress = b.canUdp.localAddress;
+        u.localPort = static_cast<std::uint16_t>(b.canUdp.localPort);
+        u.peerAddress = b.canUdp.peerAddress;
+        u.peerPort = static_cast<std::uint16_t>(b.canUdp.peerPort);
+        u.resyncAfter = b.canUdp.linkTimeout;
+        can = std::make_unique<drivers::UdpCanTransport>(u, clock);
+        where = b.interface + " (CAN over UDP to " + u.peerAddress + ":" + std::to_string(u.peerPort) + ")";
+      } else {
+        can = std::make_unique<drivers::SocketCanTransport>(b.interface, c.nodeIds);
+      }
       cia402 = std::make_unique<drivers::Cia402Bus>(c, *can, clock);
       if (cia402->start() != hal::DriveResult::ok) {
-        throw std::runtime_error(b.interface + ": the NMT start of the drives could not be sent");
+        throw std::runtime_error(where + ": the NMT start of the drives could not be sent");
       }
     } else {
       udp = std::make_unique<drivers::JointUdpDrives>(link(b.udp), clock);
@@ -90,18 +109,32 @@ gid_t resolveGroup(const std::string& nameOrId, const std::string& key) {
 
 struct HardwareDevices::Impl {
   drivers::MonotonicClock clock;
-  std::unique_ptr<drivers::VirtuoseUdpDevice> haptic;
+  std::unique_ptr<hal::HapticDevice> haptic;
   std::unique_ptr<ArmBus> gripper;
   std::unique_ptr<ArmBus> camera;
   std::unique_ptr<drivers::VisionShmReader> vision;
 };
 
 HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make_unique<Impl>()) {
-  drivers::VirtuoseUdpConfig v;
-  v.link = link(config.haptic);
-  v.maxForce = config.maxForce;
-  v.maxTorque = config.maxTorque;
-  impl_->haptic = std::make_unique<drivers::VirtuoseUdpDevice>(v, impl_->clock);
+  if (config.hapticBackend == "virtuose_api") {
+#ifdef ISC_HAVE_VIRTUOSE_API
+    drivers::VirtuoseApiConfig a;
+    a.address = config.virtuoseApiAddress;
+    a.timeStep = 0.001;
+    a.maxForce = config.maxForce;
+    a.maxTorque = config.maxTorque;
+    impl_->haptic = std::make_unique<drivers::VirtuoseApiDevice>(a, impl_->clock);
+#else
+    // The config parser refuses it already in such a build; a second guard, not a path.
+    throw std::runtime_error("hardware.haptic.backend: \"virtuose_api\" is not built into this isc-firmware");
+#endif
+  } else {
+    drivers::VirtuoseUdpConfig v;
+    v.link = link(config.haptic);
+    v.maxForce = config.maxForce;
+    v.maxTorque = config.maxTorque;
+    impl_->haptic = std::make_unique<drivers::VirtuoseUdpDevice>(v, impl_->clock);
+  }
   impl_->gripper = std::make_unique<ArmBus>(config.gripperArm, impl_->clock);
   impl_->camera = std::make_unique<ArmBus>(config.cameraArm, impl_->clock);
   drivers::VisionShmReaderConfig r;

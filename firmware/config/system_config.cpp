@@ -282,6 +282,28 @@ void readArmBus(TomlReader& t, ArmBusConfig& b, const std::string& dir) {
       }
     }
     b.heartbeatTimeout = t.numberOr("heartbeat_timeout_ms", b.heartbeatTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
+    // The drives' own watchdog on the host (docs/safety.md): their heartbeat consumer.
+    b.consumerHeartbeatTime = t.numberOr("consumer_heartbeat_ms", b.consumerHeartbeatTime * 1e3, {0.0, 65535.0}) * 1e-3;
+    b.hostHeartbeatPeriod = t.numberOr("host_heartbeat_ms", b.hostHeartbeatPeriod * 1e3, {1.0, 10000.0}) * 1e-3;
+    b.hostNodeId = static_cast<int>(t.integerOr("host_node_id", b.hostNodeId, 1, 127));
+    if (b.consumerHeartbeatTime > 0.0 && !(b.consumerHeartbeatTime > b.hostHeartbeatPeriod)) {
+      t.fail("consumer_heartbeat_ms", "must be longer than host_heartbeat_ms (or 0: not configured)");
+    }
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (b.nodeIds[i] == b.hostNodeId) t.fail("host_node_id", "is a drive's node id (node_ids)");
+    }
+    // How the frames travel: the kernel's CAN, or cannelloni's UDP datagrams to a gateway.
+    TomlReader can = t.table("can");
+    b.canTransport = can.choice("transport", {"socketcan", "udp"});
+    if (b.canTransport == "udp") {
+      // cannelloni's format has no MAC: the gateway belongs on the dedicated device network.
+      b.canUdp.localAddress = can.stringOr("local_address", b.canUdp.localAddress);
+      b.canUdp.localPort = static_cast<int>(can.integer("local_port", 1, 65535));
+      b.canUdp.peerAddress = can.string("peer_address");
+      b.canUdp.peerPort = static_cast<int>(can.integer("peer_port", 1, 65535));
+      b.canUdp.linkTimeout = can.numberOr("resync_ms", b.canUdp.linkTimeout * 1e3, {1.0, 10000.0}) * 1e-3;
+    }
+    can.finish();
   } else {
     TomlReader u = t.table("udp");
     readEndpoint(u, b.udp, dir);
@@ -291,7 +313,16 @@ void readArmBus(TomlReader& t, ArmBusConfig& b, const std::string& dir) {
 
 void readHardware(TomlReader& t, HardwareConfig& h, const std::string& dir) {
   TomlReader haptic = t.table("haptic");
-  readEndpoint(haptic, h.haptic, dir);
+  h.hapticBackend = haptic.choice("backend", {"udp", "virtuose_api"});
+  if (h.hapticBackend == "virtuose_api") {
+#ifndef ISC_HAVE_VIRTUOSE_API
+    haptic.fail("backend", "\"virtuose_api\": this build has no Haption VirtuoseAPI backend (configure with "
+                           "-DISC_WITH_VIRTUOSE_API=ON and VIRTUOSE_API_DIR pointing at the SDK), or use \"udp\"");
+#endif
+    h.virtuoseApiAddress = haptic.string("api_address");
+  } else {
+    readEndpoint(haptic, h.haptic, dir);
+  }
   h.maxForce = haptic.numberOr("max_force_n", h.maxForce, {0.1, 100.0});
   h.maxTorque = haptic.numberOr("max_torque_nm", h.maxTorque, {0.01, 10.0});
   haptic.finish();

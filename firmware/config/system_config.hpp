@@ -56,21 +56,30 @@ struct UdpEndpointConfig {
   std::string authKeyFile;    ///< authenticated mode: the shared key (empty: CRC only)
 };
 
-/// One arm's joint bus (hal = "hardware"): CiA 402 over SocketCAN, or the UDP joint link.
+/// One arm's joint bus (hal = "hardware"): CiA 402 over CAN, or the UDP joint link.
 struct ArmBusConfig {
-  std::string transport = "can";  ///< "can" | "udp"
-  std::string interface = "can0";
+  std::string transport = "can";  ///< "can" (CiA 402) | "udp" (the joint UDP link)
+  std::string interface = "can0";  ///< the CAN interface (SocketCAN), and the bus's name in candump logs
+  /// How the CAN frames travel ([... .can] transport): "socketcan" (the kernel's CAN, interface)
+  /// or "udp" (cannelloni's datagrams to a CAN/Ethernet gateway at canUdp's peer).
+  std::string canTransport = "socketcan";
+  UdpEndpointConfig canUdp;        ///< canTransport = "udp" (linkTimeout: resync_ms, the sequence's resync after silence)
   std::array<int, 6> nodeIds{1, 2, 3, 4, 5, 6};
   std::array<double, 6> countsPerRad{1e5, 1e5, 1e5, 1e5, 1e5, 1e5};
   std::array<long, 6> offsetCounts{};
   std::array<int, 6> directions{1, 1, 1, 1, 1, 1};
   double heartbeatTimeout = 0.05;  ///< s
+  double consumerHeartbeatTime = 0.0;  ///< s written to the drives' 0x1016:01 at start-up (0: left as commissioned)
+  double hostHeartbeatPeriod = 0.01;   ///< s between the host's heartbeats (which those consumers watch)
+  int hostNodeId = 127;                ///< the host's heartbeat node id (not a drive's)
   UdpEndpointConfig udp;
 };
 
 /// The real device set (docs/deploy.md), read from [hardware].
 struct HardwareConfig {
-  UdpEndpointConfig haptic;
+  std::string hapticBackend = "udp";  ///< "udp" (the Virtuose gateway) | "virtuose_api" (Haption's API, when built)
+  UdpEndpointConfig haptic;           ///< hapticBackend = "udp"
+  std::string virtuoseApiAddress;     ///< hapticBackend = "virtuose_api": "host#port"
   double maxForce = 30.0;   ///< N, clamped in the driver too
   double maxTorque = 3.0;   ///< N m
   ArmBusConfig gripperArm;

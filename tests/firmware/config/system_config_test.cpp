@@ -137,6 +137,7 @@ std::string cellConfig() {
   text.replace(text.find("\nhal = \"sim\""), 12, "\nhal = \"hardware\"");
   text += R"(
 [hardware.haptic]
+backend = "udp"
 local_address = "127.0.0.1"
 local_port = 5000
 peer_address = "127.0.0.1"
@@ -154,6 +155,11 @@ counts_per_rad = [1e5, 1e5, 1e5, 1e5, 1e5, 1e5]
 offset_counts = [0, 0, 0, 0, 0, 0]
 directions = [1, 1, 1, 1, 1, 1]
 heartbeat_timeout_ms = 50.0
+consumer_heartbeat_ms = 0.0
+host_heartbeat_ms = 10.0
+host_node_id = 127
+[hardware.gripper_arm.can]
+transport = "socketcan"
 
 [hardware.camera_arm]
 transport = "udp"
@@ -256,6 +262,72 @@ TEST(CellConfig, AMisspeltKeyIsNamedRatherThanTheMissingOne) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.key(), "hardware.haptic.peer_adress") << e.what();
     EXPECT_NE(std::string(e.what()).find("did you mean 'peer_address'"), std::string::npos) << e.what();
+  }
+}
+
+/// The CAN frames of a CiA 402 arm travel over SocketCAN or, to a gateway, as cannelloni's
+/// UDP datagrams: chosen per arm, the gateway's endpoint written out.
+TEST(CellConfig, TheCanTransportIsChosenPerArm) {
+  std::string text = cellConfig();
+  const std::string socketcan = "[hardware.gripper_arm.can]\ntransport = \"socketcan\"\n";
+  const std::size_t at = text.find(socketcan);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(parseSystemConfig(text, "cell.toml", ".").hardware.gripperArm.canTransport, "socketcan");
+  text.replace(at, socketcan.size(),
+               "[hardware.gripper_arm.can]\ntransport = \"udp\"\nlocal_address = \"127.0.0.1\"\nlocal_port = 20001\n"
+               "peer_address = \"127.0.0.1\"\npeer_port = 20000\nresync_ms = 50.0\n");
+  const SystemConfig c = parseSystemConfig(text, "cell.toml", ".");
+  EXPECT_EQ(c.hardware.gripperArm.canTransport, "udp");
+  EXPECT_EQ(c.hardware.gripperArm.canUdp.localPort, 20001);
+  EXPECT_EQ(c.hardware.gripperArm.canUdp.peerPort, 20000);
+  EXPECT_DOUBLE_EQ(c.hardware.gripperArm.canUdp.linkTimeout, 0.05);
+  // The gateway's endpoint is required on the cell; an unknown transport is named.
+  try {
+    parseSystemConfig(without(text, "hardware.gripper_arm.can", "peer_port"), "cell.toml", ".");
+    ADD_FAILURE() << "accepted CAN over UDP without a peer port";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "hardware.gripper_arm.can.peer_port") << e.what();
+  }
+  std::string vcan = cellConfig();
+  vcan.replace(vcan.find(socketcan), socketcan.size(), "[hardware.gripper_arm.can]\ntransport = \"vcan\"\n");
+  try {
+    parseSystemConfig(vcan, "cell.toml", ".");
+    ADD_FAILURE() << "accepted transport = vcan";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "hardware.gripper_arm.can.transport") << e.what();
+  }
+}
+
+/// GIVEN a build without Haption's VirtuoseAPI WHEN the config asks for it THEN the error
+/// names [hardware.haptic] backend (and says how to build it), before any device is opened.
+TEST(CellConfig, AnUnbuiltHapticBackendIsAnErrorNamingTheKey) {
+  std::string text = cellConfig();
+  text.replace(text.find("backend = \"udp\""), 15, "backend = \"virtuose_api\"\napi_address = \"127.0.0.1#5000\"");
+#ifdef ISC_HAVE_VIRTUOSE_API
+  EXPECT_EQ(parseSystemConfig(text, "cell.toml", ".").hardware.hapticBackend, "virtuose_api");
+#else
+  try {
+    parseSystemConfig(text, "cell.toml", ".");
+    FAIL() << "accepted an unbuilt haptic backend";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "hardware.haptic.backend") << e.what();
+    EXPECT_NE(std::string(e.what()).find("ISC_WITH_VIRTUOSE_API"), std::string::npos) << e.what();
+  }
+#endif
+}
+
+/// The bench's and integrator's template (config/bench/cell.toml) loads as it ships.
+TEST(CellConfig, TheShippedBenchCellConfigLoads) {
+  const SystemConfig c = loadSystemConfig(std::string(ISC_SOURCE_DIR) + "/config/bench/cell.toml");
+  EXPECT_EQ(c.hal, "hardware");
+  EXPECT_EQ(c.hardware.hapticBackend, "udp");
+  EXPECT_EQ(c.hardware.gripperArm.transport, "can");
+  EXPECT_EQ(c.hardware.gripperArm.canTransport, "udp");
+  EXPECT_EQ(c.hardware.cameraArm.transport, "udp");
+  EXPECT_DOUBLE_EQ(c.safety.stallLimit, 0.005);
+  for (const std::string& a : {c.hardware.haptic.peerAddress, c.hardware.gripperArm.canUdp.peerAddress,
+                               c.hardware.cameraArm.udp.peerAddress}) {
+    EXPECT_EQ(a.rfind("127.", 0), 0u) << a;
   }
 }
 
