@@ -149,8 +149,11 @@ void FirmwareLoop::controllerInputs(const Readings& in, const SafetyDecision& de
   ci.y = lastGoodY_;
   ci.qGripper = lastGoodQGripper_;
   ci.qCamera = lastGoodQCamera_;
-  ci.visionNew = in.visionNew;
-  ci.visionUsable = visionUsable_ && in.visionAge <= config_.safety.visionFreezeAfter;
+  // Vision is combined with the arms' forward kinematics: before the first real joint
+  // measurement (haveCommand_) that would be FK of the drivers' placeholders (a CAN drive
+  // answers the first SYNC), and an estimate or trajectory built on them leads the arm away.
+  ci.visionNew = in.visionNew && haveCommand_;
+  ci.visionUsable = haveCommand_ && visionUsable_ && in.visionAge <= config_.safety.visionFreezeAfter;
   ci.cTo = cTo_;
   ci.cTg = cTg_;
   ci.allow = haveCommand_ ? decision.allow : ControllerPermissions{false, false, false};

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "firmware/loop/firmware_loop.hpp"
@@ -75,6 +76,33 @@ TEST_F(MockedTick, GivenHealthyDevicesThenEveryTickWritesFiniteCommandsToEveryDe
   loop.start();
   ticks(loop, 100);
   EXPECT_EQ(loop.safety().activeFault(), FaultCode::kNone);
+}
+
+/// Found on the bench (docs/bench.md): CAN drives answer the first SYNC, so on the first
+/// ticks their positions are the driver's placeholders (zeros, link lost) while a vision
+/// sample is already there. GIVEN that WHEN the drives then report THEN the object estimate
+/// and the trajectory are not built from the placeholders: with the hand at rest the
+/// gripper's commands stay where the arm stands (tolerated: 1e-3 rad, the corrector's own
+/// small motion; a trajectory from FK(0) moves it by tenths of a radian).
+TEST_F(MockedTick, GivenDrivesNotYetReportingThenVisionIsNotCombinedWithTheirPlaceholders) {
+  hal::JointDriveState placeholder;
+  placeholder.status.fill(hal::DriveStatus::linkLost);
+  int calls = 0;
+  ON_CALL(gripper, read()).WillByDefault([&] { return calls++ < 5 ? placeholder : enabledAt(config.sim.gripperQ0); });
+  ON_CALL(camera, read()).WillByDefault([&] { return calls < 5 ? placeholder : enabledAt(config.sim.cameraQ0); });
+  JointVector last = JointVector::Zero();
+  ON_CALL(gripper, writePositionTargets(_)).WillByDefault([&](const JointVector& q) {
+    last = q;
+    return hal::DriveResult::ok;
+  });
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  double worst = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    ticks(loop, 1);
+    if (k > 10) worst = std::max(worst, (last - config.sim.gripperQ0).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-3);
 }
 
 TEST_F(MockedTick, GivenADriveFaultWhenTheTickReadsItThenBothArmsQuickStopOnce) {
