@@ -97,9 +97,11 @@ if(ISC_BUILD_TESTS)
   target_compile_definitions(isc_firmware_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   isc_test_executable(isc_tools_tests tools
+    tools/cell/cell_setup_test.cpp
     tools/heap_counter_test.cpp
     tools/isc_kin_test.cpp)
-  target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli)
+  target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli isc_cell_setup)
+  target_compile_definitions(isc_tools_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(ISC_BUILD_BENCHMARKS)
@@ -170,7 +172,8 @@ if(ISC_BUILD_TESTS)
   add_test(NAME Tools.CommandLineContract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/cli_contract_test.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-audit>
-                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>)
+                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>
+                   $<TARGET_FILE:isc-cell>)
   add_test(NAME IscFirmware.ExitCodes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_exit_test.sh
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)
@@ -189,6 +192,18 @@ if(ISC_BUILD_TESTS)
     # quota throttled for 100 ms does, and the firmware rightly stops).
     set_tests_properties(RunDemo.OnAFreshClone PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
   endif()
+  # The bench (docs/bench.md): three processes in real time on 127.0.0.1; alone, so that a
+  # parallel test cannot starve it (its time-supervision bounds are raised for this host too).
+  add_test(NAME Bench.AShortScenarioThroughTheRealDrivers
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/run_bench_test.py ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR})
+  set_tests_properties(Bench.AShortScenarioThroughTheRealDrivers PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+  foreach(case sigterm kill cellstop)
+    add_test(NAME Bench.Fault.${case}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/bench_faults_test.py ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR} ${case})
+    set_tests_properties(Bench.Fault.${case} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+  endforeach()
   add_test(NAME IscRecord.DrainsTheFirmwaresTelemetryRing
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/record/isc_record_test.sh
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-record> ${PROJECT_SOURCE_DIR}/config/sim.toml)

@@ -50,3 +50,12 @@ target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)
 
 add_subdirectory(vision_sim)
+
+# isc-cell (docs/bench.md): the simulated cell on the wire, in its own process.
+add_library(isc_cell_setup STATIC cell/cell_setup.cpp)
+target_link_libraries(isc_cell_setup PUBLIC isc_scenario isc_firmware_sim isc_bench_cell PRIVATE isc_warnings)
+target_include_directories(isc_cell_setup PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+add_executable(isc-cell cell/main.cpp)
+target_link_libraries(isc-cell PRIVATE isc_cell_setup isc_tool_common nlohmann_json::nlohmann_json isc_warnings)
+target_compile_options(isc-cell PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)  # GCC bug 105329, as isc-sim
+install(TARGETS isc-cell)

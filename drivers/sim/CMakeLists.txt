@@ -19,3 +19,8 @@ target_include_directories(isc_sim PUBLIC
 target_link_libraries(isc_sim PUBLIC isc::drivers isc::control isc::hal PRIVATE isc_warnings)
 set_target_properties(isc_sim PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sim)
 install(TARGETS isc_sim EXPORT iscTargets)
+
+# The bench's cell (isc-cell, docs/bench.md): the simulated cell behind the device ends of
+# every wire, in real time, with its event log. A tool's library, not installed.
+add_library(isc_bench_cell STATIC bench_cell.cpp)
+target_link_libraries(isc_bench_cell PUBLIC isc::sim isc::vision_writer PRIVATE nlohmann_json::nlohmann_json isc_warnings)

@@ -12,10 +12,18 @@ class JointUdpDriveSimulator {
  public:
   JointUdpDriveSimulator(const drivers::UdpLinkConfig& config, const hal::Clock& clock,
                          const SimJointDrivesParams& params = {}, const JointVector& q0 = JointVector::Zero());
+  /// In front of drives someone else advances (the simulated cell's arm, isc-cell).
+  JointUdpDriveSimulator(const drivers::UdpLinkConfig& config, const hal::Clock& clock, SimJointDrives& drives);
 
   /// Receives commands, advances the drives by dt (s), sends one state datagram.
   void step(double dt) noexcept;
-  SimJointDrives& drives() noexcept { return drives_; }
+  /// step()'s halves around an outside advance of the drives: the commands in, the state out.
+  void receiveCommands() noexcept;
+  void sendState() noexcept;
+  SimJointDrives& drives() noexcept { return *drives_; }
+  bool commandLinkUp() const noexcept { return link_.linkUp(); }
+  /// While set, nothing is sent (the bridge silent, a cut cable); commands are still read.
+  void setSilent(bool silent) noexcept { silent_ = silent; }
   const drivers::LinkCounters& counters() const noexcept { return link_.counters(); }
   /// Requests the drives refused and state datagrams that could not be sent.
   std::uint64_t refused() const noexcept { return refused_; }
@@ -23,7 +31,9 @@ class JointUdpDriveSimulator {
 
  private:
   drivers::DatagramLink<drivers::joint_udp::wire::CommandPayload> link_;
-  SimJointDrives drives_;
+  SimJointDrives own_;
+  SimJointDrives* drives_;
+  bool silent_ = false;
   std::uint8_t lastFaultResetCount_ = 0;
   std::uint64_t refused_ = 0;
 };

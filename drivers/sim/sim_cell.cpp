@@ -95,7 +95,7 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
   }
   if (t + 1e-12 < nextCapture_) return;
   nextCapture_ += 1.0 / s.visionRate;
-  const Pose baseToCamera = p_.cameraArmBase * flangePose(*p_.cameraArm, camera_.read().position) * p_.flangeToCamera;
+  const Pose baseToCamera = p_.cameraArmBase * flangePose(*p_.cameraArm, joints(Arm::camera)) * p_.flangeToCamera;
   const Pose cameraToBase = baseToCamera.inverse();
   hal::VisionSample sample;
   sample.cTo = cameraToBase * s.baseToObject;
@@ -123,6 +123,21 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
   pending_ = true;
 }
 
+void SimCell::setExternalJoints(Arm arm, const JointVector& q) noexcept {
+  if (arm == Arm::gripper) {
+    externalGripper_ = true;
+    externalGripperQ_ = q;
+  } else {
+    externalCamera_ = true;
+    externalCameraQ_ = q;
+  }
+}
+
+JointVector SimCell::joints(Arm arm) const noexcept {
+  if (arm == Arm::gripper) return externalGripper_ ? externalGripperQ_ : gripper_.position();
+  return externalCamera_ ? externalCameraQ_ : camera_.position();
+}
+
 void SimCell::advance(const SimFaults& faults) noexcept {
   const double dt = p_.period;
   stepDevice(faults, dt);
@@ -133,7 +148,7 @@ void SimCell::advance(const SimFaults& faults) noexcept {
   if (!faults.driveFault) driveFaultInjected_ = false;
   gripper_.step(dt);
   camera_.step(dt);
-  gripperQ_ = gripper_.read().position;
+  gripperQ_ = joints(Arm::gripper);
   clock_.advance(dt);
   stepVision(faults);
 }

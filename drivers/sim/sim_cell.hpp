@@ -61,6 +61,20 @@ class SimCell {
   void advance(const SimFaults& faults) noexcept;
 
   double time() const noexcept { return clock_.now(); }
+
+  /// The bench (isc-cell) puts the cell's drives behind the wires: an arm on the joint UDP
+  /// link is this cell's own SimJointDrives behind a JointUdpDriveSimulator; an arm on CiA 402
+  /// is a set of Cia402SimNodes (their own position loop), whose joints the cell then takes
+  /// as the arm's truth for the camera and the tracker (setExternalJoints, before advance()).
+  enum class Arm : std::uint8_t { gripper, camera };
+  SimJointDrives& drives(Arm arm) noexcept { return arm == Arm::gripper ? gripper_ : camera_; }
+  void setExternalJoints(Arm arm, const JointVector& q) noexcept;
+  /// The arm's true joints (rad): its drives', or the external ones when set.
+  JointVector joints(Arm arm) const noexcept;
+  /// The haptic device as the cell holds it (its state; the force the last write applied).
+  SimHapticDevice& haptic() noexcept { return haptic_; }
+  /// The tracker's output (one new sample per camera frame, after the latency).
+  SimVisionPoseSource& vision() noexcept { return vision_; }
   const JointVector& gripperJoints() const noexcept { return gripperQ_; }
   /// The measured gripper pose (base frame) and the object pose (ground truth).
   Pose gripperPose() const noexcept;
@@ -98,6 +112,10 @@ class SimCell {
   double pendingRelease_ = 0.0;
   bool lost_ = false;
   bool driveFaultInjected_ = false;
+  bool externalGripper_ = false;
+  bool externalCamera_ = false;
+  JointVector externalGripperQ_ = JointVector::Zero();
+  JointVector externalCameraQ_ = JointVector::Zero();
   /// Delayed device states for haptic_delay faults: a ring of past states.
   static constexpr int kDelayRing = 256;
   std::array<hal::HapticState, kDelayRing> delayed_{};

@@ -72,6 +72,8 @@ class SimJointDrives final : public hal::JointDrives {
   }
 
   void injectFault(std::size_t joint) noexcept { status_[joint] = hal::DriveStatus::fault; }
+  const JointVector& position() const noexcept { return position_; }
+  hal::DriveStatus status(std::size_t joint) const noexcept { return status_[joint]; }
   void setLinkLost(bool lost) noexcept { linkLost_ = lost; }
 
  private:

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,12 @@ int main(int argc, char** argv) {
   isc::Scenario scenario;
   try {
     scenario = isc::loadScenario(scenarioPath);
+    for (const isc::FaultWindow& f : scenario.faults) {
+      if (isc::benchOnly(f.kind)) {
+        throw std::runtime_error(scenarioPath + ": fault.kind: \"" + f.name +
+                                 "\" is applied on the wire by the bench (isc-cell, tools/run-bench), not by isc-sim");
+      }
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isc-sim: %s\n", e.what());
     return isc::cli::kExitUsage;

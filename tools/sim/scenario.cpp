@@ -81,16 +81,32 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     w.at = f.number("at_s", {0.0, 86400.0});
     w.duration = f.number("duration_s", {0.0, 86400.0});
     const std::string kind =
-        f.choice("kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "drive_fault", "loop_stall"});
-    w.kind = kind == "vision_dropout"     ? FaultKind::kVisionDropout
-             : kind == "haptic_link_loss" ? FaultKind::kHapticLinkLoss
-             : kind == "haptic_delay"     ? FaultKind::kHapticDelay
-             : kind == "loop_stall"       ? FaultKind::kLoopStall
-                                          : FaultKind::kDriveFault;
+        f.choice("kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "drive_fault", "loop_stall",
+                          "heartbeat_loss", "datagram_loss", "estop", "vision_future_timestamp"});
+    w.name = kind;
+    w.kind = kind == "vision_dropout"            ? FaultKind::kVisionDropout
+             : kind == "haptic_link_loss"        ? FaultKind::kHapticLinkLoss
+             : kind == "haptic_delay"            ? FaultKind::kHapticDelay
+             : kind == "loop_stall"              ? FaultKind::kLoopStall
+             : kind == "heartbeat_loss"          ? FaultKind::kHeartbeatLoss
+             : kind == "datagram_loss"           ? FaultKind::kDatagramLoss
+             : kind == "estop"                   ? FaultKind::kEstop
+             : kind == "vision_future_timestamp" ? FaultKind::kVisionFutureTimestamp
+                                                 : FaultKind::kDriveFault;
     if (w.kind == FaultKind::kHapticDelay) {
       w.delay = f.number("delay_ms", {0.0, 250.0}) * 1e-3;
     } else if (f.has("delay_ms")) {
       f.fail("delay_ms", "only for kind = \"haptic_delay\"");
+    }
+    if (w.kind == FaultKind::kDatagramLoss) {
+      w.loss = f.number("loss", {0.0, 1.0});
+    } else if (f.has("loss")) {
+      f.fail("loss", "only for kind = \"datagram_loss\"");
+    }
+    if (w.kind == FaultKind::kVisionFutureTimestamp) {
+      w.offset = f.number("offset_ms", {0.0, 10000.0}) * 1e-3;
+    } else if (f.has("offset_ms")) {
+      f.fail("offset_ms", "only for kind = \"vision_future_timestamp\"");
     }
     f.finish();
     s.faults.push_back(w);
@@ -113,6 +129,11 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(readConfigText(path), path, directoryOf(path));
 }
 
+bool benchOnly(FaultKind kind) noexcept {
+  return kind == FaultKind::kHeartbeatLoss || kind == FaultKind::kDatagramLoss || kind == FaultKind::kEstop ||
+         kind == FaultKind::kVisionFutureTimestamp;
+}
+
 sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept {
   sim::SimFaults f;
   for (const FaultWindow& w : faults) {
@@ -123,6 +144,10 @@ sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexce
       case FaultKind::kHapticDelay: f.hapticDelay = w.delay; break;
       case FaultKind::kDriveFault: f.driveFault = true; break;
       case FaultKind::kLoopStall: break;  // not a device condition: stallStartingAt
+      case FaultKind::kHeartbeatLoss:
+      case FaultKind::kDatagramLoss:
+      case FaultKind::kEstop:
+      case FaultKind::kVisionFutureTimestamp: break;  // the bench's (isc-sim refuses them)
     }
   }
   return f;

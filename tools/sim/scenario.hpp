@@ -14,13 +14,31 @@ namespace isc {
 
 using sim::HandWindow;
 
-enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kDriveFault, kLoopStall };
+/// The first five are the simulator's (isc-sim); the others exist on the wire only and are
+/// applied by isc-cell at the device end (docs/bench.md): isc-sim refuses them.
+enum class FaultKind {
+  kVisionDropout,
+  kHapticLinkLoss,
+  kHapticDelay,
+  kDriveFault,
+  kLoopStall,
+  kHeartbeatLoss,
+  kDatagramLoss,
+  kEstop,
+  kVisionFutureTimestamp
+};
+
+/// True for the kinds only the bench applies.
+bool benchOnly(FaultKind kind) noexcept;
 
 struct FaultWindow {
   double at = 0.0;        ///< s
   double duration = 0.0;  ///< s
   FaultKind kind = FaultKind::kVisionDropout;
   double delay = 0.0;     ///< s (haptic_delay)
+  double loss = 0.0;      ///< fraction of datagrams dropped (datagram_loss)
+  double offset = 0.0;    ///< s ahead of the clock (vision_future_timestamp)
+  std::string name;       ///< the kind as written
 };
 
 struct Scenario {

@@ -56,6 +56,15 @@ set -e
 [[ $rc -eq 2 ]] || fail "bad scenario exit code $rc"
 grep -q 'hand\[0\].lamda' <<<"$msg" || fail "message does not name the key: $msg"
 
+# A fault only the bench applies on the wire (docs/bench.md) is refused, not silently ignored.
+printf 'duration_s = 1.0\n[[fault]]\nat_s = 0.5\nduration_s = 0.1\nkind = "estop"\n' > "$out/estop.toml"
+set +e
+msg=$("$sim" --scenario "$out/estop.toml" --out "$out/e" --no-plots 2>&1)
+rc=$?
+set -e
+[[ $rc -eq 2 ]] || fail "a bench-only fault kind: exit code $rc"
+grep -q '"estop" is applied on the wire by the bench' <<<"$msg" || fail "message does not name the kind: $msg"
+
 set +e
 msg=$("$sim" --scenario "$here/short.toml" --out /proc/isc-sim-cannot-write --no-plots 2>&1)
 rc=$?

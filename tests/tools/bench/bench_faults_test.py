@@ -1,0 +1,99 @@
+"""Faults on the wire through the bench (tools/run-bench, docs/bench.md), each asserting the
+firmware's outcome and the safe state seen *at the device end* in cell_events.jsonl:
+  sigterm  SIGTERM to isc-firmware while the arm moves: every drive of both arms reaches
+           quick_stop_active then switch_on_disabled, the device's force goes to zero;
+  kill     kill -9 of isc-firmware: the CiA 402 drives stop by their own heartbeat consumer
+           (heartbeat_consumer_timeout, quick stop, switch-on disabled), the joint UDP bridge
+           by its command watchdog (quick stop);
+  cellstop SIGSTOP of isc-cell for 1 s (every device silent): the firmware's watchdogs stop
+           everything (drive_link_lost / haptic_link_lost, exit 3), and the drives are told
+           to quick stop when they hear again.
+Tolerated on this loaded, non-real-time host: the time-supervision overrides of the bench
+test (stall 500 ms, 1000 deadline misses, every link/heartbeat/watchdog timeout 400 ms);
+bounds with margins: the stop sequence's own bound is quick_stop_timeout_ms +
+disable_timeout_ms + 100 ticks = 300 ms, asserted within 1.5 s of the signal; the drives'
+watchdog is 400 ms + 50 ms of quick stop, asserted within 2.5 s; the signal's time is taken
+from run-bench's output (isc-cell's clock), not assumed.
+  bench_faults_test.py SOURCE_DIR BUILD_DIR sigterm|kill|cellstop
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+src, build, case = sys.argv[1], sys.argv[2], sys.argv[3]
+AT = 6.0
+
+
+def fail(msg, out):
+    print("FAIL:", msg)
+    for log in ("cell.log", "firmware.log", "record.log"):
+        path = os.path.join(out, log)
+        if os.path.exists(path):
+            print(f"--- {log}\n" + open(path).read()[-3000:])
+    sys.exit(1)
+
+
+def first(events, device, names, after, within):
+    for e in events:
+        if e["device"] == device and e["event"] in names and after <= e["t"] <= after + within:
+            return e["t"]
+    return None
+
+
+with tempfile.TemporaryDirectory() as out:
+    env = dict(os.environ, ISC_BUILD_DIR=build)
+    offset = 10000 + (os.getpid() % 400) * 50
+    extra = {"sigterm": ["--signal-firmware", f"TERM:{AT}"], "kill": ["--signal-firmware", f"KILL:{AT}"],
+             "cellstop": ["--stop-cell", f"{AT}:1.0"]}[case]
+    r = subprocess.run([os.path.join(src, "tools", "run-bench"), "--scenario",
+                        os.path.join(src, "tests", "tools", "bench", "short_bench.toml"), "--out", out,
+                        "--stall-limit-ms", "500", "--deadline-miss-limit", "1000", "--timeouts-ms", "400",
+                        "--port-offset", str(offset)] + extra, env=env, capture_output=True, text=True, timeout=120)
+    print(r.stdout, r.stderr)
+    m = re.search(r"run-bench: (signal|stop_cell) \S+ at ([0-9.]+) s", r.stdout)
+    if not m:
+        fail("run-bench did not apply the fault", out)
+    t0 = float(m.group(2))
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    exits = summary["bench"]["exit_codes"]
+    events = [json.loads(line) for line in open(os.path.join(out, "cell_events.jsonl"))]
+    arms = [(a, j) for a in ("gripper_arm", "camera_arm") for j in range(1, 7)]
+    for a, j in arms:
+        if first(events, f"{a}.joint{j}", ("operation_enabled",), 0.0, t0) is None:
+            fail(f"{a}.joint{j} was not in operation before the fault", out)
+    if case == "sigterm":
+        if r.returncode != 0 or exits["isc-firmware"] != 0:
+            fail(f"run-bench {r.returncode}, exit codes {exits}", out)
+        for a, j in arms:
+            qs = first(events, f"{a}.joint{j}", ("quick_stop_active",), t0, 1.5)
+            off = first(events, f"{a}.joint{j}", ("switch_on_disabled",), qs if qs is not None else t0, 1.5)
+            if qs is None or off is None:
+                fail(f"{a}.joint{j}: quick stop {qs}, disabled {off} after SIGTERM at {t0:.3f}", out)
+        if first(events, "haptic", ("force_zero",), t0 - 0.01, 1.5) is None:
+            fail("the device's force did not go to zero", out)
+    elif case == "kill":
+        if exits["isc-firmware"] != -9 or r.returncode != 0:
+            fail(f"run-bench {r.returncode}, exit codes {exits}", out)
+        for j in range(1, 7):
+            d = f"gripper_arm.joint{j}"
+            hb = first(events, d, ("heartbeat_consumer_timeout",), t0, 2.5)
+            qs = first(events, d, ("quick_stop_active",), t0, 2.5)
+            off = first(events, d, ("switch_on_disabled",), qs if qs is not None else t0, 2.5)
+            if hb is None or qs is None or off is None:
+                fail(f"{d}: consumer timeout {hb}, quick stop {qs}, disabled {off} after kill -9 at {t0:.3f}", out)
+        for j in range(1, 7):
+            if first(events, f"camera_arm.joint{j}", ("quick_stop_active",), t0, 2.5) is None:
+                fail(f"camera_arm.joint{j}: the bridge's watchdog did not quick-stop it", out)
+    else:
+        if exits["isc-firmware"] != 3:
+            fail(f"the firmware did not end in a latched safety stop: exit codes {exits}", out)
+        kinds = {f["kind"] for f in summary["faults"]}
+        if not kinds & {"drive_link_lost", "haptic_link_lost"}:
+            fail(f"no link loss among the faults {summary['faults']}", out)
+        for a, j in arms:
+            if first(events, f"{a}.joint{j}", ("quick_stop_active", "switch_on_disabled"), t0, 5.0) is None:
+                fail(f"{a}.joint{j} was not stopped after the cell resumed", out)
+    print(f"bench fault {case}: ok (fault at {t0:.3f} s, exit codes {exits})")
