@@ -19,6 +19,9 @@ class DeviceSet {
   /// Outside the loop (the housekeeping thread): re-opens what must be re-opened.
   /// Returns a message when something was refused, empty otherwise.
   virtual std::string maintain() { return {}; }
+  /// After the loop has ended: writes what was kept in memory during the run (the candump
+  /// logs). Returns what failed, empty when everything was written.
+  virtual std::string finish() { return {}; }
 };
 
 /// Opens the devices config.hal names (start-up; throws naming the device that failed).

@@ -3,10 +3,14 @@
 #include <grp.h>
 #include <pwd.h>
 
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
+#include "drivers/can/candump_recorder.hpp"
 #include "drivers/can/cia402_bus.hpp"
 #include "drivers/can/socketcan_transport.hpp"
 #include "drivers/can/udp_can_transport.hpp"
@@ -41,8 +45,33 @@ bool numeric(const std::string& s, unsigned long& out) {
 /// One arm's bus: CiA 402 over SocketCAN or CAN over UDP (cannelloni), or the UDP joint link.
 struct ArmBus {
   std::unique_ptr<drivers::CanTransport> can;
+  std::unique_ptr<drivers::CandumpRecorder> recorder;
+  std::unique_ptr<drivers::RecordingCanTransport> recording;
+  std::FILE* candump = nullptr;
+  std::string candumpPath;
   std::unique_ptr<drivers::Cia402Bus> cia402;
   std::unique_ptr<drivers::JointUdpDrives> udp;
+
+  ~ArmBus() {
+    if (candump != nullptr) std::fclose(candump);
+  }
+  ArmBus(const ArmBus&) = delete;
+  ArmBus& operator=(const ArmBus&) = delete;
+
+  /// Writes the recorded bus; an error message, or empty.
+  std::string finish() {
+    if (recorder == nullptr || candump == nullptr) return {};
+    std::string error;
+    if (!recorder->flush(candump) || std::fflush(candump) != 0) {
+      error = candumpPath + ": candump log write failed: " + std::strerror(errno);
+    } else if (recorder->droppedFrames() > 0) {
+      std::fprintf(stderr, "isc-firmware: %s: %zu frames did not fit the candump buffer (candump_buffer_mib)\n",
+                   candumpPath.c_str(), recorder->droppedFrames());
+    }
+    std::fclose(candump);
+    candump = nullptr;
+    return error;
+  }
 
   ArmBus(const ArmBusConfig& b, const hal::Clock& clock) {
     if (b.transport == "can") {
@@ -70,7 +99,20 @@ struct ArmBus {
       } else {
         can = std::make_unique<drivers::SocketCanTransport>(b.interface, c.nodeIds);
       }
-      cia402 = std::make_unique<drivers::Cia402Bus>(c, *can, clock);
+      drivers::CanTransport* wire = can.get();
+      if (!b.candumpFile.empty()) {
+        // Opened now, so an unwritable path stops the start-up rather than losing the record.
+        candumpPath = b.candumpFile;
+        candump = std::fopen(b.candumpFile.c_str(), "w");
+        if (candump == nullptr) {
+          throw std::runtime_error("candump_file " + b.candumpFile + ": cannot create: " + std::strerror(errno));
+        }
+        recorder = std::make_unique<drivers::CandumpRecorder>(static_cast<std::size_t>(b.candumpBufferMib) << 20,
+                                                              b.interface);
+        recording = std::make_unique<drivers::RecordingCanTransport>(*can, *recorder, clock);
+        wire = recording.get();
+      }
+      cia402 = std::make_unique<drivers::Cia402Bus>(c, *wire, clock);
       if (cia402->start() != hal::DriveResult::ok) {
         throw std::runtime_error(where + ": the NMT start of the drives could not be sent");
       }
@@ -152,5 +194,14 @@ hal::Devices HardwareDevices::devices() noexcept {
 }
 
 std::string HardwareDevices::maintain() { return impl_->vision->maintain(); }
+
+std::string HardwareDevices::finish() {
+  std::string errors;
+  for (ArmBus* arm : {impl_->gripper.get(), impl_->camera.get()}) {
+    const std::string e = arm->finish();
+    if (!e.empty()) errors += (errors.empty() ? "" : "; ") + e;
+  }
+  return errors;
+}
 
 }  // namespace isc

@@ -20,6 +20,8 @@ class HardwareDevices final : public DeviceSet {
   hal::Devices devices() noexcept override;
   /// Re-opens the vision segment when its writer re-created it or it was truncated.
   std::string maintain() override;
+  /// Writes the candump logs ([hardware.<arm>] candump_file) recorded during the run.
+  std::string finish() override;
 
  private:
   struct Impl;

@@ -32,7 +32,8 @@ constexpr int kExitPeriod = 4;      ///< the loop could not hold its period (the
 
 const char* const kFooter =
     "Exit codes: 0 stopped cleanly (signal or --duration); 1 start-up failed (config, device, real-time\n"
-    "set-up; reason on stderr), or the drives did not acknowledge the stop; 2 bad arguments; 3 the run\n"
+    "set-up; reason on stderr), the drives did not acknowledge the stop, or a candump log could not be\n"
+    "written; 2 bad arguments; 3 the run\n"
     "ended in a latched safety stop (its cause on stderr); 4 the loop could not hold its period (a\n"
     "deadline-miss or stall stop).";
 
@@ -122,6 +123,8 @@ int main(int argc, char** argv) {
     });
     loop.finish();
     segment.unlink();
+    const std::string unwritten = deviceSet->finish();  // the candump logs, kept in memory during the run
+    if (!unwritten.empty()) std::fprintf(stderr, "isc-firmware: %s\n", unwritten.c_str());
     const isc::SafetySupervisor& safety = loop.safety();
     std::printf(
         "isc-firmware: %llu ticks, %llu deadline misses, %llu missed periods, compute mean %.1f us max %.1f us, "
@@ -143,6 +146,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "isc-firmware: faults: %s%s\n", log.c_str(),
                    safety.droppedFaults() > 0 ? " (older ones dropped)" : "");
     }
+    if (!unwritten.empty()) return isc::cli::kExitFailure;
     if (!loop.shutdownComplete()) {
       std::fprintf(stderr, "isc-firmware: the drives did not acknowledge the stop within %llu ticks\n",
                    static_cast<unsigned long long>(shutdownBound));

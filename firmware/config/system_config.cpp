@@ -292,6 +292,10 @@ void readArmBus(TomlReader& t, ArmBusConfig& b, const std::string& dir) {
     for (std::size_t i = 0; i < 6; ++i) {
       if (b.nodeIds[i] == b.hostNodeId) t.fail("host_node_id", "is a drive's node id (node_ids)");
     }
+    // The bus in candump's format: recorded in memory, written after the loop.
+    b.candumpFile = t.stringOr("candump_file", "");
+    if (!b.candumpFile.empty() && b.candumpFile[0] != '/') b.candumpFile = dir + "/" + b.candumpFile;
+    b.candumpBufferMib = static_cast<int>(t.integerOr("candump_buffer_mib", b.candumpBufferMib, 1, 1024));
     // How the frames travel: the kernel's CAN, or cannelloni's UDP datagrams to a gateway.
     TomlReader can = t.table("can");
     b.canTransport = can.choice("transport", {"socketcan", "udp"});

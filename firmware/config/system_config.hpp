@@ -72,6 +72,10 @@ struct ArmBusConfig {
   double consumerHeartbeatTime = 0.0;  ///< s written to the drives' 0x1016:01 at start-up (0: left as commissioned)
   double hostHeartbeatPeriod = 0.01;   ///< s between the host's heartbeats (which those consumers watch)
   int hostNodeId = 127;                ///< the host's heartbeat node id (not a drive's)
+  /// The bus in candump's log format (both directions), kept in a buffer of candumpBufferMib
+  /// allocated at start-up and written to this file after the loop ("": not recorded).
+  std::string candumpFile;
+  int candumpBufferMib = 64;
   UdpEndpointConfig udp;
 };
 

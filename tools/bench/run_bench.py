@@ -3,7 +3,7 @@ processes (docs/bench.md).
 
   tools/run-bench --scenario FILE --out DIR [--duration S] [--can udp|socketcan]
                   [--stall-limit-ms MS] [--deadline-miss-limit N] [--timeouts-ms MS] [--port-offset N]
-                  [--every N] [--signal-firmware TERM:T|KILL:T] [--stop-cell T:S]
+                  [--every N] [--candump] [--signal-firmware TERM:T|KILL:T] [--stop-cell T:S]
 
 Starts isc-cell (every device on the wire), isc-firmware --config DIR/cell.toml (hal =
 "hardware": real sockets, its real-time runner) and isc-record, runs the scenario in real
@@ -18,7 +18,8 @@ writer and telemetry group are the running user's, the shared-memory names and (
 vcan0, and --stall-limit-ms / --deadline-miss-limit / --timeouts-ms (every link, heartbeat and
 drive-watchdog timeout) raise the time supervision's bounds for a loaded, non-real-time host. summary.json lists each change ("bench.config_changes").
 A [[fault]] kind = "loop_stall" is applied by stopping isc-firmware (SIGSTOP, then SIGCONT).
---signal-firmware TERM:T / KILL:T signals isc-firmware at T s, --stop-cell T:S stops isc-cell (all
+--candump records the gripper arm's bus in candump's format to DIR/can0.log (the firmware's
+candump_file). --signal-firmware TERM:T / KILL:T signals isc-firmware at T s, --stop-cell T:S stops isc-cell (all
 devices silent) for S s: the fault tests (tests/tools/bench/bench_faults_test.py).
 Environment: ISC_BUILD_DIR (default build/release) holds the programs.
 Exit codes: 0 every program ran and exited 0 (a firmware killed by --signal-firmware KILL: -9)
@@ -109,6 +110,8 @@ def bench_config(args, tag):
                         ports[p.group(1)] = str(int(p.group(2)) + args.port_offset)
             if ports:
                 change(table, ports)
+    if args.candump:
+        change("hardware.gripper_arm", {"candump_file": json.dumps(os.path.abspath(os.path.join(args.out, "can0.log")))})
     if args.can == "socketcan":
         change("hardware.gripper_arm", {"interface": '"vcan0"'})
         change("hardware.gripper_arm.can", {"transport": '"socketcan"'},
@@ -209,6 +212,7 @@ def main():
     p.add_argument("--timeouts-ms", type=float, help="every link, heartbeat and drive-watchdog timeout (a loaded host)")
     p.add_argument("--port-offset", type=int, default=0)
     p.add_argument("--every", type=int, default=10)
+    p.add_argument("--candump", action="store_true", help="record the gripper arm's bus to DIR/can0.log (candump format)")
     p.add_argument("--signal-firmware", metavar="SIG:T", help="send SIGTERM or SIGKILL (TERM, KILL) to isc-firmware "
                    "at T s (isc-cell's clock); KILL's exit code is then expected")
     p.add_argument("--stop-cell", metavar="T:S", help="stop isc-cell (SIGSTOP) at T s for S s: every device falls silent")

@@ -158,6 +158,8 @@ heartbeat_timeout_ms = 50.0
 consumer_heartbeat_ms = 0.0
 host_heartbeat_ms = 10.0
 host_node_id = 127
+candump_file = ""
+candump_buffer_mib = 64
 [hardware.gripper_arm.can]
 transport = "socketcan"
 

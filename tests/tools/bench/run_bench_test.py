@@ -3,7 +3,8 @@ config/bench/cell.toml over real sockets on 127.0.0.1) and isc-record, a short s
 in real time. Asserts the contract (isc-sim's telemetry columns and summary keys), that u
 progressed, and what the drives did *at the device end* (cell_events.jsonl): every drive
 of both arms went operation_enabled, then quick_stop_active or switch_on_disabled when the
-firmware stopped; the gripper arm's drives were configured with the heartbeat consumer.
+firmware stopped; the gripper arm's drives were configured with the heartbeat consumer (SDO 0x601/0x581 and the
+host's heartbeat 0x77F in the firmware's candump log, which also holds both directions).
 
 Tolerated, for a loaded shared 2-core host without real time (its CPU quota throttles a
 process for 100-150 ms during a parallel build): the stall bound raised to 500 ms, the
@@ -14,6 +15,7 @@ to progress (>= 0.02 over the run), not to reach a value.
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -42,7 +44,7 @@ with tempfile.TemporaryDirectory() as out:
     r = subprocess.run([os.path.join(src, "tools", "run-bench"), "--scenario",
                         os.path.join(src, "tests", "tools", "bench", "short_bench.toml"), "--out", out,
                         "--stall-limit-ms", "500", "--deadline-miss-limit", "1000", "--timeouts-ms", "400",
-                        "--port-offset", str(offset)],
+                        "--port-offset", str(offset), "--candump"],
                        env=env, capture_output=True, text=True, timeout=120)
     print(r.stdout, r.stderr)
     if r.returncode != 0:
@@ -74,5 +76,14 @@ with tempfile.TemporaryDirectory() as out:
                        if e["event"] in ("quick_stop_active", "switch_on_disabled") and e["t"] > enabled[0]]
             if not stopped:
                 fail(f"{device} not stopped (quick stop / disabled) after the firmware stopped: {seen}")
+    # The bus as the firmware saw it, in candump's format, both directions: RPDO1 and SYNC
+    # sent, TPDO1 and heartbeats received.
+    lines = open(os.path.join(out, "can0.log")).read().splitlines()
+    if not lines or not all(re.match(r"^\(\d+\.\d{6}\) can0 [0-9A-F]{3}#([0-9A-F]{2})*$", l) for l in lines):
+        fail(f"can0.log is not a candump log: {lines[:3]}")
+    ids = {l.split()[2].split("#")[0] for l in lines}
+    for cob in ("201", "080", "181", "701", "601", "581", "77F"):
+        if cob not in ids:
+            fail(f"can0.log has no frame {cob} (ids {sorted(ids)[:20]})")
     print(f"bench: u {u0:.3f} -> {summary['u_final']:.3f}, {summary['ticks']} ticks, faults {summary['faults']}, "
           f"{len(events)} cell events")
