@@ -198,7 +198,7 @@ if(ISC_BUILD_TESTS)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/run_bench_test.py ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(Bench.AShortScenarioThroughTheRealDrivers PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
-  foreach(case sigterm kill cellstop)
+  foreach(case sigterm kill cellstop estop drive_fault heartbeat_loss)
     add_test(NAME Bench.Fault.${case}
              COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/bench_faults_test.py ${PROJECT_SOURCE_DIR}
                      ${PROJECT_BINARY_DIR} ${case})

@@ -7,7 +7,11 @@ firmware's outcome and the safe state seen *at the device end* in cell_events.js
            by its command watchdog (quick stop);
   cellstop SIGSTOP of isc-cell for 1 s (every device silent): the firmware's watchdogs stop
            everything (drive_link_lost / haptic_link_lost, exit 3), and the drives are told
-           to quick stop when they hear again.
+           to quick stop when they hear again;
+  estop, drive_fault, heartbeat_loss: the scenario's [[fault]] applied by isc-cell at 5 s
+           (tests/tools/bench/fault_<kind>.toml): the firmware's fault code (estop,
+           drive_fault, drive_link_lost), a latched stop (exit 3), and at the device end
+           every drive quick-stopped (estop: then switch-on disabled, category 1).
 Tolerated on this loaded, non-real-time host: the time-supervision overrides of the bench
 test (stall 500 ms, 1000 deadline misses, every link/heartbeat/watchdog timeout 400 ms);
 bounds with margins: the stop sequence's own bound is quick_stop_timeout_ms +
@@ -46,20 +50,28 @@ def first(events, device, names, after, within):
 with tempfile.TemporaryDirectory() as out:
     env = dict(os.environ, ISC_BUILD_DIR=build)
     offset = 10000 + (os.getpid() % 400) * 50
+    device_end = case in ("estop", "drive_fault", "heartbeat_loss")
     extra = {"sigterm": ["--signal-firmware", f"TERM:{AT}"], "kill": ["--signal-firmware", f"KILL:{AT}"],
-             "cellstop": ["--stop-cell", f"{AT}:1.0"]}[case]
+             "cellstop": ["--stop-cell", f"{AT}:1.0"]}.get(case, [])
+    scenario = f"fault_{case}.toml" if device_end else "short_bench.toml"
     r = subprocess.run([os.path.join(src, "tools", "run-bench"), "--scenario",
-                        os.path.join(src, "tests", "tools", "bench", "short_bench.toml"), "--out", out,
+                        os.path.join(src, "tests", "tools", "bench", scenario), "--out", out,
                         "--stall-limit-ms", "500", "--deadline-miss-limit", "1000", "--timeouts-ms", "400",
                         "--port-offset", str(offset)] + extra, env=env, capture_output=True, text=True, timeout=120)
     print(r.stdout, r.stderr)
-    m = re.search(r"run-bench: (signal|stop_cell) \S+ at ([0-9.]+) s", r.stdout)
-    if not m:
-        fail("run-bench did not apply the fault", out)
-    t0 = float(m.group(2))
+    events = [json.loads(line) for line in open(os.path.join(out, "cell_events.jsonl"))]
+    if device_end:
+        injected = [e["t"] for e in events if e["device"] == f"fault.{case}" and e["event"] == "injected"]
+        if not injected:
+            fail(f"isc-cell did not inject {case}", out)
+        t0 = injected[0]
+    else:
+        m = re.search(r"run-bench: (signal|stop_cell) \S+ at ([0-9.]+) s", r.stdout)
+        if not m:
+            fail("run-bench did not apply the fault", out)
+        t0 = float(m.group(2))
     summary = json.load(open(os.path.join(out, "summary.json")))
     exits = summary["bench"]["exit_codes"]
-    events = [json.loads(line) for line in open(os.path.join(out, "cell_events.jsonl"))]
     arms = [(a, j) for a in ("gripper_arm", "camera_arm") for j in range(1, 7)]
     for a, j in arms:
         if first(events, f"{a}.joint{j}", ("operation_enabled",), 0.0, t0) is None:
@@ -87,6 +99,30 @@ with tempfile.TemporaryDirectory() as out:
         for j in range(1, 7):
             if first(events, f"camera_arm.joint{j}", ("quick_stop_active",), t0, 2.5) is None:
                 fail(f"camera_arm.joint{j}: the bridge's watchdog did not quick-stop it", out)
+    elif device_end:
+        code = {"estop": "estop", "drive_fault": "drive_fault", "heartbeat_loss": "drive_link_lost"}[case]
+        log = open(os.path.join(out, "firmware.log")).read()
+        seen = [float(t) for t in re.findall(code + r" at ([0-9.]+) s", log)]
+        if exits["isc-firmware"] != 3 or not seen:
+            fail(f"the firmware did not stop on {code}: exit codes {exits}", out)
+        # The firmware's t starts after isc-cell's; its detection is within the documented time
+        # (estop, drive fault: the tick the datagram/frame is read; heartbeat: 400 ms + 1 tick):
+        # asserted within 1.5 s of the injection on the cell's clock, with the start offset.
+        offset = min(e["t"] for e in events if e["device"] == "haptic" and e["event"] == "link_up")
+        if not t0 - 0.5 <= seen[0] + offset <= t0 + 1.5:
+            fail(f"{code} detected at {seen[0]:.3f} s (firmware) + {offset:.3f}, injected at {t0:.3f}", out)
+        for a, j in arms:
+            if case == "drive_fault" and (a, j) == ("gripper_arm", 1):
+                if first(events, "gripper_arm.joint1", ("fault",), t0 - 0.01, 0.5) is None:
+                    fail("gripper_arm.joint1 not in fault at the device end", out)
+                continue
+            qs = first(events, f"{a}.joint{j}", ("quick_stop_active",), t0 - 0.01, 2.5)
+            if qs is None:
+                fail(f"{a}.joint{j} not quick-stopped after {case} at {t0:.3f}", out)
+            if case == "estop" and first(events, f"{a}.joint{j}", ("switch_on_disabled",), qs, 1.5) is None:
+                fail(f"{a}.joint{j} not disabled after the e-stop's quick stop (category 1)", out)
+        if case == "estop" and first(events, "haptic", ("estop_pressed",), t0 - 0.01, 0.1) is None:
+            fail("the e-stop button was not seen pressed at the device end", out)
     else:
         if exits["isc-firmware"] != 3:
             fail(f"the firmware did not end in a latched safety stop: exit codes {exits}", out)
