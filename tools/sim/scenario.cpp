@@ -81,14 +81,20 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     FaultWindow w;
     w.at = f.number("at_s", {0.0, 86400.0});
     w.duration = f.number("duration_s", {0.0, 86400.0});
-    const std::string kind = f.choice(
-        "kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "haptic_loss", "drive_fault", "loop_stall"});
-    w.kind = kind == "vision_dropout"     ? FaultKind::kVisionDropout
-             : kind == "haptic_link_loss" ? FaultKind::kHapticLinkLoss
-             : kind == "haptic_delay"     ? FaultKind::kHapticDelay
-             : kind == "haptic_loss"      ? FaultKind::kHapticLoss
-             : kind == "loop_stall"       ? FaultKind::kLoopStall
-                                          : FaultKind::kDriveFault;
+    const std::string kind =
+        f.choice("kind", {"vision_dropout", "haptic_link_loss", "haptic_delay", "haptic_loss", "drive_fault",
+                          "loop_stall", "heartbeat_loss", "datagram_loss", "estop", "vision_future_timestamp"});
+    w.name = kind;
+    w.kind = kind == "vision_dropout"            ? FaultKind::kVisionDropout
+             : kind == "haptic_link_loss"        ? FaultKind::kHapticLinkLoss
+             : kind == "haptic_delay"            ? FaultKind::kHapticDelay
+             : kind == "haptic_loss"             ? FaultKind::kHapticLoss
+             : kind == "loop_stall"              ? FaultKind::kLoopStall
+             : kind == "heartbeat_loss"          ? FaultKind::kHeartbeatLoss
+             : kind == "datagram_loss"           ? FaultKind::kDatagramLoss
+             : kind == "estop"                   ? FaultKind::kEstop
+             : kind == "vision_future_timestamp" ? FaultKind::kVisionFutureTimestamp
+                                                 : FaultKind::kDriveFault;
     const bool delayKind = w.kind == FaultKind::kHapticDelay;
     const bool linkKind = delayKind || w.kind == FaultKind::kHapticLoss;
     // Every key belongs to some kinds; on another kind it is an error naming it.
@@ -105,7 +111,10 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     }
     only("delay_up_ms", delayKind, "\"haptic_delay\"");
     only("delay_down_ms", delayKind, "\"haptic_delay\"");
-    if (only("loss", w.kind == FaultKind::kHapticLoss, "\"haptic_loss\"")) w.loss = f.number("loss", {0.0, 1.0});
+    if (only("loss", w.kind == FaultKind::kHapticLoss || w.kind == FaultKind::kDatagramLoss,
+             "\"haptic_loss\" or \"datagram_loss\"")) {
+      w.loss = f.number("loss", {0.0, 1.0});
+    }
     if (only("jitter_ms", linkKind, "\"haptic_delay\" or \"haptic_loss\"")) {
       w.jitter = f.numberOr("jitter_ms", 0.0, {0.0, kMaxScenarioJitterMs}) * 1e-3;
     }
@@ -123,6 +132,11 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
       f.fail(key,
              "delay + jitter must stay below " + std::to_string(inFlight * 1e3) + " ms at period_s = " +
                  std::to_string(c.controller.period) + " (the simulated link's capacity)");
+    }
+    if (w.kind == FaultKind::kVisionFutureTimestamp) {
+      w.offset = f.number("offset_ms", {0.0, 10000.0}) * 1e-3;
+    } else if (f.has("offset_ms")) {
+      f.fail("offset_ms", "only for kind = \"vision_future_timestamp\"");
     }
     f.finish();
     s.faults.push_back(w);
@@ -145,6 +159,11 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(readConfigText(path), path, directoryOf(path));
 }
 
+bool benchOnly(FaultKind kind) noexcept {
+  return kind == FaultKind::kHeartbeatLoss || kind == FaultKind::kDatagramLoss || kind == FaultKind::kEstop ||
+         kind == FaultKind::kVisionFutureTimestamp;
+}
+
 sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexcept {
   sim::SimFaults f;
   for (const FaultWindow& w : faults) {
@@ -165,6 +184,10 @@ sim::SimFaults faultsAt(const std::vector<FaultWindow>& faults, double t) noexce
         break;
       case FaultKind::kDriveFault: f.driveFault = true; break;
       case FaultKind::kLoopStall: break;  // not a device condition: stallStartingAt
+      case FaultKind::kHeartbeatLoss:
+      case FaultKind::kDatagramLoss:
+      case FaultKind::kEstop:
+      case FaultKind::kVisionFutureTimestamp: break;  // the bench's (isc-sim refuses them)
     }
   }
   return f;

@@ -15,7 +15,23 @@ namespace isc {
 
 using sim::HandWindow;
 
-enum class FaultKind { kVisionDropout, kHapticLinkLoss, kHapticDelay, kHapticLoss, kDriveFault, kLoopStall };
+/// The first six are the simulator's (isc-sim); the others exist on the wire only and are
+/// applied by isc-cell at the device end (docs/bench.md): isc-sim refuses them.
+enum class FaultKind {
+  kVisionDropout,
+  kHapticLinkLoss,
+  kHapticDelay,
+  kHapticLoss,
+  kDriveFault,
+  kLoopStall,
+  kHeartbeatLoss,
+  kDatagramLoss,
+  kEstop,
+  kVisionFutureTimestamp
+};
+
+/// True for the kinds only the bench applies.
+bool benchOnly(FaultKind kind) noexcept;
 
 struct FaultWindow {
   double at = 0.0;        ///< s
@@ -24,8 +40,10 @@ struct FaultWindow {
   double delayUp = 0.0;   ///< s, device → PC (haptic_delay: delay_up_ms, else delay_ms)
   double delayDown = 0.0; ///< s, PC → device (haptic_delay: delay_down_ms, else delay_ms)
   double jitter = 0.0;    ///< s (haptic_delay, haptic_loss: jitter_ms)
-  double loss = 0.0;      ///< fraction of datagrams dropped each way (haptic_loss)
+  double loss = 0.0;      ///< fraction of datagrams dropped each way (haptic_loss, datagram_loss)
   std::uint64_t seed = 1; ///< the loss and jitter draws (haptic_delay, haptic_loss: seed)
+  double offset = 0.0;    ///< s ahead of the clock (vision_future_timestamp)
+  std::string name;       ///< the kind as written
 };
 
 /// Largest one-way delay and jitter a scenario may ask for (ms): with the cell's 512-period
