@@ -9,11 +9,11 @@ class SimVisionPoseSource final : public hal::VisionPoseSource {
  public:
   hal::VisionReading latest() noexcept override {
     if (!hasSample_) return {};
-    hal::VisionReading r;
-    r.sample = sample_;
-    r.status = fresh_ ? hal::VisionReadStatus::newSample : hal::VisionReadStatus::noNewSample;
+    const bool fresh = fresh_;
     fresh_ = false;
-    return r;
+    // Built whole, not default-built then assigned: GCC 12 at -O1 with the sanitizers takes the
+    // default-built rotation for uninitialised where this is inlined (-Wmaybe-uninitialized).
+    return hal::VisionReading{fresh ? hal::VisionReadStatus::newSample : hal::VisionReadStatus::noNewSample, sample_};
   }
 
   void publish(const hal::VisionSample& sample) noexcept {
