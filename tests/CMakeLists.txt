@@ -197,7 +197,9 @@ endif()
 # control tests pass on it.
 find_program(ISC_QEMU_X86_64 qemu-x86_64)
 if(ISC_BUILD_TESTS AND ISC_QEMU_X86_64)
-  if(ISC_CPU MATCHES "^x86-64-v[34]$")
+  # Not in the sanitizer tree: ASan's shadow memory is more than QEMU's user mode maps (the
+  # emulated process is killed); the check itself is compiled alike in every tree.
+  if(ISC_CPU MATCHES "^x86-64-v[34]$" AND NOT ISC_SANITIZE)
     add_test(NAME CpuLevel.AnOlderCpuIsRefusedWithAMessage
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/runtime/older_cpu_test.sh ${ISC_QEMU_X86_64}
                      $<TARGET_FILE:isc-kin> ${ISC_CPU})
