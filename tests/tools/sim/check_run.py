@@ -41,16 +41,21 @@ FAULT = {"vision_stale": 1, "vision_lost": 2, "haptic_link_lost": 3, "drive_faul
          "haptic_delay": 13}
 
 
-def read_device(out):
-    with open(os.path.join(out, "device.csv"), newline="") as f:
+def read_columns(out, name):
+    """A run's CSV file as {column: [values]}."""
+    with open(os.path.join(out, name), newline="") as f:
         r = csv.reader(f)
         header = next(r)
-        cols = {name: [] for name in header}
-        lists = [cols[name] for name in header]
+        cols = {column: [] for column in header}
+        lists = [cols[column] for column in header]
         for row in r:
             for lst, v in zip(lists, row):
                 lst.append(float(v))
     return cols
+
+
+def read_device(out):
+    return read_columns(out, "device.csv")
 
 
 def zoh_bound_check(y, tau, K, B, period, bound0):
@@ -97,15 +102,7 @@ def joint_limits(system, system_dir):
 
 
 def read_rows(out):
-    with open(os.path.join(out, "telemetry.csv"), newline="") as f:
-        r = csv.reader(f)
-        header = next(r)
-        cols = {name: [] for name in header}
-        lists = [cols[name] for name in header]
-        for row in r:
-            for lst, v in zip(lists, row):
-                lst.append(float(v))
-    return cols
+    return read_columns(out, "telemetry.csv")
 
 
 def read_plan(out):
