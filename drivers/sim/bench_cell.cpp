@@ -256,6 +256,10 @@ bool BenchCell::tick(double t, int steps) {
         if (r != drivers::CanIo::ok) continue;
         ++end->can->received;
         for (Cia402SimNode& n : end->can->nodes) n.onFrame(f, *end->can);
+        // After every frame, stamped when it was read (not at the wake-up's start, which can be
+        // before the frame was sent): a quick stop and the disable behind it can come in one
+        // wake-up of a late isc-cell, and the state between them must still reach cell_events.jsonl.
+        recordNodeStates(*end, std::max(t, clock_.now() - start_));
       }
     }
   }
@@ -276,6 +280,7 @@ bool BenchCell::tick(double t, int steps) {
       end->can->loss = loss;
       end->can->dropHeartbeats = active(BenchFaultKind::heartbeatLoss, t);
       for (Cia402SimNode& n : end->can->nodes) n.advance(dt, *end->can);
+      recordNodeStates(*end, t - (steps - 1 - k) * dt);
       cell_.setExternalJoints(end->arm, canJoints(*end));
     }
     cell_.advance(world);
@@ -350,14 +355,10 @@ void BenchCell::recordArm(ArmEnd& end, double t) {
       end.lastAcceptedT = t;
     }
     linkUp = end.lastAcceptedT >= 0.0 && t - end.lastAcceptedT <= 0.05;
+    recordNodeStates(end, t);
     for (std::size_t j = 0; j < end.can->nodes.size(); ++j) {
       const Cia402SimNode& n = end.can->nodes[j];
       const std::string device = end.name + ".joint" + std::to_string(j + 1);
-      const int s = static_cast<int>(n.state());
-      if (s != end.lastState[j]) {
-        event(t, device, stateName(n.state()));
-        end.lastState[j] = s;
-      }
       const int nmt = static_cast<int>(n.nmtState());
       if (nmt != end.can->lastNmt[j]) {
         event(t, device, nmt == drivers::cia402::kNmtOperational ? "nmt_operational"
@@ -373,6 +374,16 @@ void BenchCell::recordArm(ArmEnd& end, double t) {
   }
   if (linkUp != end.lastLinkUp) event(t, end.name, linkUp ? "link_up" : "link_down");
   end.lastLinkUp = linkUp;
+}
+
+void BenchCell::recordNodeStates(ArmEnd& end, double t) {
+  for (std::size_t j = 0; j < end.can->nodes.size(); ++j) {
+    const int s = static_cast<int>(end.can->nodes[j].state());
+    if (s != end.lastState[j]) {
+      event(t, end.name + ".joint" + std::to_string(j + 1), stateName(end.can->nodes[j].state()));
+      end.lastState[j] = s;
+    }
+  }
 }
 
 void BenchCell::writeRow(double t) {

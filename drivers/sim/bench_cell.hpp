@@ -132,6 +132,7 @@ class BenchCell {
   bool active(BenchFaultKind kind, double t) const noexcept;
   double lossFraction(double t) const noexcept;
   void recordArm(ArmEnd& end, double t);
+  void recordNodeStates(ArmEnd& end, double t);  ///< CAN arms: each node's power state change, as an event
   void writeRow(double t);
   JointVector canJoints(const ArmEnd& end) const noexcept;
 
