@@ -22,6 +22,8 @@ class DeviceSet {
   /// After the loop has ended: writes what was kept in memory during the run (the candump
   /// logs). Returns what failed, empty when everything was written.
   virtual std::string finish() { return {}; }
+  /// After the loop: what the links carried and lost, one line (empty for the simulated cell).
+  virtual std::string linkReport() const { return {}; }
 };
 
 /// Opens the devices config.hal names (start-up; throws naming the device that failed).

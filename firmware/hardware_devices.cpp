@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -42,9 +43,19 @@ bool numeric(const std::string& s, unsigned long& out) {
   return !s.empty() && *end == '\0';
 }
 
+/// A datagram link's counters in one line: what came, what was taken, what was lost.
+void describe(std::ostringstream& out, const drivers::LinkCounters& c) {
+  const std::uint64_t bad =
+      c.badSize + c.badMagic + c.badChecksum + c.badVersion + c.badType + c.badAuth + c.badValue + c.tooFarAhead;
+  out << "received " << c.received << " accepted " << c.accepted << " missing " << c.missing << " stale " << c.stale
+      << " invalid " << bad << " wrong peer " << c.wrongPeer << " other session " << c.otherSession << " sent "
+      << c.sent << " send errors " << c.sendErrors << " link lost " << c.linkLostEvents;
+}
+
 /// One arm's bus: CiA 402 over SocketCAN or CAN over UDP (cannelloni), or the UDP joint link.
 struct ArmBus {
   std::unique_ptr<drivers::CanTransport> can;
+  const drivers::UdpCanTransport* udpCan = nullptr;  ///< `can` when it is CAN over UDP (its counters)
   std::unique_ptr<drivers::CandumpRecorder> recorder;
   std::unique_ptr<drivers::RecordingCanTransport> recording;
   std::FILE* candump = nullptr;
@@ -94,7 +105,9 @@ struct ArmBus {
         u.peerAddress = b.canUdp.peerAddress;
         u.peerPort = static_cast<std::uint16_t>(b.canUdp.peerPort);
         u.resyncAfter = b.canUdp.linkTimeout;
-        can = std::make_unique<drivers::UdpCanTransport>(u, clock);
+        auto transport = std::make_unique<drivers::UdpCanTransport>(u, clock);
+        udpCan = transport.get();
+        can = std::move(transport);
         where = b.interface + " (CAN over UDP to " + u.peerAddress + ":" + std::to_string(u.peerPort) + ")";
       } else {
         can = std::make_unique<drivers::SocketCanTransport>(b.interface, c.nodeIds);
@@ -121,6 +134,23 @@ struct ArmBus {
     }
   }
   hal::JointDrives& drives() { return cia402 ? static_cast<hal::JointDrives&>(*cia402) : *udp; }
+
+  void report(std::ostringstream& out) const {
+    if (udp) {
+      describe(out, udp->counters());
+      return;
+    }
+    if (udpCan != nullptr) {
+      const drivers::UdpCanCounters& c = udpCan->counters();
+      out << "datagrams received " << c.datagramsReceived << " accepted " << c.datagramsAccepted << " missing "
+          << c.missing << " stale " << c.stale << " malformed " << c.malformed << " wrong peer " << c.wrongPeer
+          << ", ";
+    }
+    const drivers::Cia402BusCounters& b = cia402->counters();
+    out << "frames received " << b.framesReceived << " sent " << b.framesSent << " send errors " << b.sendErrors
+        << " heartbeats " << b.heartbeatsReceived << " heartbeat timeouts " << b.heartbeatTimeouts << " EMCY "
+        << b.emcyReceived;
+  }
 };
 
 }  // namespace
@@ -152,6 +182,7 @@ gid_t resolveGroup(const std::string& nameOrId, const std::string& key) {
 struct HardwareDevices::Impl {
   drivers::MonotonicClock clock;
   std::unique_ptr<hal::HapticDevice> haptic;
+  const drivers::VirtuoseUdpDevice* hapticUdp = nullptr;  ///< `haptic` when it is the UDP gateway (its counters)
   std::unique_ptr<ArmBus> gripper;
   std::unique_ptr<ArmBus> camera;
   std::unique_ptr<drivers::VisionShmReader> vision;
@@ -175,7 +206,9 @@ HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make
     v.link = link(config.haptic);
     v.maxForce = config.maxForce;
     v.maxTorque = config.maxTorque;
-    impl_->haptic = std::make_unique<drivers::VirtuoseUdpDevice>(v, impl_->clock);
+    auto udp = std::make_unique<drivers::VirtuoseUdpDevice>(v, impl_->clock);
+    impl_->hapticUdp = udp.get();
+    impl_->haptic = std::move(udp);
   }
   impl_->gripper = std::make_unique<ArmBus>(config.gripperArm, impl_->clock);
   impl_->camera = std::make_unique<ArmBus>(config.cameraArm, impl_->clock);
@@ -194,6 +227,21 @@ hal::Devices HardwareDevices::devices() noexcept {
 }
 
 std::string HardwareDevices::maintain() { return impl_->vision->maintain(); }
+
+std::string HardwareDevices::linkReport() const {
+  std::ostringstream out;
+  out << "links: haptic ";
+  if (impl_->hapticUdp != nullptr) {
+    describe(out, impl_->hapticUdp->counters());
+  } else {
+    out << "(vendor API)";
+  }
+  out << "; gripper_arm ";
+  impl_->gripper->report(out);
+  out << "; camera_arm ";
+  impl_->camera->report(out);
+  return out.str();
+}
 
 std::string HardwareDevices::finish() {
   std::string errors;

@@ -22,6 +22,8 @@ class HardwareDevices final : public DeviceSet {
   std::string maintain() override;
   /// Writes the candump logs ([hardware.<arm>] candump_file) recorded during the run.
   std::string finish() override;
+  /// Every link's counters (received, accepted, missing, stale, invalid, …), for the exit line.
+  std::string linkReport() const override;
 
  private:
   struct Impl;

@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
         static_cast<double>(stats.maxComputeNs) / 1e3, static_cast<double>(stats.maxWakeupLatencyNs) / 1e3,
         static_cast<unsigned long long>(stops), safety.faultCount(),
         static_cast<unsigned long long>(loop.writeFailures()));
+    if (const std::string links = deviceSet->linkReport(); !links.empty()) std::printf("isc-firmware: %s\n", links.c_str());
     if (safety.faultCount() > 0) {
       std::string log;
       for (int i = 0; i < safety.faultCount() - safety.droppedFaults(); ++i) {

@@ -243,7 +243,14 @@ if(ISC_BUILD_TESTS)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/run_bench_test.py ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(Bench.AShortScenarioThroughTheRealDrivers PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
-  foreach(case sigterm kill cellstop estop drive_fault heartbeat_loss)
+  # Each case is ~11 s of real time run alone: the sanitizer tree runs the stop paths only
+  # (the device-end faults go through the same code, and CI's time is bounded).
+  set(bench_faults sigterm kill cellstop)
+  if(NOT ISC_SANITIZE)
+    list(APPEND bench_faults estop drive_fault heartbeat_loss haptic_link_loss vision_dropout vision_future_timestamp
+         datagram_loss loop_stall)
+  endif()
+  foreach(case IN LISTS bench_faults)
     add_test(NAME Bench.Fault.${case}
              COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/bench_faults_test.py ${PROJECT_SOURCE_DIR}
                      ${PROJECT_BINARY_DIR} ${case})

@@ -79,6 +79,7 @@ CanIo UdpCanTransport::receive(CanFrame& frame) noexcept {
         ++counters_.stale;
         return CanIo::ignored;
       }
+      counters_.missing += ahead - 1u;
     } else {
       ++counters_.resyncs;
     }

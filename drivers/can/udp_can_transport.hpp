@@ -41,6 +41,7 @@ struct UdpCanCounters {
   std::uint64_t wrongPeer = 0;
   std::uint64_t malformed = 0;          ///< did not decode (lastError says why)
   std::uint64_t stale = 0;              ///< sequence not ahead within the window
+  std::uint64_t missing = 0;            ///< sequence numbers skipped (datagrams lost, or late and then stale)
   std::uint64_t resyncs = 0;            ///< a sequence taken after silence
   std::uint64_t ignoredFrames = 0;      ///< remote requests and error frames
   std::uint64_t sendErrors = 0;
@@ -60,6 +61,9 @@ class UdpCanTransport final : public CanTransport {
   CanIo receive(CanFrame& frame) noexcept override;
 
   const UdpCanCounters& counters() const noexcept { return counters_; }
+  /// A datagram lost on the wire (a simulator's injected loss): its sequence number is used
+  /// and nothing is sent, so the peer sees the gap a real loss leaves.
+  void skipSequence() noexcept { ++sendSequence_; }
   std::uint16_t localPort() const noexcept { return socket_.localPort(); }
 
  private:

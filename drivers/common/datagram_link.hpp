@@ -48,6 +48,7 @@ struct LinkCounters {
   std::uint64_t badType = 0;
   std::uint64_t badAuth = 0;   ///< MAC wrong or missing (authenticated mode), or a MAC where none is expected
   std::uint64_t stale = 0;     ///< sequence <= last accepted: duplicated, replayed, reordered, delayed
+  std::uint64_t missing = 0;   ///< sequence numbers skipped within a session: lost (or late, then also stale)
   std::uint64_t tooFarAhead = 0;   ///< sequence beyond maxSequenceJump: refused (forged or corrupt)
   std::uint64_t otherSession = 0;  ///< another session while the current one is alive
   std::uint64_t restarts = 0;      ///< resynchronisations after a silence (a restarted sender)
@@ -142,9 +143,11 @@ class DatagramLink {
       ++counters_.badValue;
       return false;
     }
+    const std::uint64_t previous = acceptor_.lastSequence();
     const LinkAcceptor::Verdict v = acceptor_.offer(h.session, h.sequence, now);
     countVerdict(v, counters_);
     if (!LinkAcceptor::accepted(v)) return false;
+    if (v == LinkAcceptor::Verdict::accept) counters_.missing += h.sequence - previous - 1;  // at most maxJump − 1
     latest_ = p;
     peerTimestampNs_ = h.timestampNs;
     peerReceivedAt_ = now;
@@ -177,6 +180,10 @@ class DatagramLink {
     ++counters_.sent;
     return true;
   }
+
+  /// A datagram lost on the wire (a simulator's injected loss): its sequence number is used
+  /// and nothing is sent, so the peer sees the gap a real loss leaves.
+  void skipSequence() noexcept { ++txSequence_; }
 
   /// Up: a datagram accepted within linkTimeout, and no flood in the last poll.
   bool linkUp() const noexcept { return wasUp_ && !flooded_; }

@@ -92,6 +92,7 @@ struct BenchCell::CanSide final : CanFrameSink {
     }
     if (loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(*rng) < loss) {
       ++dropped;
+      if (udp != nullptr) udp->skipSequence();  // lost on the wire: the host sees the gap
       return;
     }
     if (transport.send(frame) != drivers::CanIo::ok) ++sendFailures;
@@ -99,6 +100,7 @@ struct BenchCell::CanSide final : CanFrameSink {
   }
   std::unique_ptr<drivers::CanTransport> owned;
   drivers::CanTransport& transport;
+  drivers::UdpCanTransport* udp = nullptr;  ///< `transport` when CAN goes over UDP
   std::uint64_t sent = 0;
   std::uint64_t received = 0;
   std::vector<Cia402SimNode> nodes;
@@ -165,7 +167,10 @@ void BenchCell::openArm(ArmEnd& end, const BenchArmConfig& c, SimCell::Arm arm, 
     // does not see its frames looped back; ours sees them).
     end.can = std::make_unique<CanSide>(std::make_unique<drivers::SocketCanTransport>(c.canInterface));
   } else {
-    end.can = std::make_unique<CanSide>(std::make_unique<drivers::UdpCanTransport>(c.canUdp, clock_));
+    auto udp = std::make_unique<drivers::UdpCanTransport>(c.canUdp, clock_);
+    drivers::UdpCanTransport* wire = udp.get();
+    end.can = std::make_unique<CanSide>(std::move(udp));
+    end.can->udp = wire;
   }
   end.can->rng = &rng_;
   end.can->lastNmt.fill(-1);
@@ -290,12 +295,17 @@ bool BenchCell::tick(double t, int steps) {
   // 3. Every wire out: the drives' states, the device's state, the camera's poses.
   for (ArmEnd* end : {&gripper_, &camera_}) {
     if (end->bridge) {
-      end->bridge->setSilent(lost());
-      end->bridge->sendState();
+      if (lost()) {
+        end->bridge->loseState();
+      } else {
+        end->bridge->sendState();
+      }
     }
   }
   const hal::HapticState& hs = cell_.haptic().state();
-  if (!linkLoss && !lost()) {
+  if (!linkLoss && lost()) {
+    haptic_.losePublish();
+  } else if (!linkLoss) {
     hal::HapticButtons b = hs.buttons;
     b.estop = estop;
     (void)haptic_.publish(hs.position, hs.velocity, b, false);

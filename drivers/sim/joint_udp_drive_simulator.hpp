@@ -20,6 +20,8 @@ class JointUdpDriveSimulator {
   /// step()'s halves around an outside advance of the drives: the commands in, the state out.
   void receiveCommands() noexcept;
   void sendState() noexcept;
+  /// The state datagram of this period lost on the wire (its sequence number used, nothing sent).
+  void loseState() noexcept { link_.skipSequence(); }
   SimJointDrives& drives() noexcept { return *drives_; }
   bool commandLinkUp() const noexcept { return link_.linkUp(); }
   /// While set, nothing is sent (the bridge silent, a cut cable); commands are still read.

@@ -17,6 +17,8 @@ class VirtuoseDeviceSimulator {
   /// Sends one state datagram (position m/rad, velocity m/s/rad/s, buttons, fault).
   bool publish(const hal::HapticVector& position, const hal::HapticVector& velocity, hal::HapticButtons buttons,
                bool fault) noexcept;
+  /// The state datagram of this period lost on the wire (its sequence number used, nothing sent).
+  void losePublish() noexcept { link_.skipSequence(); }
   /// Drains received commands; true if a new one was accepted.
   bool poll() noexcept { return link_.poll(); }
   /// Last accepted force (N, Nm), zero when the command was not flagged enabled.

@@ -144,6 +144,7 @@ TEST_F(UdpCan, DuplicatesAndOldSequencesAreDroppedTheSequenceWrapsAndResyncsAfte
   ASSERT_EQ(await(*transport_, f), CanIo::ok);
   EXPECT_EQ(f.id, 0x184u);
   EXPECT_EQ(transport_->counters().stale, 2u);
+  EXPECT_EQ(transport_->counters().missing, 2u);  // 255 and 0, never seen
   // A restarted gateway counts from anywhere: after resyncAfter of silence it is taken.
   clock_.advance(0.051);
   sendRaw(datagram(0, {wire(0x185, 6)}));

@@ -129,6 +129,7 @@ TEST_F(JointUdpLink, FaultyStatePathNeverAppliesBadData) {
   const LinkCounters& c = drives->counters();
   EXPECT_EQ(c.badChecksum, 1u);
   EXPECT_EQ(c.stale, 2u);  // the duplicate and the late held one
+  EXPECT_EQ(c.missing, 2u);  // skipped when their successors came: the corrupt one and the held one
   // The state sent at the end of the last warm-up tick, the duplicated one once, the forwarded one.
   EXPECT_EQ(c.accepted - before, 3u);
   EXPECT_TRUE(s.allEnabled());

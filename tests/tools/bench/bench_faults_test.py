@@ -8,6 +8,14 @@ firmware's outcome and the safe state seen *at the device end* in cell_events.js
   cellstop SIGSTOP of isc-cell for 1 s (every device silent): the firmware's watchdogs stop
            everything (drive_link_lost / haptic_link_lost, exit 3), and the drives are told
            to quick stop when they hear again;
+  haptic_link_loss, vision_dropout, vision_future_timestamp (1.5 s at 5 s), datagram_loss
+           (20 % for 3 s): the scenario's [[fault]] applied by isc-cell; the firmware's fault
+           codes at their configured times (haptic_link_lost after the link timeout, latched;
+           vision_bad_timestamp, vision_stale after 100 ms, vision_lost 400 ms later, latched)
+           and the drives quick-stopped at the device end; through the loss the run goes on
+           and the firmware's exit line counts the missing datagrams of every link;
+  loop_stall SIGSTOP of isc-firmware for 300 ms (run-bench, the scenario's loop_stall), with a
+           200 ms stall bound: loop_stall on resumption, exit 4, every drive quick-stopped;
   estop, drive_fault, heartbeat_loss: the scenario's [[fault]] applied by isc-cell at 5 s
            (tests/tools/bench/fault_<kind>.toml): the firmware's fault code (estop,
            drive_fault, drive_link_lost), a latched stop (exit 3), and at the device end
@@ -18,7 +26,7 @@ bounds with margins: the stop sequence's own bound is quick_stop_timeout_ms +
 disable_timeout_ms + 100 ticks = 300 ms, asserted within 1.5 s of the signal; the drives'
 watchdog is 400 ms + 50 ms of quick stop, asserted within 2.5 s; the signal's time is taken
 from run-bench's output (isc-cell's clock), not assumed.
-  bench_faults_test.py SOURCE_DIR BUILD_DIR sigterm|kill|cellstop
+  bench_faults_test.py SOURCE_DIR BUILD_DIR CASE (sigterm, kill, cellstop or a fault_CASE.toml here)
 """
 import json
 import os
@@ -29,6 +37,7 @@ import tempfile
 
 src, build, case = sys.argv[1], sys.argv[2], sys.argv[3]
 AT = 6.0
+measured = []  # detection times, printed with the verdict
 
 
 def fail(msg, out):
@@ -51,16 +60,26 @@ with tempfile.TemporaryDirectory() as out:
     env = dict(os.environ, ISC_BUILD_DIR=build)
     offset = 10000 + (os.getpid() % 400) * 50
     device_end = case in ("estop", "drive_fault", "heartbeat_loss")
+    # The faults of the scenario whose outcome is the firmware's own reaction (tests/tools/bench/fault_<case>.toml).
+    scripted = case in ("haptic_link_loss", "vision_dropout", "vision_future_timestamp", "datagram_loss", "loop_stall")
     extra = {"sigterm": ["--signal-firmware", f"TERM:{AT}"], "kill": ["--signal-firmware", f"KILL:{AT}"],
              "cellstop": ["--stop-cell", f"{AT}:1.0"]}.get(case, [])
-    scenario = f"fault_{case}.toml" if device_end else "short_bench.toml"
+    scenario = f"fault_{case}.toml" if device_end or scripted else "short_bench.toml"
+    # A 300 ms stop of the firmware must trip the stall bound: 200 ms here, still above this
+    # host's CPU-quota pauses (100-150 ms).
+    stall_limit = "200" if case == "loop_stall" else "500"
     r = subprocess.run([os.path.join(src, "tools", "run-bench"), "--scenario",
                         os.path.join(src, "tests", "tools", "bench", scenario), "--out", out,
-                        "--stall-limit-ms", "500", "--deadline-miss-limit", "1000", "--timeouts-ms", "400",
+                        "--stall-limit-ms", stall_limit, "--deadline-miss-limit", "1000", "--timeouts-ms", "400",
                         "--port-offset", str(offset)] + extra, env=env, capture_output=True, text=True, timeout=120)
     print(r.stdout, r.stderr)
     events = [json.loads(line) for line in open(os.path.join(out, "cell_events.jsonl"))]
-    if device_end:
+    if case == "loop_stall":
+        m = re.search(r"run-bench: stall \S+ at ([0-9.]+) s", r.stdout)
+        if not m:
+            fail("run-bench did not stop the firmware", out)
+        t0 = float(m.group(1))
+    elif device_end or scripted:
         injected = [e["t"] for e in events if e["device"] == f"fault.{case}" and e["event"] == "injected"]
         if not injected:
             fail(f"isc-cell did not inject {case}", out)
@@ -123,6 +142,72 @@ with tempfile.TemporaryDirectory() as out:
                 fail(f"{a}.joint{j} not disabled after the e-stop's quick stop (category 1)", out)
         if case == "estop" and first(events, "haptic", ("estop_pressed",), t0 - 0.01, 0.1) is None:
             fail("the e-stop button was not seen pressed at the device end", out)
+    elif scripted:
+        log = open(os.path.join(out, "firmware.log")).read()
+
+        def detected(code):
+            return [float(t) for t in re.findall(r"\b" + code + r" at ([0-9.]+) s", log)]
+
+        # The firmware's clock starts after isc-cell's: its times move to the cell's by the
+        # haptic link's first up (the firmware's first datagram), a few ms late at most.
+        offset = min(e["t"] for e in events if e["device"] == "haptic" and e["event"] == "link_up")
+
+        def within(code, low, high):
+            seen = detected(code)
+            if not seen:
+                fail(f"no {code} in the firmware's fault log (exit codes {exits})", out)
+            t = seen[0] + offset
+            if not low <= t <= high:
+                fail(f"{code} at {t:.3f} s (cell clock), outside [{low:.3f}, {high:.3f}]; fault at {t0:.3f}", out)
+            measured.append(f"{code} +{t - t0:.3f} s")
+            return t
+
+        def stopped_at_device(after):
+            for a, j in arms:
+                if first(events, f"{a}.joint{j}", ("quick_stop_active",), after, 2.5) is None:
+                    fail(f"{a}.joint{j} not quick-stopped at the device end after {after:.3f} s", out)
+
+        if case == "datagram_loss":
+            # 20 % of what the cell sends, for 3 s: the links' 400 ms timeouts ride through it.
+            if exits["isc-firmware"] != 0 or r.returncode != 0:
+                fail(f"the run did not end normally through 20 % loss: exit codes {exits}", out)
+            m = re.search(r"links: haptic received (\d+) accepted \d+ missing (\d+)", log)
+            cam = re.search(r"camera_arm received \d+ accepted \d+ missing (\d+)", log)
+            can = re.search(r"gripper_arm datagrams received \d+ accepted \d+ missing (\d+)", log)
+            if not (m and cam and can):
+                fail("the firmware's exit line has no link counters", out)
+            # The cell sends one haptic and one joint state per wake-up (about 3000 in 3 s, fewer
+            # when a late cell catches up), and about 6.6 CAN frames per period (TPDOs and
+            # heartbeats of 6 nodes): 20 % of that, asserted within a factor of about 4.
+            for name, missing, low, high in (("haptic", m.group(2), 150, 1200), ("camera_arm", cam.group(1), 150, 1200),
+                                             ("gripper_arm CAN", can.group(1), 1000, 8000)):
+                if not low <= int(missing) <= high:
+                    fail(f"{name}: {missing} datagrams counted missing, expected in [{low}, {high}]", out)
+            for a, j in arms:
+                if first(events, f"{a}.joint{j}", ("quick_stop_active", "fault"), t0, 3.5) is not None:
+                    fail(f"{a}.joint{j} stopped during the loss", out)
+        elif case == "haptic_link_loss":
+            # 400 ms link timeout, then the loss latches after haptic_loss_stop_ms (100).
+            if exits["isc-firmware"] != 3:
+                fail(f"the firmware did not end in a latched safety stop: exit codes {exits}", out)
+            lost = within("haptic_link_lost", t0 + 0.2, t0 + 1.4)
+            stopped_at_device(lost - 0.05)
+        elif case == "loop_stall":
+            if exits["isc-firmware"] != 4:
+                fail(f"the firmware did not exit 4 (period lost) after a 300 ms stop: exit codes {exits}", out)
+            stall = within("loop_stall", t0 + 0.15, t0 + 1.3)
+            stopped_at_device(t0)
+        else:
+            # vision_freeze_ms 100 then vision_stop_ms 500: stale, then lost (a latched stop).
+            if exits["isc-firmware"] != 3:
+                fail(f"the firmware did not end in a latched safety stop: exit codes {exits}", out)
+            if case == "vision_future_timestamp":
+                within("vision_bad_timestamp", t0 - 0.05, t0 + 1.0)
+            stale = within("vision_stale", t0 + 0.03, t0 + 1.0)
+            lost = within("vision_lost", stale + 0.2, t0 + 2.0)
+            if not 0.2 <= lost - stale <= 0.8:
+                fail(f"vision lost {lost - stale:.3f} s after stale (configured 0.4)", out)
+            stopped_at_device(lost - 0.05)
     else:
         if exits["isc-firmware"] != 3:
             fail(f"the firmware did not end in a latched safety stop: exit codes {exits}", out)
@@ -132,4 +217,4 @@ with tempfile.TemporaryDirectory() as out:
         for a, j in arms:
             if first(events, f"{a}.joint{j}", ("quick_stop_active", "switch_on_disabled"), t0, 5.0) is None:
                 fail(f"{a}.joint{j} was not stopped after the cell resumed", out)
-    print(f"bench fault {case}: ok (fault at {t0:.3f} s, exit codes {exits})")
+    print(f"bench fault {case}: ok (fault at {t0:.3f} s, {', '.join(measured) + ', ' if measured else ''}exit codes {exits})")
