@@ -12,6 +12,17 @@ target_link_libraries(isc_vision_writer PRIVATE isc_warnings rt m)
 target_compile_features(isc_vision_writer PUBLIC cxx_std_20)
 set_target_properties(isc_vision_writer PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME vision_writer)
 
+# The scene truth a simulated cell publishes for the ViSP tracker's `sim:` source: its own
+# small C library, like the vision writer (docs/protocols.md, "Scene truth shared memory").
+add_library(isc_scene_truth STATIC vision_shm/isc_scene_truth.cpp vision_shm/scene_truth_record.cpp)
+add_library(isc::scene_truth ALIAS isc_scene_truth)
+target_include_directories(isc_scene_truth PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
+target_link_libraries(isc_scene_truth PUBLIC isc::vision_writer PRIVATE isc_warnings rt m)
+target_compile_features(isc_scene_truth PUBLIC cxx_std_20)
+set_target_properties(isc_scene_truth PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME scene_truth)
+
 add_library(isc_drivers STATIC
   clock/monotonic_clock.cpp
   common/datagram.cpp
@@ -30,7 +41,8 @@ add_library(isc_drivers STATIC
   can/inprocess_can_transport.cpp
   can/socketcan_transport.cpp
   can/candump_recorder.cpp
-  vision_shm/vision_shm_reader.cpp)
+  vision_shm/vision_shm_reader.cpp
+  vision_shm/scene_truth_reader.cpp)
 add_library(isc::drivers ALIAS isc_drivers)
 
 # Seam for Haption's closed VirtuoseAPI (not redistributable, not installed here).
@@ -54,7 +66,7 @@ endif()
 target_include_directories(isc_drivers PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/isc>)
-target_link_libraries(isc_drivers PUBLIC isc::hal isc::vision_writer PRIVATE PkgConfig::SODIUM isc_warnings rt)
+target_link_libraries(isc_drivers PUBLIC isc::hal isc::vision_writer isc::scene_truth PRIVATE PkgConfig::SODIUM isc_warnings rt)
 target_compile_features(isc_drivers PUBLIC cxx_std_20)
 set_target_properties(isc_drivers PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME drivers)
-install(TARGETS isc_drivers isc_vision_writer EXPORT iscTargets)
+install(TARGETS isc_drivers isc_vision_writer isc_scene_truth EXPORT iscTargets)
