@@ -50,7 +50,7 @@ target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)
 
 # Tools owned by other areas add their own folder with a CMakeLists.txt.
-foreach(tool vision_sim)
+foreach(tool vision_sim visp_tracker)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt")
     add_subdirectory(${tool})
   endif()
