@@ -81,6 +81,9 @@ int run(const Options& o) {
     }
   }
   isc::visp::TagTracker tracker(config);
+  // The detector's first image costs its allocations (a few hundred ms): spent here, on a
+  // blank image, not on the first real frame, which would arrive too old to be used.
+  (void)tracker.track(isc::visp::GrayImage(config.camera.width, config.camera.height, 0), 0.0);
   char err[256] = {};
   isc_vision_writer* writer = isc_vision_writer_open_group(o.name.c_str(), 0640, o.group.c_str(), err, sizeof err);
   if (writer == nullptr) return fail(err);

@@ -5,21 +5,25 @@
 namespace isc::visp {
 namespace {
 
-/// w >= 0; at w == 0 the first non-zero of x, y, z positive: q and -q are one rotation.
+/// Below this |w| a rotation is a half turn within rounding: sin(π) in a matrix is 1e-16,
+/// so the sign of w there is noise and must not decide the record's sign.
+constexpr double kHalfTurnW = 1e-12;
+
+/// w > 0; for a half turn (|w| <= kHalfTurnW) the largest of x, y, z (the first of equals)
+/// positive and w = |w|: q and -q are one rotation, so one of them is the record.
 void canonicalSign(double q[4]) noexcept {
   bool flip = q[0] < 0.0;
-  if (q[0] == 0.0) {
-    for (int i = 1; i < 4; ++i) {
-      if (q[i] != 0.0) {
-        flip = q[i] < 0.0;
-        break;
-      }
+  if (std::fabs(q[0]) <= kHalfTurnW) {
+    int largest = 1;
+    for (int i = 2; i < 4; ++i) {
+      if (std::fabs(q[i]) > std::fabs(q[largest]) + 1e-9) largest = i;
     }
+    flip = q[largest] < 0.0;
   }
   if (flip) {
     for (int i = 0; i < 4; ++i) q[i] = -q[i];
   }
-  q[0] = q[0] == 0.0 ? 0.0 : q[0];  // no -0 in the record: same rotation, same bytes
+  q[0] = std::fabs(q[0]);  // w >= 0 (a half turn's w moves by at most 1e-12: 2e-12 rad)
 }
 
 void normalise(double q[4]) noexcept {

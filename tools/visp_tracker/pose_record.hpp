@@ -5,9 +5,9 @@
 //
 // A rotation is converted from its matrix by Shepperd's method (the largest of the four
 // squared components first, so no branch divides by a small number, ±π included), then
-// its sign fixed: w > 0, or at w = 0 (a half turn) the first non-zero of x, y, z > 0, so a
-// rotation always gives the same four numbers and record → matrix → record is exact to
-// rounding.
+// its sign fixed: w > 0, or for a half turn (|w| <= 1e-12, where the sign of w is rounding
+// noise) the largest of x, y, z > 0, so a rotation always gives the same four numbers
+// (±π alike) and record → matrix → record is exact to rounding.
 #include "control/math/types.hpp"
 #include "drivers/vision_shm/isc_vision_writer.h"
 

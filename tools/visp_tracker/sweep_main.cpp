@@ -4,7 +4,8 @@
 // (docs/vision.md, "Accuracy"). Sweep: one tag of the body (its first, or --tag-size) at
 // each distance and view angle (the angle between the tag's normal and the line of sight),
 // N random views per cell (direction within the image, tilt azimuth, in-plane rotation,
-// noise), rendered, tracked and compared. Replay (--poses): the true cTo and cTg of a run
+// noise), rendered, tracked alone (no previous pose: a lone tag's two planar solutions are
+// told apart by their fit only) and compared. Replay (--poses): the true cTo and cTg of a run
 // (one line each: t, cTo x y z qw qx qy qz, cTg x y z qw qx qy qz), rendered with the whole
 // configuration. Prints a Markdown table; --csv writes every view.
 #include <Eigen/Geometry>
@@ -110,6 +111,7 @@ int sweep(isc::visp::TrackerConfig config, const std::string& body, double tagSi
         const auto t0 = Clock::now();
         const isc::visp::GrayImage image = renderer.render(truth, frame++);
         const auto t1 = Clock::now();
+        tracker.reset();  // every view is a new scene: judged on its image alone
         const isc::visp::TrackResult r = tracker.track(image, 0.0);
         const auto t2 = Clock::now();
         const isc::visp::BodyEstimate& e = body == "gripper" ? r.gripper : r.object;

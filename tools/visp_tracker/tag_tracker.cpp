@@ -66,6 +66,11 @@ TagTracker::TagTracker(const TrackerConfig& config) : impl_(std::make_unique<Imp
 
 TagTracker::~TagTracker() = default;
 
+void TagTracker::reset() noexcept {
+  impl_->lastObject = impl_->lastGripper = Pose::identity();
+  impl_->objectTracked = impl_->gripperTracked = false;
+}
+
 TrackResult TagTracker::track(const GrayImage& image, double captureTime) {
   Impl& m = *impl_;
   if (image.width != m.config.camera.width || image.height != m.config.camera.height) {

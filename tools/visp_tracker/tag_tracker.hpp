@@ -60,6 +60,9 @@ class TagTracker {
   /// previous pose (the hal's rule: a lost pose is the last estimate, not to be used).
   TrackResult track(const GrayImage& image, double captureTime);
 
+  /// Forgets the previous poses (a new, unrelated scene: the next images are judged alone).
+  void reset() noexcept;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
