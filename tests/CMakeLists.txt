@@ -81,10 +81,15 @@ endif()
 
 if(ISC_BUILD_TESTS)
   # Every executable's command line (--help, --version, exit 2) and the scripts' --help.
+  # The ViSP tools only where ViSP was found (tools/visp_tracker/CMakeLists.txt).
+  set(visp_tools)
+  if(TARGET isc-visp-tracker)
+    set(visp_tools $<TARGET_FILE:isc-visp-tracker> $<TARGET_FILE:isc-visp-sweep>)
+  endif()
   add_test(NAME Tools.CommandLineContract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/cli_contract_test.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-audit>
-                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>)
+                   $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim> ${visp_tools})
   add_test(NAME IscFirmware.ExitCodes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_exit_test.sh
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)
