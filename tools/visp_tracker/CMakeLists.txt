@@ -3,6 +3,13 @@
 # publishes through the vision writer library) and isc-visp-sweep (the accuracy sweep).
 # Built only when Debian's libvisp-dev (3.5) and libapriltag-dev are installed; ViSP never
 # reaches isc::firmware or isc::drivers (they do not link this folder).
+# The record's conversion rule (isc::Pose <-> isc_vision_pose, w >= 0) without ViSP: a
+# simulator that publishes the scene truth links this, not ViSP.
+add_library(isc_pose_record STATIC pose_record.cpp)
+add_library(isc::pose_record ALIAS isc_pose_record)
+target_include_directories(isc_pose_record PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(isc_pose_record PUBLIC isc::control isc::vision_writer PRIVATE isc_warnings)
+
 find_package(VISP 3.5 QUIET COMPONENTS visp_core visp_detection visp_vision visp_robot visp_sensor visp_io)
 find_package(apriltag QUIET CONFIG)
 if(NOT VISP_FOUND OR NOT TARGET apriltag::apriltag)
@@ -24,13 +31,13 @@ endfunction()
 set(isc_visp_sources_with_visp camera_intrinsics_file.cpp visp_pose_conversion.cpp tag_scene_renderer.cpp
                                body_pose_fit.cpp tag_tracker.cpp)
 isc_visp_cxx17(${isc_visp_sources_with_visp})
-add_library(isc_visp STATIC tracker_config.cpp pose_record.cpp tag_texture.cpp ${isc_visp_sources_with_visp})
+add_library(isc_visp STATIC tracker_config.cpp tag_texture.cpp ${isc_visp_sources_with_visp})
 add_library(isc::visp ALIAS isc_visp)
 target_include_directories(isc_visp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 # ViSP's imported targets carry their include directories as SYSTEM: our warnings (and
 # -Werror) stay on our code only.
 target_link_libraries(isc_visp
-  PUBLIC isc::control isc::hal isc::firmware isc::vision_writer ${VISP_LIBRARIES}
+  PUBLIC isc::control isc::hal isc::firmware isc::vision_writer isc::pose_record ${VISP_LIBRARIES}
   PRIVATE apriltag::apriltag apriltag::apriltag-utils isc_warnings)
 
 # The process: sources, per-frame log and overlays, the command line. The simulators link
