@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -22,6 +23,8 @@
 #include "drivers/vision_shm/vision_shm_reader.hpp"
 #include "tests/tools/visp_tracker/visp_test_config.hpp"
 #include "tools/visp_tracker/pose_record.hpp"
+#include "tools/visp_tracker/tag_scene_renderer.hpp"
+#include "tools/visp_tracker/tracker_config.hpp"
 
 extern char** environ;
 
@@ -155,6 +158,60 @@ TEST(IscVispTracker, GivenNoSceneTruthSegmentWhenStartedThenItExitsOneNamingIt) 
   for (std::string line; std::getline(err, line);) text += line + "\n";
   EXPECT_NE(text.find(missing), std::string::npos) << text;
   std::system((std::string("rm -rf ") + dirTemplate).c_str());
+}
+
+/// images:DIR: three rendered frames as PGM with their recorded times (a recording's
+/// clock, far from this machine's), replayed: all tracked, published with the recorded
+/// spacing on CLOCK_MONOTONIC, the source's own times kept in frames.csv.
+TEST(IscVispTracker, GivenAFolderOfFramesWithTheirTimesWhenReplayedThenEachIsTrackedAndStampedOnThisClock) {
+  char dirTemplate[] = "/tmp/isc_visp_images_XXXXXX";
+  ASSERT_NE(::mkdtemp(dirTemplate), nullptr);
+  const std::string dir = dirTemplate;
+  TrackerConfig config = testing::testConfig();
+  config.gripper.tags = {TagPlacement{1, 0.06, Pose::identity()}};
+  TagSceneRenderer camera(config);
+  SceneTruth truth;
+  truth.cTo = facing(0.7, 0.5, Vec3(0.05, 0.03, 0.0));
+  truth.cTg = facing(0.55, -0.3, Vec3(-0.08, -0.05, 0.0));
+  std::ofstream times(dir + "/times.csv");
+  times << "file,capture_time_s\n";
+  for (int k = 0; k < 3; ++k) {
+    const GrayImage image = camera.render(truth, static_cast<std::uint64_t>(k));
+    const std::string file = "frame_" + std::to_string(k) + ".pgm";
+    std::ofstream pgm(dir + "/" + file, std::ios::binary);
+    pgm << "P5\n" << image.width << " " << image.height << "\n255\n";
+    pgm.write(reinterpret_cast<const char*>(image.pixels.data()), static_cast<std::streamsize>(image.pixels.size()));
+    times << file << "," << 1000.0 + 0.1 * k << "\n";
+  }
+  times.close();
+  const std::string vision = "/isc_test_images_vision_" + std::to_string(::getpid());
+  const std::string command = std::string(ISC_VISP_TRACKER_PATH) + " --config " + writeConfig(dir) + " --source images:" +
+                              dir + " --name " + vision + " --out " + dir + "/out > " + dir + "/log.txt 2>&1";
+  const double before = isc_vision_clock_now();
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  std::ifstream frames(dir + "/out/frames.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(frames, line));
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(frames, line)) {
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  ASSERT_EQ(rows.size(), 3u);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_NEAR(std::stod(rows[k][1]), 1000.0 + 0.1 * static_cast<double>(k), 1e-9);  // source_time_s: recorded
+    const double capture = std::stod(rows[k][2]);
+    EXPECT_GT(capture, before);                                                       // on this machine's clock
+    EXPECT_NEAR(capture - std::stod(rows[0][2]), 0.1 * static_cast<double>(k), 1e-6);  // the recorded spacing
+    EXPECT_TRUE(rows[k][5] == "0;1" || rows[k][5] == "1;0") << rows[k][5];            // ids_seen
+    EXPECT_EQ(rows[k][7], "0");                                                       // object quality ok
+  }
+  ::shm_unlink(vision.c_str());
+  std::system(("rm -rf " + dir).c_str());
 }
 
 }  // namespace
