@@ -18,3 +18,10 @@ if(ISC_WITH_KDL)
     target_link_libraries(isc_bench PRIVATE ${orocos_kdl_LIBRARIES})
   endif()
 endif()
+
+# BM_TagDetect640x480, BM_TagRender640x480 (docs/vision.md): where tools/visp_tracker was
+# built (ViSP and libapriltag found).
+if(TARGET isc_visp)
+  target_sources(isc_bench PRIVATE visp_bench.cpp)
+  target_link_libraries(isc_bench PRIVATE isc::visp)
+endif()
