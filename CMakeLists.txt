@@ -19,6 +19,7 @@ option(ISC_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang only; see to
 set(ISC_CPU "x86-64-v3" CACHE STRING
     "Target CPU level for -march (x86-64-v3 = AVX2+FMA, any x86 PC since ~2015); empty for the compiler default")
 option(ISC_WITH_KDL "Compare against orocos-kdl in the benchmarks when it is installed" ON)
+option(ISC_WITH_VISP "Build the ViSP tracker (tools/visp_tracker) when libvisp-dev and libapriltag-dev are installed" ON)
 
 if(ISC_CPU)
   add_compile_options(-march=${ISC_CPU})

@@ -68,9 +68,10 @@ if(ISC_BUILD_TESTS)
     drivers/sim/sim_cell_test.cpp
     drivers/sim/sim_devices_test.cpp
     drivers/virtuose/virtuose_link_test.cpp
+    drivers/vision_shm/scene_truth_test.cpp
     drivers/vision_shm/vision_shm_test.cpp
     drivers/vision_shm/vision_sim_tool_test.cpp)
-  target_link_libraries(isc_drivers_tests PRIVATE isc::drivers isc::sim)
+  target_link_libraries(isc_drivers_tests PRIVATE isc::drivers isc::sim isc::scene_truth)
   # The end-to-end vision tests run the isc-vision-sim tool and a plain C client of the
   # writer API (C99, C linker; the C++ warning target does not apply to C).
   add_dependencies(isc_drivers_tests isc-vision-sim)
@@ -82,6 +83,14 @@ if(ISC_BUILD_TESTS)
   add_dependencies(isc_drivers_tests isc_vision_writer_c_client)
   target_compile_definitions(isc_drivers_tests PRIVATE
     ISC_VISION_C_CLIENT_PATH="$<TARGET_FILE:isc_vision_writer_c_client>")
+  # The scene truth (docs/protocols.md): a plain C client of its writer too.
+  add_executable(isc_scene_truth_c_client drivers/vision_shm/scene_truth_c_client.c)
+  target_link_libraries(isc_scene_truth_c_client PRIVATE isc::scene_truth)
+  target_compile_options(isc_scene_truth_c_client PRIVATE -Wall -Wextra -Wpedantic $<$<BOOL:${ISC_WERROR}>:-Werror>)
+  set_target_properties(isc_scene_truth_c_client PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF LINKER_LANGUAGE C)
+  add_dependencies(isc_drivers_tests isc_scene_truth_c_client)
+  target_compile_definitions(isc_drivers_tests PRIVATE
+    ISC_SCENE_TRUTH_C_CLIENT_PATH="$<TARGET_FILE:isc_scene_truth_c_client>")
 
   isc_test_executable(isc_firmware_tests firmware
     firmware/config/robot_config_test.cpp
@@ -108,6 +117,21 @@ if(ISC_BUILD_TESTS)
     tools/view/live_source_test.cpp)
   target_link_libraries(isc_tools_tests PRIVATE isc_kin_cli isc_view_core isc_cell_setup)
   target_compile_definitions(isc_tools_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # The ViSP tracker (docs/vision.md), where tools/visp_tracker was built (ViSP and
+  # libapriltag found). Files that include ViSP's headers compile as C++17 (its 3.5 headers
+  # are not C++20; tools/visp_tracker/CMakeLists.txt).
+  if(TARGET isc_visp)
+    isc_test_executable(isc_visp_tests tools
+      tools/visp_tracker/visp_pose_conversion_test.cpp
+      tools/visp_tracker/render_track_test.cpp
+      tools/visp_tracker/tracker_process_test.cpp)
+    set_source_files_properties(tools/visp_tracker/visp_pose_conversion_test.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+    target_link_libraries(isc_visp_tests PRIVATE isc::visp isc::drivers isc::scene_truth)
+    add_dependencies(isc_visp_tests isc-visp-tracker)
+    target_compile_definitions(isc_visp_tests PRIVATE ISC_VISP_TRACKER_PATH="$<TARGET_FILE:isc-visp-tracker>"
+                                                      ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 endif()
 
 if(ISC_BUILD_BENCHMARKS)
@@ -214,11 +238,17 @@ if(ISC_BUILD_TESTS)
   add_test(NAME Build.EverySourceIsListed
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/build/every_source_listed_test.sh ${PROJECT_SOURCE_DIR})
   # Every executable's command line (--help, --version, exit 2) and the scripts' --help.
+  # The ViSP tools only where ViSP was found (tools/visp_tracker/CMakeLists.txt).
+  set(visp_tools)
+  if(TARGET isc-visp-tracker)
+    set(visp_tools $<TARGET_FILE:isc-visp-tracker> $<TARGET_FILE:isc-visp-sweep>)
+  endif()
   add_test(NAME Tools.CommandLineContract
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/cli/cli_contract_test.sh ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-sim> $<TARGET_FILE:isc-audit>
                    $<TARGET_FILE:isc-record> $<TARGET_FILE:isc-kin> $<TARGET_FILE:isc-vision-sim>
-                   $<TARGET_FILE:isc-view> $<TARGET_FILE:isc-cell>)
+                   $<TARGET_FILE:isc-view> $<TARGET_FILE:isc-cell>
+                   ${visp_tools})
   add_test(NAME IscFirmware.ExitCodes
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main/isc_firmware_exit_test.sh
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml)

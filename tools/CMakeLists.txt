@@ -57,6 +57,7 @@ target_include_directories(isc-audit PRIVATE ${PROJECT_SOURCE_DIR})
 install(TARGETS isc-audit)
 
 add_subdirectory(vision_sim)
+add_subdirectory(visp_tracker)  # isc-visp-tracker, isc-visp-sweep: built when ViSP is found
 add_subdirectory(view)
 
 # isc-cell (docs/bench.md): the simulated cell on the wire, in its own process.
