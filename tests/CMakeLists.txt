@@ -278,7 +278,7 @@ if(ISC_BUILD_TESTS)
   set(bench_faults sigterm kill cellstop)
   if(NOT ISC_SANITIZE)
     list(APPEND bench_faults estop drive_fault heartbeat_loss haptic_link_loss vision_dropout vision_future_timestamp
-         datagram_loss loop_stall)
+         datagram_loss loop_stall vision_killed)
   endif()
   foreach(case IN LISTS bench_faults)
     add_test(NAME Bench.Fault.${case}

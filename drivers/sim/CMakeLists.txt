@@ -23,4 +23,4 @@ install(TARGETS isc_sim EXPORT iscTargets)
 # The bench's cell (isc-cell, docs/bench.md): the simulated cell behind the device ends of
 # every wire, in real time, with its event log. A tool's library, not installed.
 add_library(isc_bench_cell STATIC bench_cell.cpp)
-target_link_libraries(isc_bench_cell PUBLIC isc::sim isc::vision_writer PRIVATE nlohmann_json::nlohmann_json isc_warnings)
+target_link_libraries(isc_bench_cell PUBLIC isc::sim isc::vision_writer isc::scene_truth PRIVATE nlohmann_json::nlohmann_json isc_warnings)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "drivers/can/socketcan_transport.hpp"
+#include "drivers/vision_shm/isc_scene_truth.h"
 #include "drivers/vision_shm/isc_vision_writer.h"
 
 namespace isc::sim {
@@ -124,10 +125,14 @@ BenchCell::BenchCell(const BenchCellConfig& config, const hal::Clock& clock, dou
   openArm(gripper_, config.gripperArm, SimCell::Arm::gripper, "gripper_arm");
   openArm(camera_, config.cameraArm, SimCell::Arm::camera, "camera_arm");
   char err[256] = {};
-  vision_ = isc_vision_writer_open_group(config.visionShm.c_str(), 0640,
-                                         config.visionGroup.empty() ? nullptr : config.visionGroup.c_str(), err,
-                                         sizeof err);
-  if (vision_ == nullptr) throw std::runtime_error("vision segment " + config.visionShm + ": " + err);
+  const char* group = config.visionGroup.empty() ? nullptr : config.visionGroup.c_str();
+  if (!config.sceneTruthShm.empty()) {
+    sceneTruth_ = isc_scene_truth_writer_open(config.sceneTruthShm.c_str(), 0640, group, err, sizeof err);
+    if (sceneTruth_ == nullptr) throw std::runtime_error("scene truth segment " + config.sceneTruthShm + ": " + err);
+  } else {
+    vision_ = isc_vision_writer_open_group(config.visionShm.c_str(), 0640, group, err, sizeof err);
+    if (vision_ == nullptr) throw std::runtime_error("vision segment " + config.visionShm + ": " + err);
+  }
   if (!config.outDir.empty()) {
     ::mkdir(config.outDir.c_str(), 0755);  // an existing directory is fine; a failure shows at create()
     events_file_ = create(config.outDir + "/cell_events.jsonl");
@@ -151,6 +156,7 @@ BenchCell::~BenchCell() {
   if (events_file_ != nullptr) std::fclose(events_file_);
   if (csv_ != nullptr) std::fclose(csv_);
   if (vision_ != nullptr) isc_vision_writer_close(vision_, 1);
+  if (sceneTruth_ != nullptr) isc_scene_truth_writer_close(sceneTruth_, 1);
 }
 
 void BenchCell::openArm(ArmEnd& end, const BenchArmConfig& c, SimCell::Arm arm, const std::string& name) {
@@ -322,8 +328,16 @@ bool BenchCell::tick(double t, int steps) {
     for (const BenchFault& f : config_.faults) {
       if (f.kind == BenchFaultKind::visionFutureTimestamp && t >= f.at && t < f.at + f.duration) capture += f.offset;
     }
-    if (isc_vision_writer_publish(vision_, &cMo, quality(v.sample.cToQuality), &cMg, quality(v.sample.cTgQuality),
-                                  capture) != 0) {
+    if (sceneTruth_ != nullptr) {
+      // What the camera sees, when: a vision process of its own tracks and publishes it.
+      unsigned present = 0;
+      if (v.sample.cToQuality != hal::PoseQuality::lost) present |= ISC_SCENE_OBJECT;
+      if (v.sample.cTgQuality != hal::PoseQuality::lost) present |= ISC_SCENE_GRIPPER;
+      if (isc_scene_truth_publish(sceneTruth_, &cMo, &cMg, present, capture) != 0) {
+        event(t, "camera", "publish_refused");
+      }
+    } else if (isc_vision_writer_publish(vision_, &cMo, quality(v.sample.cToQuality), &cMg,
+                                         quality(v.sample.cTgQuality), capture) != 0) {
       event(t, "camera", "publish_refused");
     }
   }

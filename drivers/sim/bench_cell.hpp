@@ -8,7 +8,9 @@
 //    word, CSP, EMCY) behind CAN over UDP (cannelloni's format, UdpCanTransport), or the
 //    joint UDP bridge (JointUdpDriveSimulator) in front of SimCell's own drives;
 //  - the camera: SimCell's tracker, published through the vision writer library (C API)
-//    with capture times on CLOCK_MONOTONIC.
+//    with capture times on CLOCK_MONOTONIC; or, with a scene truth segment, only what the
+//    camera sees (the poses at its rate, isc_scene_truth.h), for a vision process of its
+//    own (isc-vision-sim --scene, isc-visp-tracker --source sim:) to publish.
 // It records cell_events.jsonl (every drive state transition, link up/down, deadman and
 // e-stop changes, injected faults) and cell.csv (the true joints of both arms and the
 // device state, one row per period). Not real-time code: it runs beside the firmware,
@@ -31,6 +33,7 @@
 #include "drivers/sim/virtuose_device_simulator.hpp"
 
 struct isc_vision_writer;
+struct isc_scene_truth_writer;
 
 namespace isc::sim {
 
@@ -75,6 +78,9 @@ struct BenchCellConfig {
   BenchArmConfig cameraArm;
   std::string visionShm = "/isc_vision";
   std::string visionGroup;              ///< the segment's group ("" keeps the writer's)
+  /// Non-empty: the camera's view goes to this scene truth segment (group visionGroup)
+  /// instead, and another process is the vision writer.
+  std::string sceneTruthShm;
   std::vector<BenchFault> faults;
   std::string outDir;                   ///< cell_events.jsonl and cell.csv go here
   std::uint64_t seed = 1;               ///< datagram loss draws
@@ -145,6 +151,7 @@ class BenchCell {
   ArmEnd gripper_;
   ArmEnd camera_;
   isc_vision_writer* vision_ = nullptr;
+  isc_scene_truth_writer* sceneTruth_ = nullptr;
   std::FILE* events_file_ = nullptr;
   std::FILE* csv_ = nullptr;
   std::mt19937_64 rng_;

@@ -4,6 +4,7 @@ processes (docs/bench.md).
   tools/run-bench --scenario FILE --out DIR [--duration S] [--can udp|socketcan]
                   [--stall-limit-ms MS] [--deadline-miss-limit N] [--timeouts-ms MS] [--port-offset N]
                   [--every N] [--candump] [--signal-firmware TERM:T|KILL:T] [--stop-cell T:S]
+                  [--vision cell|relay|visp] [--kill-vision T]
 
 Starts isc-cell (every device on the wire), isc-firmware --config DIR/cell.toml (hal =
 "hardware": real sockets, its real-time runner) and isc-record, runs the scenario in real
@@ -21,6 +22,11 @@ A [[fault]] kind = "loop_stall" is applied by stopping isc-firmware (SIGSTOP, th
 --candump records the gripper arm's bus in candump's format to DIR/can0.log (the firmware's
 candump_file). --signal-firmware TERM:T / KILL:T signals isc-firmware at T s, --stop-cell T:S stops isc-cell (all
 devices silent) for S s: the fault tests (tests/tools/bench/bench_faults_test.py).
+--vision: who publishes the poses the firmware reads. cell (default): isc-cell itself; relay:
+isc-cell publishes only the camera's view (a scene truth segment) and a process of its own,
+isc-vision-sim --scene, publishes it exactly; visp: that process is isc-visp-tracker --source
+sim: (config/vision/tracker.toml: it renders the view and tracks the AprilTags; built with
+ViSP). --kill-vision T kills that process (SIGKILL) at T s.
 Environment: ISC_BUILD_DIR (default build/release) holds the programs.
 Exit codes: 0 every program ran and exited 0 (a firmware killed by --signal-firmware KILL: -9)
 and every file was written; 1 a program failed
@@ -216,6 +222,11 @@ def main():
     p.add_argument("--signal-firmware", metavar="SIG:T", help="send SIGTERM or SIGKILL (TERM, KILL) to isc-firmware "
                    "at T s (isc-cell's clock); KILL's exit code is then expected")
     p.add_argument("--stop-cell", metavar="T:S", help="stop isc-cell (SIGSTOP) at T s for S s: every device falls silent")
+    p.add_argument("--vision", choices=("cell", "relay", "visp"), default="cell",
+                   help="the vision writer: isc-cell (default), a relay process (isc-vision-sim --scene) or the ViSP "
+                   "tracker (isc-visp-tracker --source sim:)")
+    p.add_argument("--kill-vision", metavar="T", type=float, help="kill the vision process (SIGKILL) at T s "
+                   "(--vision relay or visp)")
     args = p.parse_args()
     if args.duration is not None and not args.duration > 0:
         p.error("--duration must be > 0")
@@ -235,11 +246,19 @@ def main():
             actions.append((float(at), "stop_cell", float(length)))
     except ValueError:
         p.error("--signal-firmware takes TERM:T or KILL:T, --stop-cell T:S (seconds)")
+    if args.kill_vision is not None:
+        if args.vision == "cell":
+            p.error("--kill-vision needs a vision process of its own: --vision relay or visp")
+        actions.append((args.kill_vision, "kill_vision", "KILL"))
     if not 0 <= args.port_offset <= 30000:
         p.error("--port-offset must be in 0..30000")
     build = os.environ.get("ISC_BUILD_DIR", os.path.join(ROOT, "build", "release"))
     programs = {"cell": os.path.join(build, "tools", "isc-cell"), "firmware": os.path.join(build, "firmware", "isc-firmware"),
                 "record": os.path.join(build, "tools", "isc-record")}
+    if args.vision == "relay":
+        programs["vision"] = os.path.join(build, "tools", "vision_sim", "isc-vision-sim")
+    elif args.vision == "visp":
+        programs["vision"] = os.path.join(build, "tools", "visp_tracker", "isc-visp-tracker")
     for name, path in programs.items():
         if not os.access(path, os.X_OK):
             print(f"run-bench: no {path} (build it: cmake --build {build} --target {os.path.basename(path)})",
@@ -264,13 +283,19 @@ def main():
     procs = {}
     exits = {}
     expected = {"isc-firmware": 0, "isc-record": 0, "isc-cell": 0}
+    if "vision" in programs:
+        expected["vision"] = 0
+    scene = f"/isc_scene_bench_{tag}"
+    vision_shm = f"/isc_vision_bench_{tag}"
     try:
         events = os.path.join(out, "cell_events.jsonl")
         if os.path.exists(events):
             os.remove(events)
         # The cell outlives the firmware (stopped by SIGTERM once the firmware's shutdown is done).
+        cell_args = ["--scene-truth", scene] if "vision" in programs else []
         procs["cell"] = subprocess.Popen([programs["cell"], "--config", config_path, "--scenario", args.scenario,
-                                          "--out", out, "--duration", repr(duration + 120.0)], stdout=open(logs["cell"], "w"), stderr=subprocess.STDOUT)
+                                          "--out", out, "--duration", repr(duration + 120.0)] + cell_args,
+                                         stdout=open(logs["cell"], "w"), stderr=subprocess.STDOUT)
         cell_start = time.monotonic()
         wait_for(lambda: os.path.exists(events) and os.path.getsize(events) > 0 or procs["cell"].poll() is not None,
                  10, "isc-cell did not start", logs["cell"])
@@ -280,6 +305,20 @@ def main():
         m0 = re.search(r"started at CLOCK_MONOTONIC ([0-9.]+) s", open(events).readline())
         if m0:
             cell_start = float(m0.group(1))
+        if "vision" in programs:
+            gid = str(os.getgid())
+            if args.vision == "relay":
+                command = [programs["vision"], "--scene", scene, "--name", vision_shm, "--group", gid]
+            else:
+                command = [programs["vision"], "--config", os.path.join(ROOT, "config", "vision", "tracker.toml"),
+                           "--source", "sim:" + scene, "--name", vision_shm, "--group", gid]
+            procs["vision"] = subprocess.Popen(command, stdout=open(logs["vision"], "w"), stderr=subprocess.STDOUT)
+            # The firmware opens the vision segment at start-up: it must exist by then.
+            wait_for(lambda: os.path.exists("/dev/shm/" + vision_shm[1:]) or procs["vision"].poll() is not None, 10,
+                     f"{os.path.basename(programs['vision'])} did not create {vision_shm}", logs["vision"])
+            if procs["vision"].poll() is not None:
+                raise Failure(f"the vision process exited with {procs['vision'].returncode} at start-up "
+                              f"(see {logs['vision']})")
         procs["firmware"] = subprocess.Popen([programs["firmware"], "--config", config_path, "--duration", repr(duration)],
                                              stdout=open(logs["firmware"], "w"), stderr=subprocess.STDOUT)
         wait_for(lambda: os.path.exists("/dev/shm/" + ring[1:]) or procs["firmware"].poll() is not None, 10,
@@ -312,6 +351,9 @@ def main():
                 procs["firmware"].send_signal(signal.SIGTERM if arg == "TERM" else signal.SIGKILL)
                 if arg == "KILL":
                     expected["isc-firmware"] = -signal.SIGKILL
+            elif what == "kill_vision":
+                procs["vision"].send_signal(signal.SIGKILL)
+                expected["vision"] = -signal.SIGKILL
             elif what == "stop_cell":
                 procs["cell"].send_signal(signal.SIGSTOP)
                 time.sleep(arg)
@@ -327,9 +369,13 @@ def main():
         except subprocess.TimeoutExpired:
             exits["isc-record"] = stop(procs["record"], "isc-record", logs["record"])
         time.sleep(0.3)  # the drives' reaction to the firmware's end (heartbeat consumer) into the record
+        if "vision" in procs:
+            exits["vision"] = stop(procs["vision"], "the vision process", logs["vision"])
         exits["isc-cell"] = stop(procs["cell"], "isc-cell", logs["cell"])
-        if os.path.exists("/dev/shm/" + ring[1:]):
-            os.remove("/dev/shm/" + ring[1:])  # a killed firmware's ring
+        for segment in (ring, vision_shm):  # a killed firmware's ring, a vision process's segment
+            if "vision" in procs or segment == ring:
+                if os.path.exists("/dev/shm/" + segment[1:]):
+                    os.remove("/dev/shm/" + segment[1:])
     except Failure as e:
         for name, proc in procs.items():
             if proc.poll() is None:
@@ -338,10 +384,11 @@ def main():
                     stop(proc, name, logs[name], timeout=5)
                 except Failure:
                     pass
-        try:
-            os.remove("/dev/shm/" + ring[1:])
-        except OSError:
-            pass
+        for segment in (ring, vision_shm) if "vision" in procs else (ring,):
+            try:
+                os.remove("/dev/shm/" + segment[1:])
+            except OSError:
+                pass
         print(f"run-bench: {e}", file=sys.stderr)
         return 1
     rows = read_telemetry(os.path.join(out, "telemetry.csv"))

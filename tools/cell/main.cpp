@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", scenarioPath, "A scenario: initial state, [[hand]] windows, [[fault]] entries");
   app.add_option("--out", out, "Directory for cell_events.jsonl and cell.csv (created)");
   app.add_option("--duration", duration, "Seconds to run")->check(isc::cli::positive());
+  std::string sceneTruth;
+  app.add_option("--scene-truth", sceneTruth,
+                 "Publish the camera's view to this scene truth segment (e.g. /isc_scene_truth) instead of the\n"
+                 "vision segment: a vision process of its own (isc-vision-sim --scene, isc-visp-tracker\n"
+                 "--source sim:) is then the firmware's vision writer");
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
 
   isc::sim::BenchCellConfig bench;
@@ -77,6 +82,7 @@ int main(int argc, char** argv) {
     return isc::cli::kExitUsage;
   }
   bench.outDir = out;
+  bench.sceneTruthShm = sceneTruth;
 
   struct sigaction sa {};
   sa.sa_handler = onSignal;

@@ -14,6 +14,9 @@ firmware's outcome and the safe state seen *at the device end* in cell_events.js
            vision_bad_timestamp, vision_stale after 100 ms, vision_lost 400 ms later, latched)
            and the drives quick-stopped at the device end; through the loss the run goes on
            and the firmware's exit line counts the missing datagrams of every link;
+  vision_killed  the bench's vision process of its own (run-bench --vision relay: isc-cell
+           publishes the camera's view, isc-vision-sim --scene the poses) killed at 6 s:
+           vision_stale, then vision_lost as configured (as vision_dropout), a latched stop;
   loop_stall SIGSTOP of isc-firmware for 300 ms (run-bench, the scenario's loop_stall), with a
            200 ms stall bound: loop_stall on resumption, exit 4, every drive quick-stopped;
   estop, drive_fault, heartbeat_loss: the scenario's [[fault]] applied by isc-cell at 5 s
@@ -61,10 +64,13 @@ with tempfile.TemporaryDirectory() as out:
     offset = 10000 + (os.getpid() % 400) * 50
     device_end = case in ("estop", "drive_fault", "heartbeat_loss")
     # The faults of the scenario whose outcome is the firmware's own reaction (tests/tools/bench/fault_<case>.toml).
-    scripted = case in ("haptic_link_loss", "vision_dropout", "vision_future_timestamp", "datagram_loss", "loop_stall")
+    scripted = case in ("haptic_link_loss", "vision_dropout", "vision_future_timestamp", "datagram_loss", "loop_stall",
+                        "vision_killed")
     extra = {"sigterm": ["--signal-firmware", f"TERM:{AT}"], "kill": ["--signal-firmware", f"KILL:{AT}"],
-             "cellstop": ["--stop-cell", f"{AT}:1.0"]}.get(case, [])
-    scenario = f"fault_{case}.toml" if device_end or scripted else "short_bench.toml"
+             "cellstop": ["--stop-cell", f"{AT}:1.0"],
+             "vision_killed": ["--vision", "relay", "--kill-vision", str(AT)]}.get(case, [])
+    own_scenario = (device_end or scripted) and case != "vision_killed"
+    scenario = f"fault_{case}.toml" if own_scenario else "short_bench.toml"
     # A 300 ms stop of the firmware must trip the stall bound: 200 ms here, still above this
     # host's CPU-quota pauses (100-150 ms).
     stall_limit = "200" if case == "loop_stall" else "500"
@@ -74,11 +80,11 @@ with tempfile.TemporaryDirectory() as out:
                         "--port-offset", str(offset)] + extra, env=env, capture_output=True, text=True, timeout=120)
     print(r.stdout, r.stderr)
     events = [json.loads(line) for line in open(os.path.join(out, "cell_events.jsonl"))]
-    if case == "loop_stall":
-        m = re.search(r"run-bench: stall \S+ at ([0-9.]+) s", r.stdout)
+    if case in ("loop_stall", "vision_killed"):
+        m = re.search(r"run-bench: (stall|kill_vision) \S+ at ([0-9.]+) s", r.stdout)
         if not m:
-            fail("run-bench did not stop the firmware", out)
-        t0 = float(m.group(1))
+            fail("run-bench did not apply the fault", out)
+        t0 = float(m.group(2))
     elif device_end or scripted:
         injected = [e["t"] for e in events if e["device"] == f"fault.{case}" and e["event"] == "injected"]
         if not injected:
@@ -203,6 +209,8 @@ with tempfile.TemporaryDirectory() as out:
                 fail(f"the firmware did not end in a latched safety stop: exit codes {exits}", out)
             if case == "vision_future_timestamp":
                 within("vision_bad_timestamp", t0 - 0.05, t0 + 1.0)
+            if case == "vision_killed" and exits.get("vision") != -9:
+                fail(f"the vision process was not the one killed: exit codes {exits}", out)
             stale = within("vision_stale", t0 + 0.03, t0 + 1.0)
             lost = within("vision_lost", stale + 0.2, t0 + 2.0)
             if not 0.2 <= lost - stale <= 0.8:
