@@ -58,6 +58,12 @@ install(TARGETS isc-audit)
 
 add_subdirectory(vision_sim)
 add_subdirectory(visp_tracker)  # isc-visp-tracker, isc-visp-sweep: built when ViSP is found
+# isc-sim's [vision] source = "visp" (lock-step ViSP tracking of rendered views), with ViSP only.
+if(TARGET isc_visp)
+  target_sources(isc-sim PRIVATE sim/visp_vision.cpp)
+  target_link_libraries(isc-sim PRIVATE isc::visp)
+  target_compile_definitions(isc-sim PRIVATE ISC_HAVE_VISP)
+endif()
 add_subdirectory(view)
 
 # isc-cell (docs/bench.md): the simulated cell on the wire, in its own process.

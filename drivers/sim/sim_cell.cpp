@@ -176,6 +176,20 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
   hal::VisionSample sample;
   sample.cTo = cameraToBase * s.baseToObject;
   sample.cTg = cameraToBase * gripperPose();
+  sample.captureTime = t;
+  sample.sequence = ++visionSequence_;
+  if (tracker_ != nullptr) {
+    const hal::VisionSample measured = tracker_->measure(sample);
+    sample.cTo = measured.cTo;
+    sample.cTg = measured.cTg;
+    sample.cToQuality = measured.cToQuality;
+    sample.cTgQuality = measured.cTgQuality;
+    lost_ = sample.cToQuality == hal::PoseQuality::lost || sample.cTgQuality == hal::PoseQuality::lost;
+    pendingSample_ = sample;
+    pendingRelease_ = t + s.visionLatency;
+    pending_ = true;
+    return;
+  }
   if (s.visionNoise > 0.0) {
     std::normal_distribution<double> n(0.0, s.visionNoise);
     for (Pose* p : {&sample.cTo, &sample.cTg}) {
@@ -192,8 +206,6 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
   lost_ = !objectSeen || !gripperSeen;
   sample.cToQuality = objectSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
   sample.cTgQuality = gripperSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
-  sample.captureTime = t;
-  sample.sequence = ++visionSequence_;
   pendingSample_ = sample;
   pendingRelease_ = t + s.visionLatency;
   pending_ = true;

@@ -85,6 +85,18 @@ struct SimCellParameters {
   double linkTimeout = 0.05;              ///< s: silence after which either end counts the link lost
 };
 
+/// What measures the camera's view: by default the cell's ideal tracker (the true poses,
+/// `visionNoise`, the ideal field of view); a simulator may plug in another, run lock-step at
+/// each capture (isc-sim's `[vision] source = "visp"`: the ViSP tracker on rendered images).
+/// Not for the firmware's process: a tracker may allocate and take tens of ms a frame.
+class SimVisionTracker {
+ public:
+  virtual ~SimVisionTracker() = default;
+  /// The sample measured from `truth` (true cTo, cTg; captureTime and sequence set): poses and
+  /// qualities; captureTime and sequence are kept as given.
+  virtual hal::VisionSample measure(const hal::VisionSample& truth) = 0;
+};
+
 class SimCell {
  public:
   /// Throws std::invalid_argument when an arm model is missing.
@@ -119,6 +131,8 @@ class SimCell {
   double dissipated() const noexcept { return dissipated_; }
   const MasterVector& devicePosition() const noexcept { return y_; }
   bool visionLost() const noexcept { return lost_; }
+  /// Replaces the ideal tracker (nullptr: back to it); start-up only, kept by the caller.
+  void setVisionTracker(SimVisionTracker* tracker) noexcept { tracker_ = tracker; }
   /// The device's port over the last advance().
   const SimDeviceSample& deviceSample() const noexcept { return sample_; }
   /// Datagrams the link dropped (loss), each way, since start.
@@ -138,6 +152,7 @@ class SimCell {
   SimJointDrives gripper_;
   SimJointDrives camera_;
   SimVisionPoseSource vision_;
+  SimVisionTracker* tracker_ = nullptr;
   std::mt19937_64 rng_;
 
   MasterVector y_ = MasterVector::Zero();

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -29,6 +30,9 @@
 #include "tools/sim/plan_costs.hpp"
 #include "tools/sim/scenario.hpp"
 #include "tools/sim/scene_rows.hpp"
+#ifdef ISC_HAVE_VISP
+#include "tools/sim/visp_vision.hpp"
+#endif
 
 namespace {
 
@@ -113,6 +117,9 @@ int main(int argc, char** argv) {
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
 
   isc::Scenario scenario;
+#ifdef ISC_HAVE_VISP
+  std::unique_ptr<isc::VispVisionTracker> visp;  // [vision] source = "visp"
+#endif
   try {
     scenario = isc::loadScenario(scenarioPath);
     for (const isc::FaultWindow& f : scenario.faults) {
@@ -121,6 +128,15 @@ int main(int argc, char** argv) {
                                  "\" is applied on the wire by the bench (isc-cell, tools/run-bench), not by isc-sim");
       }
     }
+#ifdef ISC_HAVE_VISP
+    // Loaded now, so a bad tracker configuration is a bad input (exit 2) naming its key.
+    if (scenario.vision == isc::VisionSource::kVisp) visp = std::make_unique<isc::VispVisionTracker>(scenario.trackerConfig);
+#else
+    if (scenario.vision == isc::VisionSource::kVisp) {
+      throw std::runtime_error(scenarioPath + ": vision.source: \"visp\" needs an isc-sim built with ViSP "
+                               "(tools/bootstrap installs libvisp-dev and libapriltag-dev)");
+    }
+#endif
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isc-sim: %s\n", e.what());
     return isc::cli::kExitUsage;
@@ -135,6 +151,9 @@ int main(int argc, char** argv) {
     isc::SystemConfig& config = scenario.system;
     const isc::sim::ScriptedHand hand(scenario.hand, config.sim.deviceTravel);
     isc::SimulatedLoop sim(config, hand);
+#ifdef ISC_HAVE_VISP
+    if (visp) sim.cell().setVisionTracker(visp.get());
+#endif
     isc::FirmwareLoop& loop = sim.loop();
     const isc::sim::SimCell& cell = sim.cell();
     const isc::ControllerConfig& cc = config.controller;
@@ -277,6 +296,15 @@ int main(int argc, char** argv) {
     summary["max_haptic_round_trip_ms"] = maxRoundTrip >= 0.0 ? Json(maxRoundTrip * 1e3) : Json(nullptr);
     summary["haptic_commands_dropped"] = cell.commandsDropped();
     summary["haptic_states_dropped"] = cell.statesDropped();
+    // Who measured the camera's view ([vision] source), and with ViSP how often a body was lost.
+    summary["vision_source"] = scenario.vision == isc::VisionSource::kVisp ? "visp" : "ideal";
+#ifdef ISC_HAVE_VISP
+    if (visp) {
+      summary["vision_frames"] = visp->frames();
+      summary["vision_object_lost_frames"] = visp->objectLost();
+      summary["vision_gripper_lost_frames"] = visp->gripperLost();
+    }
+#endif
     // Lock-step has no deadline: the loop's own count (late ticks, as telemetry shows it) is
     // 0 by construction; stalls injected by the scenario show in missed_periods. What the
     // host took per tick is measured (and is the one thing here that differs between runs).

@@ -66,6 +66,16 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     p.approachDistance = t.numberOr("approach_distance_m", p.approachDistance, {0.01, 2.0});
     t.finish();
   }
+  if (r.has("vision")) {
+    TomlReader v = r.table("vision");
+    if (v.has("source")) s.vision = v.choice("source", {"ideal", "visp"}) == "visp" ? VisionSource::kVisp : VisionSource::kIdeal;
+    // The tracker's configuration, relative to the scenario's folder (config/scenarios/ ->
+    // config/vision/tracker.toml by default).
+    const std::string tracker = v.has("tracker_config") ? v.string("tracker_config") : "../vision/tracker.toml";
+    if (v.has("tracker_config") && s.vision != VisionSource::kVisp) v.fail("tracker_config", "only for source = \"visp\"");
+    s.trackerConfig = !tracker.empty() && tracker[0] == '/' ? tracker : directory + "/" + tracker;
+    v.finish();
+  }
   for (TomlReader& h : r.tables("hand")) {
     HandWindow w;
     w.from = h.number("from_s", {0.0, 86400.0});

@@ -51,6 +51,12 @@ struct FaultWindow {
 inline constexpr double kMaxScenarioDelayMs = 250.0;
 inline constexpr double kMaxScenarioJitterMs = 50.0;
 
+/// Who measures the camera's view in isc-sim ([vision] source).
+enum class VisionSource : std::uint8_t {
+  kIdeal,  ///< the simulated cell's ideal tracker (true poses, [sim] vision_noise)
+  kVisp,   ///< the ViSP tracker on rendered images, lock-step (tools/visp_tracker, docs/vision.md)
+};
+
 struct Scenario {
   std::string file;
   std::string text;       ///< as read (its SHA-256 goes into summary.json)
@@ -58,6 +64,8 @@ struct Scenario {
   SystemConfig system;
   std::vector<HandWindow> hand;
   std::vector<FaultWindow> faults;
+  VisionSource vision = VisionSource::kIdeal;
+  std::string trackerConfig;  ///< [vision] tracker_config, resolved (kVisp)
 };
 
 /// Parses a scenario; `directory` resolves its `system` path. Throws ConfigError naming
