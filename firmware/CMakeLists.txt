@@ -7,6 +7,7 @@ add_library(isc_firmware
   config/system_config.cpp
   config/system_parameters.cpp
   config/config_reference.cpp
+  controller/joint_command.cpp
   controller/shared_controller.cpp
   loop/phase_timer.cpp
   loop/firmware_loop.cpp

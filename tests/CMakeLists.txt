@@ -96,6 +96,8 @@ if(ISC_BUILD_TESTS)
     firmware/config/robot_config_test.cpp
     firmware/config/system_config_test.cpp
     firmware/config/declared_parameters_test.cpp
+    firmware/controller/joint_command_test.cpp
+    firmware/controller/joint_history_test.cpp
     firmware/loop/closed_loop_test.cpp
     firmware/loop/mocked_tick_test.cpp
     firmware/loop/no_syscall_test.cpp

@@ -50,8 +50,7 @@ Pose SharedController::gripperPose(const JointVector& q) const noexcept {
 }
 
 void SharedController::reset(const JointVector& qGripper, const JointVector& qCamera, const MasterVector& y) noexcept {
-  qCommand_ = qGripper;
-  qdotCommand_.setZero();
+  command_ = JointCommandState{qGripper, JointVector::Zero(), qGripper, false};
   qCameraCommand_ = qCamera;
   lastGripperPosition_ = gripperPose(qGripper).p;
   gripperVelocity_.setZero();
@@ -62,8 +61,9 @@ void SharedController::reset(const JointVector& qGripper, const JointVector& qCa
 
 void SharedController::estimate(const ControllerInputs& in) noexcept {
   if (in.visionNew) {
-    // bT_o = bT_g(FK(q)) · (cT_g)⁻¹ · cT_o: the camera arm's calibration cancels out.
-    const Pose measured = gripperPose(in.qGripper) * in.cTg.inverse() * in.cTo;
+    // bT_o = bT_g(FK(q)) · (cT_g)⁻¹ · cT_o with q of the capture's instant: the camera
+    // arm's calibration cancels out, and so does the gripper's motion since the capture.
+    const Pose measured = gripperPose(gripperHistory_.at(in.visionCaptureT)) * in.cTg.inverse() * in.cTo;
     if (!measured.R.allFinite() || !measured.p.allFinite()) {
       ++telemetry_.rejectedVisionJumps;
     } else if (!haveEstimate_) {
@@ -125,26 +125,21 @@ void SharedController::commandCamera(const ControllerInputs& in, ControllerOutpu
 void SharedController::commandGripper(const ControllerInputs& in, ControllerOutputs& out) noexcept {
   const double dt = config_.period;
   out.gripperIkFailed = false;
-  JointVector velocity = JointVector::Zero();
   if (in.allow.moveArms) {
     const Pose target = baseToObject_ * gripTarget_ * config_.corrector.flangeToGripper.inverse();
     JointVector qDesired;
-    if (solveIkNearest(gripperArm_, target, qCommand_, qDesired) == IkStatus::kOk) {
-      velocity = (qDesired - qCommand_) / dt;
+    if (solveIkNearest(gripperArm_, target, command_.q, qDesired) == IkStatus::kOk) {
+      stepJointCommand(command_, qDesired, config_.gripperCommand, gripperArm_.limits(), dt);
     } else {
-      out.gripperIkFailed = true;  // hold: never chase a pose the arm cannot take
+      out.gripperIkFailed = true;  // never chase a pose the arm cannot take: brake and hold
+      brakeJointCommand(command_, config_.gripperCommand, gripperArm_.limits(), dt);
     }
-    // Acceleration, then velocity limits per joint: the command never jumps.
-    const JointVector dvMax = config_.gripperCommand.maxAcceleration * dt;
-    velocity = velocity.cwiseMax(qdotCommand_ - dvMax).cwiseMin(qdotCommand_ + dvMax);
-    velocity = velocity.cwiseMax(-config_.gripperCommand.maxVelocity).cwiseMin(config_.gripperCommand.maxVelocity);
-    const JointVector next = gripperArm_.limits().clampSoft(qCommand_ + velocity * dt);
-    velocity = (next - qCommand_) / dt;
-    qCommand_ = next;
+  } else {
+    command_.qdot.setZero();  // held where it is (the drives stop by themselves)
+    command_.haveTarget = false;
   }
-  qdotCommand_ = velocity;
-  out.qGripperCommand = qCommand_;
-  const Vec3 p = gripperPose(qCommand_).p;
+  out.qGripperCommand = command_.q;
+  const Vec3 p = gripperPose(command_.q).p;
   gripperVelocity_ = (p - lastGripperPosition_) / dt;
   lastGripperPosition_ = p;
 }
@@ -154,6 +149,7 @@ void SharedController::step(const ControllerInputs& in, ControllerOutputs& out, 
   auto mark = [timer](TickPhase p) {
     if (timer) timer->mark(p);
   };
+  gripperHistory_.push(in.t, in.qGripper);
   estimate(in);
   mark(TickPhase::kEstimation);
   if (phase_ == ControllerPhase::kWaitingForVision) {
@@ -163,7 +159,7 @@ void SharedController::step(const ControllerInputs& in, ControllerOutputs& out, 
     } else {
       yPrev_ = in.y;
       out.tau.setZero();
-      out.qGripperCommand = qCommand_;
+      out.qGripperCommand = command_.q;
       out.qCameraCommand = qCameraCommand_;
       out.phase = phase_;
       return;

@@ -25,6 +25,8 @@
 #include "control/trajectory/trajectory.hpp"
 #include "control/trajectory/trajectory_editor.hpp"
 #include "firmware/controller/controller_config.hpp"
+#include "firmware/controller/joint_command.hpp"
+#include "firmware/controller/joint_history.hpp"
 #include "firmware/loop/phase_timer.hpp"
 
 namespace isc {
@@ -43,6 +45,7 @@ struct ControllerInputs {
   JointVector qCamera = JointVector::Zero();        ///< measured (rad)
   bool visionNew = false;                           ///< a new, valid sample this tick
   Pose cTo, cTg;                                    ///< latest valid vision poses (camera frame)
+  double visionCaptureT = 0.0;                      ///< s, on t's time base: when cTo, cTg were captured
   bool visionUsable = false;                        ///< cTo, cTg hold a valid (possibly old) sample
   ControllerPermissions allow;
 };
@@ -119,6 +122,7 @@ class SharedController {
 
   ControllerPhase phase_ = ControllerPhase::kWaitingForVision;
   bool haveEstimate_ = false;
+  JointHistory gripperHistory_;  ///< q of the last ticks: vision meets the arm of its capture time
   Pose baseToObject_;
   Pose target_;  ///< latest accepted vision measurement of bT_o
   Pose gripTarget_;  ///< the commanded gripper pose in the object frame, oT_g(u): what the arm is driven to
@@ -126,8 +130,7 @@ class SharedController {
   int consecutiveJumps_ = 0;
   static constexpr int kResyncAfter = 10;
   MasterVector yPrev_ = MasterVector::Zero();
-  JointVector qCommand_ = JointVector::Zero();
-  JointVector qdotCommand_ = JointVector::Zero();
+  JointCommandState command_;  ///< the gripper arm's joint command
   JointVector qCameraCommand_ = JointVector::Zero();
   Vec3 lastGripperPosition_ = Vec3::Zero();  ///< base frame, for the camera's feed-forward
   Vec3 gripperVelocity_ = Vec3::Zero();

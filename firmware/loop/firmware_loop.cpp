@@ -156,6 +156,7 @@ void FirmwareLoop::controllerInputs(const Readings& in, const SafetyDecision& de
   ci.visionUsable = haveCommand_ && visionUsable_ && in.visionAge <= config_.safety.visionFreezeAfter;
   ci.cTo = cTo_;
   ci.cTg = cTg_;
+  ci.visionCaptureT = lastCapture_ - startTime_;
   ci.allow = haveCommand_ ? decision.allow : ControllerPermissions{false, false, false};
 }
 
