@@ -52,6 +52,10 @@ struct LinkCounters {
   std::uint64_t otherSession = 0;  ///< another session while the current one is alive
   std::uint64_t restarts = 0;      ///< resynchronisations after a silence (a restarted sender)
   std::uint64_t badValue = 0;  ///< payload decodes to non-finite or out-of-range values
+  /// badValue split by the protocol's reason, for links whose payload names one (the index is
+  /// the protocol's enum, e.g. virtuose::wire::CommandReject; reasons beyond the last slot
+  /// land in it). All zero on links without a classifier.
+  std::array<std::uint64_t, 16> badValueByReason{};
   std::uint64_t receiveErrors = 0;
   std::uint64_t floods = 0;    ///< polls that reached maxDatagramsPerTick
   std::uint64_t sent = 0;
@@ -69,11 +73,13 @@ template <class Payload>
 class DatagramLink {
  public:
   using Decoder = bool (*)(const std::uint8_t* payload, Payload& out) noexcept;
+  /// Why decode refused a payload (the protocol's reason code); called only on a refusal.
+  using Classifier = std::uint8_t (*)(const std::uint8_t* payload) noexcept;
 
   /// Throws std::invalid_argument for a bad configuration, std::runtime_error when the
   /// socket cannot be opened (start-up only).
   DatagramLink(const UdpLinkConfig& config, const hal::Clock& clock, datagram::FrameSpec rx, datagram::FrameSpec tx,
-               Decoder decode)
+               Decoder decode, Classifier classify = nullptr)
       : config_(config),
         clock_(clock),
         socket_(config.localAddress, config.localPort,
@@ -82,6 +88,7 @@ class DatagramLink {
         rx_(rx),
         tx_(tx),
         decode_(decode),
+        classify_(classify),
         acceptor_(config.linkTimeout, config.maxSequenceJump),
         session_(newSessionId()) {
     if (!(config.linkTimeout > 0.0) || config.maxDatagramsPerTick < 1 || config.peerPort == 0 ||
@@ -95,30 +102,42 @@ class DatagramLink {
 
   /// Drains at most maxDatagramsPerTick datagrams; true if a new payload was accepted.
   bool poll() noexcept {
-    bool fresh = false;
     const double now = clock_.now();
     int taken = 0;
+    int fresh = 0;
     for (; taken < config_.maxDatagramsPerTick; ++taken) {
       std::size_t size = 0;
-      sockaddr_in from{};
-      const auto r = socket_.receive(buffer_.data(), buffer_.size(), size, from);
-      if (r == UdpSocket::Receive::empty) break;
-      if (r == UdpSocket::Receive::error) {
-        ++counters_.receiveErrors;
-        break;
-      }
-      if (offer(buffer_.data(), size, sameEndpoint(from, peer_), now)) {
-        if (fresh) ++counters_.superseded;
-        fresh = true;
-      }
+      bool fromPeer = false;
+      const auto r = take(buffer_.data(), size, fromPeer);
+      if (r != UdpSocket::Receive::datagram) break;
+      if (offer(buffer_.data(), size, fromPeer, now)) ++fresh;
     }
-    flooded_ = taken >= config_.maxDatagramsPerTick;
+    settle(fresh, taken >= config_.maxDatagramsPerTick, now);
+    return fresh > 0;
+  }
+
+  /// poll()'s pieces, for a device end that stands a simulated network between the socket
+  /// and the link (isc-cell's wire faults, drivers/sim/datagram_delay_line.hpp): take() reads
+  /// one datagram (out: kMaxDatagramSize bytes; size its real length), offer() judges it,
+  /// settle() ends the poll (fresh: how many offer() took, the newest applied and the others
+  /// superseded; flooded: the per-tick cap was reached).
+  UdpSocket::Receive take(std::uint8_t* out, std::size_t& size, bool& fromPeer) noexcept {
+    sockaddr_in from{};
+    const auto r = socket_.receive(out, datagram::kMaxDatagramSize, size, from);
+    if (r == UdpSocket::Receive::error) ++counters_.receiveErrors;
+    fromPeer = r == UdpSocket::Receive::datagram && sameEndpoint(from, peer_);
+    return r;
+  }
+  void settle(int fresh, bool flooded, double now) noexcept {
+    flooded_ = flooded;
     if (flooded_) ++counters_.floods;
-    if (fresh) ++counters_.accepted;
+    if (fresh > 0) {
+      ++counters_.accepted;
+      counters_.superseded += static_cast<std::uint64_t>(fresh - 1);
+    }
     const bool up = acceptor_.up(now);
     if (wasUp_ && !up) ++counters_.linkLostEvents;
     wasUp_ = up;
-    return fresh;
   }
 
   /// One received datagram (`size` bytes, of which at most kMaxDatagramSize at data) from the
@@ -140,6 +159,11 @@ class DatagramLink {
     Payload p{};
     if (!decode_(data + datagram::kHeaderSize, p)) {
       ++counters_.badValue;
+      if (classify_ != nullptr) {
+        const std::size_t reason = classify_(data + datagram::kHeaderSize);
+        const std::size_t last = counters_.badValueByReason.size() - 1;
+        ++counters_.badValueByReason[reason < last ? reason : last];
+      }
       return false;
     }
     const LinkAcceptor::Verdict v = acceptor_.offer(h.session, h.sequence, now);
@@ -158,6 +182,11 @@ class DatagramLink {
   /// the newest accepted datagram's send time so the peer can measure the round trip.
   bool send(const std::uint8_t* payload) noexcept {
     std::array<std::uint8_t, datagram::kMaxDatagramSize> out{};
+    return sendEncoded(out.data(), encode(payload, out.data()));
+  }
+  /// send()'s pieces: the datagram as it would go now (out: kMaxDatagramSize bytes; returns its
+  /// size), and sending encoded bytes to the peer (counted as send() counts).
+  std::size_t encode(const std::uint8_t* payload, std::uint8_t* out) noexcept {
     const double t = clock_.now();
     datagram::Header h;
     h.sequence = ++txSequence_;
@@ -169,8 +198,11 @@ class DatagramLink {
       h.echoHoldNs = hold <= 0.0 ? 0u : hold >= 4.0 ? 0xFFFFFFFFu : static_cast<std::uint32_t>(hold * 1e9);
     }
     const datagram::Key* key = config_.key ? &*config_.key : nullptr;
-    datagram::encodeFrame(tx_, h, payload, out.data(), key);
-    if (!socket_.sendTo(peer_, out.data(), tx_.datagramSize(key != nullptr))) {
+    datagram::encodeFrame(tx_, h, payload, out, key);
+    return tx_.datagramSize(key != nullptr);
+  }
+  bool sendEncoded(const std::uint8_t* data, std::size_t size) noexcept {
+    if (!socket_.sendTo(peer_, data, size)) {
       ++counters_.sendErrors;
       return false;
     }
@@ -213,6 +245,7 @@ class DatagramLink {
   datagram::FrameSpec rx_;
   datagram::FrameSpec tx_;
   Decoder decode_;
+  Classifier classify_;
   LinkAcceptor acceptor_;
   std::uint32_t session_;
   // One byte more than any valid datagram would not do: MSG_TRUNC reports the real size.

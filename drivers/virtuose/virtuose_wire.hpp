@@ -25,14 +25,59 @@ struct [[gnu::packed]] StatePayload {
 };
 static_assert(sizeof(StatePayload) == 72);
 
-/// PC → device, 1 kHz.
-struct [[gnu::packed]] CommandPayload {
-  double force[4];      ///< N, N, N, Nm
-  std::uint32_t flags;  ///< bit 0: forces enabled (0: the device applies zero force)
-  std::uint32_t reserved;
+/// What the device end does with a command (docs/haptics.md, "What runs where").
+enum CommandMode : std::uint8_t {
+  kModeForce = 0,     ///< apply `force` as sent (the coupling computed in the firmware)
+  kModeCoupling = 1,  ///< render eq. (17) with PSPM on the device's own samples, towards `setPoint`
 };
-static_assert(sizeof(CommandPayload) == 40);
+
+/// PC → device, 1 kHz. Command format 2 (format 1 was the 40-byte force-only payload, refused
+/// by its size): the force mode is format 1's fields; the coupling mode adds the set-point and
+/// the whole law, in every datagram, so any one datagram that arrives is enough to render it
+/// and no state has to survive a loss (docs/haptics.md, "The wire").
+struct [[gnu::packed]] CommandPayload {
+  double force[4];        ///< N, N, N, Nm (force mode; 0 in coupling mode)
+  std::uint32_t flags;    ///< bit 0: forces enabled (0: the device applies zero force)
+  std::uint8_t mode;      ///< CommandMode
+  std::uint8_t reserved[3];  ///< 0
+  // Coupling mode only (all 0 in force mode):
+  double setPoint[4];     ///< ψ = K_M⁻¹ f (m, m, m, rad)
+  double stiffness[4];    ///< K_M, diagonal (N/m ×3, N·m/rad)
+  double damping[4];      ///< B_M, diagonal (N·s/m ×3, N·m·s/rad)
+  double maxForce[4];     ///< τ_max: the coupling's clamp (N ×3, N·m)
+  double maxEnergy;       ///< E_max: the reservoir's cap (J)
+  double initialEnergy;   ///< E(0): the reservoir the device starts with (J), ≤ maxEnergy
+};
+static_assert(sizeof(CommandPayload) == 184);
 inline constexpr std::uint32_t kFlagForcesEnabled = 1u << 0;
+
+/// The ranges a coupling-mode command is checked against: the firmware's declared ranges of
+/// the same parameters ([haptics] stiffness, damping, max_force; [pspm] max_energy_j,
+/// initial_energy_j; tests/drivers/virtuose/virtuose_coupling_test.cpp holds them equal), and
+/// a set-point bound far outside any handle's reach (a larger one is a corrupt datagram).
+inline constexpr double kMinStiffness = 1e-6, kMaxStiffness = 1e5;
+inline constexpr double kMinDamping = 1e-6, kMaxDamping = 1e3;
+inline constexpr double kMinMaxForce = 1e-3, kMaxMaxForce = 100.0;
+inline constexpr double kMaxEnergy = 100.0;
+inline constexpr double kMaxSetPoint = 10.0;  ///< |ψ_i| (m, rad)
+
+/// Why a command payload was refused (counted per reason at the device end).
+enum class CommandReject : std::uint8_t {
+  none = 0,
+  nonFiniteForce,
+  unknownFlags,
+  unknownMode,
+  reservedNotZero,
+  couplingFieldsInForceMode,  ///< force mode with any coupling field non-zero
+  setPoint,                   ///< non-finite or beyond kMaxSetPoint
+  stiffness,
+  damping,
+  maxForce,
+  maxEnergy,
+  initialEnergy,              ///< non-finite, negative or above maxEnergy
+  count
+};
+const char* toString(CommandReject r) noexcept;
 
 inline constexpr datagram::FrameSpec kStateFrame{kMagic, kState, sizeof(StatePayload)};
 inline constexpr datagram::FrameSpec kCommandFrame{kMagic, kCommand, sizeof(CommandPayload)};
@@ -41,7 +86,11 @@ void encodeState(const StatePayload& s, std::uint8_t* out) noexcept;
 /// False for non-finite values, unknown button bits or an unknown status.
 bool decodeState(const std::uint8_t* in, StatePayload& s) noexcept;
 void encodeCommand(const CommandPayload& c, std::uint8_t* out) noexcept;
-/// False for non-finite forces or unknown flags.
+/// Decodes every field and checks them (checkCommand); false unless none.
 bool decodeCommand(const std::uint8_t* in, CommandPayload& c) noexcept;
+/// The first reason the decoded command is refused, in the order of the enum; none if valid.
+CommandReject checkCommand(const CommandPayload& c) noexcept;
+/// decodeCommand's verdict as a reason (DatagramLink's per-reason counter).
+std::uint8_t classifyCommand(const std::uint8_t* in) noexcept;
 
 }  // namespace isc::drivers::virtuose::wire

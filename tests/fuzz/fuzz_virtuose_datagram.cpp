@@ -23,14 +23,26 @@ struct VirtuoseCodec {
     return a.buttons == b.buttons && a.deviceStatus == b.deviceStatus;
   }
   static bool sameCommand(const Command& a, const Command& b) {
+    using isc::fuzz::sameBits;
     for (int i = 0; i < 4; ++i) {
-      if (!isc::fuzz::sameBits(a.force[i], b.force[i])) return false;
+      if (!sameBits(a.force[i], b.force[i]) || !sameBits(a.setPoint[i], b.setPoint[i]) ||
+          !sameBits(a.stiffness[i], b.stiffness[i]) || !sameBits(a.damping[i], b.damping[i]) ||
+          !sameBits(a.maxForce[i], b.maxForce[i]))
+        return false;
     }
-    return a.flags == b.flags;
+    return a.flags == b.flags && a.mode == b.mode && sameBits(a.maxEnergy, b.maxEnergy) &&
+           sameBits(a.initialEnergy, b.initialEnergy);
   }
 };
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // The command's reason agrees with its verdict on any payload (the device end counts it).
+  if (size >= 1 + sizeof(vw::CommandPayload)) {
+    vw::CommandPayload c{};
+    const bool ok = vw::decodeCommand(data + 1, c);
+    ISC_FUZZ_CHECK(ok == (vw::classifyCommand(data + 1) == 0));
+    ISC_FUZZ_CHECK(vw::classifyCommand(data + 1) < static_cast<std::uint8_t>(vw::CommandReject::count));
+  }
   return isc::fuzz::fuzzDatagram<VirtuoseCodec>(data, size);
 }

@@ -72,6 +72,25 @@ void virtuoseSeeds(const fs::path& dir) {
   const Bytes command = frame(vw::kCommandFrame, 7, pc);
   write(dir, "state_valid", withMode(0, state));
   write(dir, "command_valid", withMode(0, command));
+  // The coupling mode (command format 2): the set-point and the law, then one field spoiled.
+  vw::CommandPayload k{};
+  k.mode = vw::kModeCoupling;
+  k.flags = vw::kFlagForcesEnabled;
+  for (int i = 0; i < 4; ++i) {
+    k.setPoint[i] = 0.01 * i;
+    k.stiffness[i] = 150.0;
+    k.damping[i] = 5.0;
+    k.maxForce[i] = 30.0;
+  }
+  k.maxEnergy = 0.5;
+  k.initialEnergy = 0.05;
+  Bytes pk(sizeof k);
+  vw::encodeCommand(k, pk.data());
+  write(dir, "command_coupling_valid", withMode(0, frame(vw::kCommandFrame, 8, pk)));
+  write(dir, "command_coupling_repair", withMode(3, frame(vw::kCommandFrame, 8, pk)));
+  k.initialEnergy = 0.6;  // above E_max
+  vw::encodeCommand(k, pk.data());
+  write(dir, "command_coupling_bad_energy", withMode(3, frame(vw::kCommandFrame, 9, pk)));
   write(dir, "state_repair", withMode(2, state));
   write(dir, "command_repair", withMode(3, command));
   Bytes badCrc = state;
