@@ -67,6 +67,7 @@ if(ISC_BUILD_TESTS)
     drivers/sim/inprocess_can_transport_test.cpp
     drivers/sim/sim_cell_test.cpp
     drivers/sim/sim_devices_test.cpp
+    drivers/virtuose/virtuose_coupling_test.cpp
     drivers/virtuose/virtuose_link_test.cpp
     drivers/vision_shm/vision_shm_test.cpp
     drivers/vision_shm/vision_sim_tool_test.cpp)
@@ -243,7 +244,7 @@ if(ISC_BUILD_TESTS)
            COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/run_bench_test.py ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR})
   set_tests_properties(Bench.AShortScenarioThroughTheRealDrivers PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
-  foreach(case sigterm kill cellstop estop drive_fault heartbeat_loss)
+  foreach(case sigterm kill cellstop estop drive_fault heartbeat_loss haptic_delay)
     add_test(NAME Bench.Fault.${case}
              COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/bench_faults_test.py ${PROJECT_SOURCE_DIR}
                      ${PROJECT_BINARY_DIR} ${case})

@@ -20,6 +20,15 @@ class DeviceCoupling {
   /// the coupling's.
   DeviceCoupling(const MasterCouplingParameters& coupling, const PspmParameters& pspm);
 
+  /// The device end's own switch, the same for every device end (the simulated cell, the
+  /// gateway's stand-in, the VirtuoseAPI backend): forces only while the newest command
+  /// enabled them, it was received within the link timeout (fresh), and the device's own
+  /// deadman is held. Whatever the firmware last sent, a silent link or a released handle
+  /// applies nothing.
+  static constexpr bool enabledAtDevice(bool commandFresh, bool forcesEnabled, bool deadman) noexcept {
+    return commandFresh && forcesEnabled && deadman;
+  }
+
   /// Starts disabled at y_0 with the reservoir at E(0) = pspm.E_0.
   void reset(const MasterVector& y_0) noexcept;
 
@@ -33,6 +42,7 @@ class DeviceCoupling {
   double reservoir() const noexcept { return pspm_.reservoir(); }
   bool active() const noexcept { return active_; }
   const PspmModulator& pspm() const noexcept { return pspm_; }
+  const MasterCoupling& law() const noexcept { return coupling_; }
 
  private:
   MasterCoupling coupling_;

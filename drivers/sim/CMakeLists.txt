@@ -9,6 +9,7 @@ add_library(isc_sim STATIC
   sim_cell.cpp
   scripted_hand.cpp
   virtuose_device_simulator.cpp
+  datagram_delay_line.cpp
   cia402_sim_node.cpp
   inprocess_can_transport.cpp
   joint_udp_drive_simulator.cpp)

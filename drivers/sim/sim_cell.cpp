@@ -124,7 +124,7 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   if (p_.couplingAtDevice) {
     // The coupling on the device's own sample y_k, from the newest set-point received; the
     // device's deadman and its command watchdog switch it off locally.
-    const bool enabled = fresh && deviceCommand_.forcesEnabled && hand_.deadman(t);
+    const bool enabled = DeviceCoupling::enabledAtDevice(fresh, deviceCommand_.forcesEnabled, hand_.deadman(t));
     tau = deviceCoupling_.step(y_, deviceCommand_.setPoint, enabled);
     sample_.psiBar = deviceCoupling_.psiBar();
     sample_.reservoir = deviceCoupling_.reservoir();

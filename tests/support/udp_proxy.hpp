@@ -69,6 +69,8 @@ class UdpProxy {
   }
   /// Sends raw bytes to the driver from the peer address it trusts.
   void injectToDriver(const std::uint8_t* data, std::size_t size) { driverSide_.sendTo(driver_, data, size); }
+  /// Sends raw bytes to the device from the peer address it trusts.
+  void injectToDevice(const std::uint8_t* data, std::size_t size) { deviceSide_.sendTo(device_, data, size); }
 
  private:
   void handleFromDevice(std::size_t n) {
