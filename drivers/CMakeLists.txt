@@ -42,7 +42,9 @@ if(ISC_WITH_VIRTUOSE_API)
     message(STATUS "isc: VirtuoseAPI found in ${VIRTUOSE_API_INCLUDE_DIR}: building VirtuoseApiDevice")
     target_sources(isc_drivers PRIVATE virtuose/virtuose_api_device.cpp)
     target_include_directories(isc_drivers SYSTEM PRIVATE ${VIRTUOSE_API_INCLUDE_DIR})
-    target_link_libraries(isc_drivers PRIVATE ${VIRTUOSE_API_LIBRARY})
+    # With the coupling at the device the backend renders eq. (17) with PSPM itself
+    # (DeviceCoupling, docs/haptics.md): the one driver that needs the control library.
+    target_link_libraries(isc_drivers PRIVATE ${VIRTUOSE_API_LIBRARY} isc::control)
     target_compile_definitions(isc_drivers PUBLIC ISC_HAVE_VIRTUOSE_API=1)
     set(ISC_HAVE_VIRTUOSE_API ON PARENT_SCOPE)  # the config parser (isc_firmware) accepts the backend
   else()

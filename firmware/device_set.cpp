@@ -10,7 +10,7 @@
 namespace isc {
 
 std::unique_ptr<DeviceSet> openDevices(const SystemConfig& config) {
-  if (config.hal == "hardware") return std::make_unique<HardwareDevices>(config.hardware);
+  if (config.hal == "hardware") return std::make_unique<HardwareDevices>(config.hardware, config.controller);
 #ifdef ISC_WITH_SIM
   return openSimulatedCell(config);
 #else

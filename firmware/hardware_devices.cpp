@@ -1,5 +1,7 @@
 #include "firmware/hardware_devices.hpp"
 
+#include <algorithm>
+
 #include <grp.h>
 #include <pwd.h>
 
@@ -157,7 +159,8 @@ struct HardwareDevices::Impl {
   std::unique_ptr<drivers::VisionShmReader> vision;
 };
 
-HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make_unique<Impl>()) {
+HardwareDevices::HardwareDevices(const HardwareConfig& config, const ControllerConfig& controller)
+    : impl_(std::make_unique<Impl>()) {
   if (config.hapticBackend == "virtuose_api") {
 #ifdef ISC_HAVE_VIRTUOSE_API
     drivers::VirtuoseApiConfig a;
@@ -165,6 +168,9 @@ HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make
     a.timeStep = 0.001;
     a.maxForce = config.maxForce;
     a.maxTorque = config.maxTorque;
+    a.couplingAtDevice = controller.couplingAtDevice;
+    a.coupling = controller.master;
+    a.pspm = controller.pspm;  // K_M, B_M the coupling's, T the tick = the API's time step
     impl_->haptic = std::make_unique<drivers::VirtuoseApiDevice>(a, impl_->clock);
 #else
     // The config parser refuses it already in such a build; a second guard, not a path.
@@ -175,6 +181,18 @@ HardwareDevices::HardwareDevices(const HardwareConfig& config) : impl_(std::make
     v.link = link(config.haptic);
     v.maxForce = config.maxForce;
     v.maxTorque = config.maxTorque;
+    if (controller.couplingAtDevice) {
+      // The gateway renders the coupling with these, sent in every command (docs/protocols.md);
+      // its clamp is the tighter of the coupling's and the driver's force limits.
+      v.coupling.atDevice = true;
+      v.coupling.stiffness = controller.master.K_M;
+      v.coupling.damping = controller.master.B_M;
+      for (int i = 0; i < hal::kHapticDofs; ++i) {
+        v.coupling.maxForce[i] = std::min(controller.master.tau_max[i], i < 3 ? config.maxForce : config.maxTorque);
+      }
+      v.coupling.maxEnergy = controller.pspm.E_max;
+      v.coupling.initialEnergy = controller.pspm.E_0;
+    }
     impl_->haptic = std::make_unique<drivers::VirtuoseUdpDevice>(v, impl_->clock);
   }
   impl_->gripper = std::make_unique<ArmBus>(config.gripperArm, impl_->clock);

@@ -12,7 +12,9 @@ namespace isc {
 
 class HardwareDevices final : public DeviceSet {
  public:
-  explicit HardwareDevices(const HardwareConfig& config);
+  /// controller: where the haptic coupling runs and its parameters ([haptics] coupling =
+  /// "device": the Virtuose backend makes its device end render it, docs/haptics.md).
+  HardwareDevices(const HardwareConfig& config, const ControllerConfig& controller);
   ~HardwareDevices() override;
   HardwareDevices(const HardwareDevices&) = delete;
   HardwareDevices& operator=(const HardwareDevices&) = delete;

@@ -27,6 +27,8 @@ VirtContext vc(void* p) {
 
 VirtuoseApiDevice::VirtuoseApiDevice(const VirtuoseApiConfig& config, const hal::Clock& clock)
     : config_(config), clock_(clock) {
+  // Before the device is opened: a bad coupling is a configuration error, not a powered handle.
+  if (config.couplingAtDevice) deviceCoupling_.emplace(config.coupling, config.pspm);
   VirtContext c = virtOpen(config.address.c_str());
   if (c == nullptr) fail(nullptr, "virtOpen(" + config.address + ")");
   context_ = c;
@@ -58,6 +60,7 @@ hal::HapticState VirtuoseApiDevice::read() noexcept {
   if (virtGetPosition(c, pose) != 0 || virtGetSpeed(c, speed) != 0 || virtGetDeadMan(c, &deadman) != 0 ||
       virtGetEmergencyStop(c, &estop) != 0) {
     s.status = hal::HapticLinkStatus::linkLost;
+    sampleValid_ = false;  // the coupling renders nothing on a sample it does not have
     return s;
   }
   virtGetError(c, &error);
@@ -81,6 +84,9 @@ hal::HapticState VirtuoseApiDevice::read() noexcept {
   s.velocity[3] = speed[5];
   s.buttons.deadman = deadman != 0;
   s.buttons.estop = estop != 0;
+  for (int i = 0; i < 4; ++i) sampled_[static_cast<std::size_t>(i)] = s.position[i];
+  sampleValid_ = s.position.allFinite();
+  deadman_ = s.buttons.deadman && !s.buttons.estop;
   s.sequence = ++reads_;
   s.status = error != 0 ? hal::HapticLinkStatus::fault : hal::HapticLinkStatus::ok;
   return s;
@@ -88,15 +94,25 @@ hal::HapticState VirtuoseApiDevice::read() noexcept {
 
 hal::HapticWriteResult VirtuoseApiDevice::write(const hal::HapticCommand& command) noexcept {
   if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
+  hal::HapticVector force = command.force;
+  if (deviceCoupling_) {
+    if (!command.setPoint.allFinite()) return hal::HapticWriteResult::rejected;
+    const MasterVector y(sampled_[0], sampled_[1], sampled_[2], sampled_[3]);
+    // Same process, same tick: the command is always fresh; the sample must be this tick's.
+    const bool enabled = DeviceCoupling::enabledAtDevice(sampleValid_, command.forcesEnabled, deadman_);
+    force = deviceCoupling_->step(y, command.setPoint, enabled);
+  } else if (!command.forcesEnabled) {
+    force.setZero();
+  }
   float wrench[6] = {};
   for (int i = 0; i < 3; ++i) {
-    wrench[i] = static_cast<float>(std::clamp(command.force[i], -config_.maxForce, config_.maxForce));
+    wrench[i] = static_cast<float>(std::clamp(force[i], -config_.maxForce, config_.maxForce));
   }
   for (std::size_t i = 0; i < 2; ++i) {  // software hold of the two unused rotations
     const double tau = -config_.holdStiffness * heldAngles_[i] - config_.holdDamping * heldRates_[i];
     wrench[3 + i] = static_cast<float>(std::clamp(tau, -config_.maxTorque, config_.maxTorque));
   }
-  wrench[5] = static_cast<float>(std::clamp(command.force[3], -config_.maxTorque, config_.maxTorque));
+  wrench[5] = static_cast<float>(std::clamp(force[3], -config_.maxTorque, config_.maxTorque));
   return virtSetForce(vc(context_), wrench) == 0 ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
 }
 

@@ -334,15 +334,10 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   check(r, "camera_servo", [&] { return cc.cameraServo.validate(); });
   check(r, "pspm", [&] { return cc.pspm.validate(); });
   check(r, "costs", [&] { return cc.costs.validate(); });
-  // docs/haptics.md: the device end must render the coupling for it to run there, which only
-  // the simulated cell does so far; computed in the firmware, the coupling is passive only
-  // while the round trip stays within the firmware's bound for it (enforced on the cell).
-  check(r, "haptics", [&] {
-    return cell && cc.couplingAtDevice
-               ? std::string("coupling: \"device\" needs a device end that renders the coupling, and neither the "
-                             "Virtuose UDP link nor the API backend does yet (docs/haptics.md); use \"firmware\"")
-               : std::string();
-  });
+  // docs/haptics.md: every haptic device end renders the coupling with "device" (the simulated
+  // cell, the Virtuose gateway over the UDP command's coupling mode, the VirtuoseAPI backend);
+  // computed in the firmware, the coupling is passive only while the round trip stays within
+  // the firmware's bound for it (enforced on the cell).
   check(r, "safety", [&] {
     // On the cell only: the simulated cell may study the firmware's coupling over a longer one.
     return cell && !cc.couplingAtDevice && c.safety.maxHapticRoundTrip > kMaxFirmwareCouplingRoundTrip + 1e-12

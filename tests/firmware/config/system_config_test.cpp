@@ -135,8 +135,8 @@ TEST(ConfigFile, OnlyARegularFileWithSettingsIsAConfig) {
 std::string cellConfig() {
   std::string text = shippedSim();
   text.replace(text.find("\nhal = \"sim\""), 12, "\nhal = \"hardware\"");
-  // No device end renders the coupling on the cell yet: it stays in the firmware, with its
-  // short round-trip bound (docs/haptics.md).
+  // The coupling in the firmware, with its short round-trip bound (docs/haptics.md): the mode a
+  // cell whose gateway speaks only the force mode keeps.
   text.replace(text.find("coupling = \"device\""), 19, "coupling = \"firmware\"");
   const std::string roundTrip = "max_haptic_round_trip_ms = 250";
   text.replace(text.find(roundTrip), roundTrip.size(), "max_haptic_round_trip_ms = 20");
@@ -204,9 +204,10 @@ TEST(CellConfig, ACompleteCellConfigLoads) {
   EXPECT_EQ(c.hardware.haptic.localAddress, "127.0.0.1");
 }
 
-/// GIVEN the cell WHEN the coupling is asked at the device, or in the firmware with a round trip
-/// beyond 20 ms THEN the error names the key (docs/haptics.md); in simulation both load.
-TEST(CellConfig, TheCouplingAtTheDeviceAndALongRoundTripForTheFirmwaresAreRefusedOnTheCell) {
+/// GIVEN the cell WHEN the coupling is asked in the firmware with a round trip beyond 20 ms THEN
+/// the error names the key (docs/haptics.md); at the device (every device end renders it) the
+/// cell loads with the simulated configs' 250 ms; in simulation both load.
+TEST(CellConfig, ALongRoundTripIsRefusedOnTheCellOnlyWithTheCouplingInTheFirmware) {
   auto errorOf = [](const std::string& text) {
     try {
       (void)parseSystemConfig(text, "cell.toml", ".");
@@ -217,7 +218,9 @@ TEST(CellConfig, TheCouplingAtTheDeviceAndALongRoundTripForTheFirmwaresAreRefuse
   };
   std::string device = cellConfig();
   device.replace(device.find("coupling = \"firmware\""), 21, "coupling = \"device\"");
-  EXPECT_NE(errorOf(device).find("haptics.coupling"), std::string::npos) << errorOf(device);
+  device.replace(device.find("max_haptic_round_trip_ms = 20"), 29, "max_haptic_round_trip_ms = 250");
+  EXPECT_EQ(errorOf(device), "");
+  EXPECT_TRUE(parseSystemConfig(device, "cell.toml", ".").controller.couplingAtDevice);
   std::string longTrip = cellConfig();
   longTrip.replace(longTrip.find("max_haptic_round_trip_ms = 20"), 29, "max_haptic_round_trip_ms = 21");
   EXPECT_NE(errorOf(longTrip).find("safety.max_haptic_round_trip_ms"), std::string::npos) << errorOf(longTrip);
