@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace isc::drivers {
 
@@ -15,6 +16,32 @@ VirtuoseUdpDevice::VirtuoseUdpDevice(const VirtuoseUdpConfig& config, const hal:
       !std::isfinite(config.maxTorque)) {
     throw std::invalid_argument("VirtuoseUdpDevice: maxForce and maxTorque must be finite and > 0");
   }
+  if (config.coupling.atDevice) {
+    // The device end refuses a datagram out of these ranges (every one, and silently for the
+    // operator): refuse the configuration at start-up instead.
+    w::CommandPayload probe = couplingPayload(hal::HapticVector::Zero(), false);
+    if (const w::CommandReject r = w::checkCommand(probe); r != w::CommandReject::none) {
+      throw std::invalid_argument(std::string("VirtuoseUdpDevice: the coupling's parameters are out of the wire's "
+                                              "range (") + w::toString(r) + ")");
+    }
+  }
+}
+
+virtuose::wire::CommandPayload VirtuoseUdpDevice::couplingPayload(const hal::HapticVector& setPoint,
+                                                                  bool armed) const noexcept {
+  const VirtuoseDeviceCoupling& k = config_.coupling;
+  w::CommandPayload c{};
+  c.mode = w::kModeCoupling;
+  c.flags = armed ? w::kFlagForcesEnabled : 0u;
+  for (int i = 0; i < hal::kHapticDofs; ++i) {
+    c.setPoint[i] = std::clamp(setPoint[i], -w::kMaxSetPoint, w::kMaxSetPoint);
+    c.stiffness[i] = k.stiffness[i];
+    c.damping[i] = k.damping[i];
+    c.maxForce[i] = k.maxForce[i];
+  }
+  c.maxEnergy = k.maxEnergy;
+  c.initialEnergy = k.initialEnergy;
+  return c;
 }
 
 hal::HapticState VirtuoseUdpDevice::read() noexcept {
@@ -41,13 +68,18 @@ hal::HapticWriteResult VirtuoseUdpDevice::write(const hal::HapticCommand& comman
   if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
   const bool armed = command.forcesEnabled && link_.linkUp() && (link_.latest().buttons & w::kButtonDeadman) != 0 &&
                      (link_.latest().buttons & w::kButtonEstop) == 0;
+  std::array<std::uint8_t, sizeof(w::CommandPayload)> bytes{};
+  if (config_.coupling.atDevice) {
+    if (!command.setPoint.allFinite()) return hal::HapticWriteResult::rejected;
+    w::encodeCommand(couplingPayload(command.setPoint, armed), bytes.data());
+    return link_.send(bytes.data()) ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
+  }
   w::CommandPayload c{};
   for (int i = 0; i < hal::kHapticDofs; ++i) {
     const double bound = i < 3 ? config_.maxForce : config_.maxTorque;
     c.force[i] = armed ? std::clamp(command.force[i], -bound, bound) : 0.0;  // disabled means zero, twice over
   }
   c.flags = armed ? w::kFlagForcesEnabled : 0u;
-  std::array<std::uint8_t, sizeof(w::CommandPayload)> bytes{};
   w::encodeCommand(c, bytes.data());
   return link_.send(bytes.data()) ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
 }
