@@ -43,7 +43,12 @@ SharedController::SharedController(const ControllerConfig& config)
       pspm_(config_.pspm),
       editor_(config_.trajectory),
       along_(config_.trajectory),
-      trajectory_(config_.trajectory.controlPointCount) {}
+      trajectory_(config_.trajectory.controlPointCount) {
+  // The reservoir holds E(0) from the start: until the first valid measurement resets the
+  // controller (on the bench the CAN drives report a few ticks late, and step() does no haptics
+  // while it waits for vision) the telemetry's `tank` must say so, not its default 0.
+  telemetry_.tank = pspm_.reservoir();
+}
 
 Pose SharedController::gripperPose(const JointVector& q) const noexcept {
   return flangePose(gripperArm_, q) * config_.corrector.flangeToGripper;
