@@ -77,6 +77,8 @@ const char* toString(BenchFaultKind kind) noexcept {
     case BenchFaultKind::estop: return "estop";
     case BenchFaultKind::visionFutureTimestamp: return "vision_future_timestamp";
     case BenchFaultKind::datagramLoss: return "datagram_loss";
+    case BenchFaultKind::hapticDelay: return "haptic_delay";
+    case BenchFaultKind::hapticLoss: return "haptic_loss";
   }
   return "unknown";
 }
@@ -110,13 +112,31 @@ struct BenchCell::CanSide final : CanFrameSink {
   std::array<int, hal::kJointsPerArm> lastNmt{};
 };
 
+namespace {
+
+/// The gateway renders the coupling (VirtuoseDeviceSimulator), so the cell's own device end
+/// applies what the gateway hands it: its forces, never a second coupling.
+SimCellParameters forcesFromTheGateway(SimCellParameters p) {
+  p.couplingAtDevice = false;
+  return p;
+}
+
+std::uint64_t wireSeed(const BenchCellConfig& c) {
+  for (const BenchFault& f : c.faults) {
+    if (f.kind == BenchFaultKind::hapticDelay || f.kind == BenchFaultKind::hapticLoss) return f.seed;
+  }
+  return c.seed;
+}
+
+}  // namespace
+
 BenchCell::BenchCell(const BenchCellConfig& config, const hal::Clock& clock, double start)
     : config_(config),
       clock_(clock),
       start_(start),
       hand_(config.hand, config.travel),
-      cell_(config.cell, hand_),
-      haptic_(config.haptic, clock),
+      cell_(forcesFromTheGateway(config.cell), hand_),
+      haptic_(config.haptic, clock, config.cell.period, wireSeed(config)),
       rng_(config.seed),
       faultActive_(config.faults.size(), false) {
   openArm(gripper_, config.gripperArm, SimCell::Arm::gripper, "gripper_arm");
@@ -141,6 +161,10 @@ BenchCell::BenchCell(const BenchCellConfig& config, const hal::Clock& clock, dou
       for (int j = 1; j <= 6; ++j) std::fprintf(csv_, ",%s_state%d", arm, j);
     }
     std::fprintf(csv_, "\n");
+    // isc-sim's device.csv columns (docs/simulation.md), every period: the same checker reads both.
+    device_ = create(config.outDir + "/device.csv");
+    std::fprintf(device_, "t,y_1,y_2,y_3,y_4,tau_1,tau_2,tau_3,tau_4,psibar_1,psibar_2,psibar_3,psibar_4,tank,W,"
+                          "command_fresh\n");
   }
 }
 
@@ -148,6 +172,7 @@ BenchCell::~BenchCell() {
   flush();
   if (events_file_ != nullptr) std::fclose(events_file_);
   if (csv_ != nullptr) std::fclose(csv_);
+  if (device_ != nullptr) std::fclose(device_);
   if (vision_ != nullptr) isc_vision_writer_close(vision_, 1);
 }
 
@@ -209,6 +234,24 @@ double BenchCell::lossFraction(double t) const noexcept {
   return loss;
 }
 
+void BenchCell::wireCondition(double t, WireCondition& down, WireCondition& up) const noexcept {
+  down = WireCondition{};
+  for (const BenchFault& f : config_.faults) {
+    if (!(t >= f.at && t < f.at + f.duration)) continue;
+    if (f.kind == BenchFaultKind::hapticDelay) {
+      down.delay = std::max(down.delay, f.delayDown);
+      up.delay = std::max(up.delay, f.delayUp);
+    } else if (f.kind == BenchFaultKind::hapticLoss) {
+      down.loss = std::max(down.loss, f.loss);
+    } else {
+      continue;
+    }
+    down.jitter = std::max(down.jitter, f.jitter);
+  }
+  up.jitter = down.jitter;
+  up.loss = down.loss;
+}
+
 void BenchCell::event(double t, const std::string& device, const std::string& what) {
   if (events_file_ == nullptr) return;
   const nlohmann::json line = {{"t", std::round(t * 1e6) / 1e6}, {"device", device}, {"event", what}};
@@ -234,17 +277,14 @@ bool BenchCell::tick(double t, int steps) {
   const double loss = lossFraction(t);
   auto lost = [&] { return loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < loss; };
 
-  // 1. Every wire in: the haptic command, the drives' frames and datagrams.
-  if (!linkLoss) {
-    haptic_.poll();
-    appliedForce_ = haptic_.appliedForce();
-  } else {
-    appliedForce_.setZero();  // the gateway hears nothing: the device applies nothing
-  }
-  hal::HapticCommand command;
-  command.force = appliedForce_;
-  command.forcesEnabled = true;  // appliedForce() is already zero unless the firmware enabled them
-  (void)cell_.haptic().write(command);
+  // 1. Every wire in: the haptic command (through the wire's delay and loss), the drives'
+  // frames and datagrams.
+  WireCondition down;
+  WireCondition up;
+  wireCondition(t, down, up);
+  haptic_.setWire(down, up);
+  if (!linkLoss) (void)haptic_.poll();
+  maxRoundTrip_ = std::max(maxRoundTrip_, haptic_.roundTrip());
   for (ArmEnd* end : {&gripper_, &camera_}) {
     if (end->bridge) {
       end->bridge->receiveCommands();
@@ -283,8 +323,21 @@ bool BenchCell::tick(double t, int steps) {
       recordNodeStates(*end, t - (steps - 1 - k) * dt);
       cell_.setExternalJoints(end->arm, canJoints(*end));
     }
+    // The device's own period: the gateway renders on the handle's sample now (the coupling
+    // at the device, or the firmware's force), and the cell applies it over the period. Cut
+    // off from the firmware (haptic_link_loss) it applies nothing.
+    const MasterVector y = cell_.devicePosition();
+    const bool deadman = hand_.deadman(cell_.time());
+    const hal::HapticVector& tau = haptic_.render(y, deadman && !linkLoss);
+    appliedForce_ = linkLoss ? hal::HapticVector::Zero() : tau;
+    couplingSeen_ = couplingSeen_ || haptic_.sample().coupling;
+    hal::HapticCommand command;
+    command.force = appliedForce_;
+    command.forcesEnabled = true;  // zero already unless the firmware enabled them
+    (void)cell_.haptic().write(command);
     cell_.advance(world);
     writeRow(t - (steps - 1 - k) * dt);
+    writeDeviceRow(t - (steps - 1 - k) * dt, y);
   }
 
   // 3. Every wire out: the drives' states, the device's state, the camera's poses.
@@ -386,6 +439,31 @@ void BenchCell::recordNodeStates(ArmEnd& end, double t) {
   }
 }
 
+void BenchCell::writeDeviceRow(double t, const MasterVector& y) {
+  if (device_ == nullptr) return;
+  const SimDeviceSample& d = cell_.deviceSample();
+  const VirtuoseDeviceSimulator::Sample& g = haptic_.sample();
+  char line[1024];
+  int n = std::snprintf(line, sizeof line, "%.17g", t);
+  auto put = [&](double v) {
+    if (n > 0 && static_cast<std::size_t>(n) < sizeof line) {
+      n += std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), ",%.17g", v == 0.0 ? 0.0 : v);
+    }
+  };
+  for (int i = 0; i < 4; ++i) put(y[i]);
+  for (int i = 0; i < 4; ++i) put(d.tau[i]);
+  for (int i = 0; i < 4; ++i) put(g.psiBar[i]);
+  put(g.reservoir);
+  put(d.work);
+  if (n <= 0 || static_cast<std::size_t>(n) >= sizeof line - 3) return;
+  line[n++] = ',';
+  line[n++] = g.commandFresh ? '1' : '0';
+  line[n++] = '\n';
+  if (std::fwrite(line, 1, static_cast<std::size_t>(n), device_) != static_cast<std::size_t>(n) && error_.empty()) {
+    error_ = config_.outDir + "/device.csv: write failed: " + std::strerror(errno);
+  }
+}
+
 void BenchCell::writeRow(double t) {
   if (csv_ == nullptr) return;
   char line[1024];
@@ -423,11 +501,16 @@ BenchCell::Truth BenchCell::truth() const noexcept {
   t.actuatorWork = cell_.actuatorWork();
   t.dissipated = cell_.dissipated();
   t.time = cell_.time();
+  t.couplingAtDevice = couplingSeen_;
+  t.commandsLostOnWire = haptic_.downLine().lost() + haptic_.downLine().overflowed();
+  t.statesLostOnWire = haptic_.upLine().lost() + haptic_.upLine().overflowed();
+  t.commandsRefused = haptic_.counters().badValue;
+  t.maxRoundTrip = maxRoundTrip_;
   return t;
 }
 
 bool BenchCell::flush() {
-  for (std::FILE* f : {events_file_, csv_}) {
+  for (std::FILE* f : {events_file_, csv_, device_}) {
     if (f != nullptr && std::fflush(f) != 0 && error_.empty()) {
       error_ = config_.outDir + ": write failed: " + std::strerror(errno);
     }

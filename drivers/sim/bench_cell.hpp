@@ -55,6 +55,8 @@ enum class BenchFaultKind : std::uint8_t {
   estop,                  ///< the device's e-stop button pressed
   visionFutureTimestamp,  ///< capture times stamped `offset` ahead of the clock
   datagramLoss,           ///< a fraction `loss` of every datagram the cell sends is dropped
+  hapticDelay,            ///< the haptic link's datagrams held `delayDown` / `delayUp` (+ jitter) on the wire
+  hapticLoss,             ///< a fraction `loss` of the haptic link's datagrams dropped, each way (+ jitter)
 };
 const char* toString(BenchFaultKind kind) noexcept;
 
@@ -62,8 +64,12 @@ struct BenchFault {
   double at = 0.0;        ///< s since isc-cell started
   double duration = 0.0;  ///< s
   BenchFaultKind kind = BenchFaultKind::visionDropout;
-  double loss = 0.0;      ///< datagramLoss: fraction in [0, 1]
+  double loss = 0.0;      ///< datagramLoss, hapticLoss: fraction in [0, 1]
   double offset = 0.5;    ///< visionFutureTimestamp: s ahead
+  double delayUp = 0.0;   ///< hapticDelay: s, device → PC (states)
+  double delayDown = 0.0; ///< hapticDelay: s, PC → device (commands)
+  double jitter = 0.0;    ///< hapticDelay, hapticLoss: s, uniform [0, jitter] more per datagram
+  std::uint64_t seed = 1; ///< hapticDelay, hapticLoss: the wire's draws (the first such fault's)
 };
 
 struct BenchCellConfig {
@@ -76,7 +82,7 @@ struct BenchCellConfig {
   std::string visionShm = "/isc_vision";
   std::string visionGroup;              ///< the segment's group ("" keeps the writer's)
   std::vector<BenchFault> faults;
-  std::string outDir;                   ///< cell_events.jsonl and cell.csv go here
+  std::string outDir;                   ///< cell_events.jsonl, cell.csv and device.csv go here
   std::uint64_t seed = 1;               ///< datagram loss draws
 };
 
@@ -107,6 +113,11 @@ class BenchCell {
     double actuatorWork = 0.0;  ///< J: the device's actuators on the hand (SimCell::actuatorWork)
     double dissipated = 0.0;    ///< J
     double time = 0.0;          ///< s of simulated world
+    bool couplingAtDevice = false;        ///< the gateway rendered the coupling (the commands' mode)
+    std::uint64_t commandsLostOnWire = 0; ///< haptic_loss: commands dropped before the gateway
+    std::uint64_t statesLostOnWire = 0;   ///< haptic_loss: states dropped after it
+    std::uint64_t commandsRefused = 0;    ///< commands the gateway refused for a bad value (every reason)
+    double maxRoundTrip = -1.0;           ///< s: the largest the gateway measured (< 0: none)
   };
   Truth truth() const noexcept;
 
@@ -134,6 +145,9 @@ class BenchCell {
   void recordArm(ArmEnd& end, double t);
   void recordNodeStates(ArmEnd& end, double t);  ///< CAN arms: each node's power state change, as an event
   void writeRow(double t);
+  void writeDeviceRow(double t, const MasterVector& y);
+  /// The haptic wire's condition at t, each way (haptic_delay, haptic_loss: the largest of each).
+  void wireCondition(double t, WireCondition& down, WireCondition& up) const noexcept;
   JointVector canJoints(const ArmEnd& end) const noexcept;
 
   BenchCellConfig config_;
@@ -147,6 +161,7 @@ class BenchCell {
   isc_vision_writer* vision_ = nullptr;
   std::FILE* events_file_ = nullptr;
   std::FILE* csv_ = nullptr;
+  std::FILE* device_ = nullptr;  // device.csv: the gateway's own samples of the haptic port
   std::mt19937_64 rng_;
   std::string error_;
   std::uint64_t rows_ = 0;
@@ -158,6 +173,8 @@ class BenchCell {
   bool lastForces_ = false;
   std::vector<bool> faultActive_;
   hal::HapticVector appliedForce_ = hal::HapticVector::Zero();
+  bool couplingSeen_ = false;
+  double maxRoundTrip_ = -1.0;
   double lastT_ = 0.0;
 };
 

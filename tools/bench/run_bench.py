@@ -172,6 +172,7 @@ def summarise(args, out, rows, cell_summary, firmware_log, config_text, scenario
     s["min_tank_J"] = min(tanks) if tanks else None
     s["energy_to_operator_J"] = cell_summary.get("energy_to_operator_J")
     s["energy_dissipated_J"] = cell_summary.get("energy_dissipated_J")
+    s["haptic_coupling"] = cell_summary.get("haptic_coupling")
     s["deadline_misses"] = int(m.group(2)) if m else None
     s["missed_periods"] = int(m.group(3)) if m else None
     faults, previous = [], 0
@@ -193,7 +194,10 @@ def summarise(args, out, rows, cell_summary, firmware_log, config_text, scenario
     s["system_config_sha256"] = hashlib.sha256(config_text.encode()).hexdigest()
     s["started_utc"] = started_utc
     s["bench"] = {"can": args.can, "config_changes": changes, "exit_codes": exits, "actions": actions,
-                  "cell": {k: cell_summary.get(k) for k in ("simulated_s", "periods_simulated", "periods_dropped")},
+                  "cell": {k: cell_summary.get(k) for k in ("simulated_s", "periods_simulated", "periods_dropped",
+                                                             "haptic_commands_lost_on_wire",
+                                                             "haptic_states_lost_on_wire", "haptic_commands_refused",
+                                                             "haptic_max_round_trip_ms")},
                   "telemetry_every": args.every}
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(s, f, indent=2, allow_nan=False, default=lambda x: None)

@@ -69,6 +69,10 @@ sim::BenchCellConfig benchCellConfig(const SystemConfig& config, const Scenario*
       bf.duration = f.duration;
       bf.loss = f.loss;
       bf.offset = f.offset;
+      bf.delayUp = f.delayUp;
+      bf.delayDown = f.delayDown;
+      bf.jitter = f.jitter;
+      bf.seed = f.seed;
       switch (f.kind) {
         case FaultKind::kVisionDropout: bf.kind = sim::BenchFaultKind::visionDropout; break;
         case FaultKind::kHapticLinkLoss: bf.kind = sim::BenchFaultKind::hapticLinkLoss; break;
@@ -77,10 +81,8 @@ sim::BenchCellConfig benchCellConfig(const SystemConfig& config, const Scenario*
         case FaultKind::kDatagramLoss: bf.kind = sim::BenchFaultKind::datagramLoss; break;
         case FaultKind::kEstop: bf.kind = sim::BenchFaultKind::estop; break;
         case FaultKind::kVisionFutureTimestamp: bf.kind = sim::BenchFaultKind::visionFutureTimestamp; break;
-        case FaultKind::kHapticDelay:
-        case FaultKind::kHapticLoss:
-          throw ConfigError(scenario->file, "fault.kind",
-                            "\"" + f.name + "\" has no device end in isc-cell yet (isc-sim applies it)");
+        case FaultKind::kHapticDelay: bf.kind = sim::BenchFaultKind::hapticDelay; break;
+        case FaultKind::kHapticLoss: bf.kind = sim::BenchFaultKind::hapticLoss; break;
         case FaultKind::kLoopStall:
           continue;  // the firmware's process, not a device: tools/run-bench stops it (SIGSTOP)
       }

@@ -147,6 +147,12 @@ int main(int argc, char** argv) {
       j["simulated_s"] = truth.time;
       j["periods_simulated"] = done;
       j["periods_dropped"] = dropped;
+      // Where the coupling ran (isc-sim's summary key) and what the wire did to the haptic link.
+      j["haptic_coupling"] = truth.couplingAtDevice ? "device" : "firmware";
+      j["haptic_commands_lost_on_wire"] = truth.commandsLostOnWire;
+      j["haptic_states_lost_on_wire"] = truth.statesLostOnWire;
+      j["haptic_commands_refused"] = truth.commandsRefused;
+      j["haptic_max_round_trip_ms"] = truth.maxRoundTrip >= 0.0 ? nlohmann::json(truth.maxRoundTrip * 1e3) : nlohmann::json();
       std::ofstream f(out + "/cell_summary.json");
       f << j.dump(2) << "\n";
       if (!f.good()) {

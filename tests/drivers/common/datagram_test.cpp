@@ -219,7 +219,12 @@ TEST(VirtuoseWire, StateAndCommandRoundTripAndRejectBadValues) {
   w::encodeState(s, b.data());
   EXPECT_FALSE(w::decodeState(b.data(), back));
 
-  w::CommandPayload c{{1.5, -2.5, 3.5, 0.25}, w::kFlagForcesEnabled, 0};
+  w::CommandPayload c{};
+  c.force[0] = 1.5;
+  c.force[1] = -2.5;
+  c.force[2] = 3.5;
+  c.force[3] = 0.25;
+  c.flags = w::kFlagForcesEnabled;
   std::array<std::uint8_t, sizeof(w::CommandPayload)> cb{};
   w::encodeCommand(c, cb.data());
   w::CommandPayload cback{};

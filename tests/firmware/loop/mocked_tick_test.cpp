@@ -103,7 +103,9 @@ TEST_F(MockedTick, GivenDrivesNotYetReportingThenVisionIsNotCombinedWithTheirPla
     if (k > 10) worst = std::max(worst, (last - config.sim.gripperQ0).cwiseAbs().maxCoeff());
     // The reservoir holds E(0) before the first valid measurement too (the bench's first rows
     // read 0 while the CAN drives had not reported yet).
-    if (k < 5) EXPECT_EQ(loop.lastRecord().tank, config.controller.pspm.E_0) << "tick " << k;
+    if (k < 5) {
+      EXPECT_EQ(loop.lastRecord().tank, config.controller.pspm.E_0) << "tick " << k;
+    }
   }
   EXPECT_LT(worst, 1e-3);
 }

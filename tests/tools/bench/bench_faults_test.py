@@ -8,6 +8,13 @@ firmware's outcome and the safe state seen *at the device end* in cell_events.js
   cellstop SIGSTOP of isc-cell for 1 s (every device silent): the firmware's watchdogs stop
            everything (drive_link_lost / haptic_link_lost, exit 3), and the drives are told
            to quick stop when they hear again;
+  haptic_delay  the haptic link delayed 50 ms each way (+ 2 ms jitter) on the wire by isc-cell
+           from 4 s, 30 % of its datagrams lost each way over 6-9 s
+           (tests/tools/bench/fault_haptic_delay.toml), the coupling at the gateway: at the
+           device end (device.csv, the gateway's own samples) W_k <= E(0) + Z_k at every period
+           (tests/tools/sim/check_run.py's zoh_bound_check, 1e-9 J), the gateway really measured
+           a round trip of both delays, the datagrams were lost, the device applied forces, and
+           the firmware ran to its end (exit 0) without a haptic_delay fault;
   estop, drive_fault, heartbeat_loss: the scenario's [[fault]] applied by isc-cell at 5 s
            (tests/tools/bench/fault_<kind>.toml): the firmware's fault code (estop,
            drive_fault, drive_link_lost), a latched stop (exit 3), and at the device end
@@ -26,8 +33,10 @@ import re
 import subprocess
 import sys
 import tempfile
+import tomllib
 
 src, build, case = sys.argv[1], sys.argv[2], sys.argv[3]
+sys.path.insert(0, os.path.join(src, "tests", "tools", "sim"))
 AT = 6.0
 
 
@@ -50,7 +59,7 @@ def first(events, device, names, after, within):
 with tempfile.TemporaryDirectory() as out:
     env = dict(os.environ, ISC_BUILD_DIR=build)
     offset = 10000 + (os.getpid() % 400) * 50
-    device_end = case in ("estop", "drive_fault", "heartbeat_loss")
+    device_end = case in ("estop", "drive_fault", "heartbeat_loss", "haptic_delay")
     extra = {"sigterm": ["--signal-firmware", f"TERM:{AT}"], "kill": ["--signal-firmware", f"KILL:{AT}"],
              "cellstop": ["--stop-cell", f"{AT}:1.0"]}.get(case, [])
     scenario = f"fault_{case}.toml" if device_end else "short_bench.toml"
@@ -76,7 +85,48 @@ with tempfile.TemporaryDirectory() as out:
     for a, j in arms:
         if first(events, f"{a}.joint{j}", ("operation_enabled",), 0.0, t0) is None:
             fail(f"{a}.joint{j} was not in operation before the fault", out)
-    if case == "sigterm":
+    if case == "haptic_delay":
+        from check_run import read_device, zoh_bound_check  # the checker isc-sim's runs use
+        if r.returncode != 0 or exits["isc-firmware"] != 0:
+            fail(f"run-bench {r.returncode}, exit codes {exits}", out)
+        if summary.get("haptic_coupling") != "device":
+            fail(f"the gateway did not render the coupling ({summary.get('haptic_coupling')})", out)
+        kinds = {f["kind"] for f in summary["faults"]}
+        if "haptic_delay" in kinds:
+            fail(f"the firmware faulted haptic_delay with 100 ms of round trip (bound 250 ms): {summary['faults']}", out)
+        cell = summary["bench"]["cell"]
+        rtt = cell.get("haptic_max_round_trip_ms")
+        # Both delays (100 ms) + jitter (<= 4 ms) + the firmware's hold and the cell's wake-ups.
+        if rtt is None or not 100.0 <= rtt <= 1000.0:
+            fail(f"the gateway's measured round trip {rtt} ms is not the wire's 2 x 50 ms", out)
+        lost_down, lost_up = cell["haptic_commands_lost_on_wire"], cell["haptic_states_lost_on_wire"]
+        # 30 % of ~3000 datagrams each way over 6-9 s (fewer up if the cell woke late).
+        if not (600 <= lost_down <= 1200 and 400 <= lost_up <= 1200):
+            fail(f"datagrams lost on the wire {lost_down} down / {lost_up} up, asked 30 % over 3 s", out)
+        if cell["haptic_commands_refused"] != 0:
+            fail(f"the gateway refused {cell['haptic_commands_refused']} commands", out)
+        system = tomllib.load(open(os.path.join(out, "cell.toml"), "rb"))
+        K = system["haptics"]["stiffness"]
+        B = system["haptics"]["damping"]
+        E0 = system["pspm"]["initial_energy_j"]
+        dev = read_device(out)
+        y = [dev[f"y_{i + 1}"] for i in range(4)]
+        tau = [dev[f"tau_{i + 1}"] for i in range(4)]
+        worst, wk, W, Z = zoh_bound_check(y, tau, K, B, system.get("period_s", 1e-3), E0)
+        applied = sum(1 for k in range(len(tau[0])) if any(tau[i][k] != 0.0 for i in range(4)))
+        print(f"device end: {len(y[0])} periods, {applied} with a force; W at the end {W:.4f} J, "
+              f"max W_k {max(dev['W']):.4f} J, E(0) = {E0} J, Z = {Z:.3g} J; "
+              f"max (W_k - E(0) - Z_k) = {worst:.4f} J at {dev['t'][wk]:.3f} s; min reservoir {min(dev['tank']):.4f} J; "
+              f"round trip {rtt:.1f} ms; lost {lost_down} down / {lost_up} up")
+        if applied < 2000:
+            fail(f"the device applied a force in {applied} periods only: the bound says little", out)
+        if abs(W - dev["W"][-2]) > 1e-9 + 1e-9 * abs(W):
+            fail(f"W from the rows {W} J is not the cell's own {dev['W'][-2]} J", out)
+        if worst > 1e-9:
+            fail(f"W_k exceeds E(0) + Z_k by {worst:.4g} J at {dev['t'][wk]:.3f} s", out)
+        if min(dev["tank"]) < 0.0:
+            fail(f"the device's reservoir went negative ({min(dev['tank'])} J)", out)
+    elif case == "sigterm":
         if r.returncode != 0 or exits["isc-firmware"] != 0:
             fail(f"run-bench {r.returncode}, exit codes {exits}", out)
         for a, j in arms:
@@ -99,7 +149,7 @@ with tempfile.TemporaryDirectory() as out:
         for j in range(1, 7):
             if first(events, f"camera_arm.joint{j}", ("quick_stop_active",), t0, 2.5) is None:
                 fail(f"camera_arm.joint{j}: the bridge's watchdog did not quick-stop it", out)
-    elif device_end:
+    elif device_end:  # estop, drive_fault, heartbeat_loss
         code = {"estop": "estop", "drive_fault": "drive_fault", "heartbeat_loss": "drive_link_lost"}[case]
         log = open(os.path.join(out, "firmware.log")).read()
         seen = [float(t) for t in re.findall(code + r" at ([0-9.]+) s", log)]

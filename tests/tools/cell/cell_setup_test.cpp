@@ -59,17 +59,25 @@ kind = "loop_stall"
   EXPECT_DOUBLE_EQ(b.faults[0].loss, 0.25);
 }
 
+TEST(CellSetup, TheHapticLinksDelayAndLossAreAppliedOnTheWire) {
+  const SystemConfig c = benchConfig();
+  const Scenario s = parseScenario("duration_s = 1.0\n[[fault]]\nat_s = 0.5\nduration_s = 0.1\n"
+                                   "kind = \"haptic_delay\"\ndelay_ms = 30.0\ndelay_up_ms = 40.0\njitter_ms = 2.0\n"
+                                   "[[fault]]\nat_s = 0.6\nduration_s = 0.1\nkind = \"haptic_loss\"\nloss = 0.5\nseed = 7\n",
+                                   "d.toml", ".");
+  const sim::BenchCellConfig b = benchCellConfig(c, &s);
+  ASSERT_EQ(b.faults.size(), 2u);
+  EXPECT_EQ(b.faults[0].kind, sim::BenchFaultKind::hapticDelay);
+  EXPECT_DOUBLE_EQ(b.faults[0].delayDown, 0.030);
+  EXPECT_DOUBLE_EQ(b.faults[0].delayUp, 0.040);
+  EXPECT_DOUBLE_EQ(b.faults[0].jitter, 0.002);
+  EXPECT_EQ(b.faults[1].kind, sim::BenchFaultKind::hapticLoss);
+  EXPECT_DOUBLE_EQ(b.faults[1].loss, 0.5);
+  EXPECT_EQ(b.faults[1].seed, 7u);
+}
+
 TEST(CellSetup, WhatTheCellCannotPlayIsNamed) {
   SystemConfig c = benchConfig();
-  const Scenario delay = parseScenario("duration_s = 1.0\n[[fault]]\nat_s = 0.5\nduration_s = 0.1\n"
-                                       "kind = \"haptic_delay\"\ndelay_ms = 30.0\n",
-                                       "d.toml", ".");
-  try {
-    benchCellConfig(c, &delay);
-    FAIL() << "accepted haptic_delay";
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "fault.kind");
-  }
   c.hal = "sim";
   EXPECT_THROW(benchCellConfig(c, nullptr), ConfigError);
 }
