@@ -92,7 +92,7 @@ void encodeCommand(const CommandPayload& c, std::uint8_t* out) noexcept {
   put(w, c, &CommandPayload::force);
   w.u32(c.flags);
   w.u8(c.mode);
-  w.zeros(3);
+  for (int i = 0; i < 3; ++i) w.u8(c.reserved[i]);  // as given (0 from any value-built payload): the receiver checks
   put(w, c, &CommandPayload::setPoint);
   put(w, c, &CommandPayload::stiffness);
   put(w, c, &CommandPayload::damping);
