@@ -19,6 +19,7 @@
 #include "drivers/sim/simulated_clock.hpp"
 #include "drivers/sim/virtuose_device_simulator.hpp"
 #include "drivers/virtuose/virtuose_udp_device.hpp"
+#include "tests/support/alloc_counter.hpp"
 #include "tests/support/udp_proxy.hpp"
 
 namespace isc::drivers {
@@ -385,6 +386,22 @@ TEST_F(CouplingAtTheGateway, DelayedJitteredAndLostSetPointsKeepTheWorkWithinThe
   EXPECT_GT(modulated, 100) << "the reservoir must have acted";
   EXPECT_NEAR(static_cast<double>(device->downLine().lost()) / 8000.0, 0.3, 0.03);
   EXPECT_GT(driver->read().roundTripDelay, 0.100) << "the round trip the firmware measures holds both delays";
+}
+
+/// The firmware's end runs in the loop: the coupling-mode write allocates nothing; nor does the
+/// gateway's rendering once its coupling is built (the first command), through its wire too.
+TEST_F(CouplingAtTheGateway, TheCouplingModesWriteAndTheGatewaysRenderingDoNotAllocate) {
+  const hal::HapticVector y = hal::HapticVector::Constant(0.01);
+  for (int k = 0; k < 5; ++k) period(y, hal::HapticVector::Zero());
+  ASSERT_NE(device->coupling(), nullptr);
+  sim::WireCondition wire;
+  wire.delay = 0.01;
+  wire.loss = 0.2;
+  device->setWire(wire, wire);
+  test::NoAllocGuard guard;
+  for (int k = 0; k < 300; ++k) period(y, hal::HapticVector::Constant(0.001 * (k % 50)));
+  EXPECT_EQ(guard.allocations(), 0u);
+  EXPECT_GT(device->counters().accepted, 100u);
 }
 
 }  // namespace
