@@ -67,6 +67,7 @@ if(ISC_BUILD_TESTS)
     drivers/sim/inprocess_can_transport_test.cpp
     drivers/sim/sim_cell_test.cpp
     drivers/sim/sim_devices_test.cpp
+    drivers/virtuose/virtuose_coupling_test.cpp
     drivers/virtuose/virtuose_link_test.cpp
     drivers/vision_shm/scene_truth_test.cpp
     drivers/vision_shm/vision_shm_test.cpp
@@ -293,7 +294,7 @@ if(ISC_BUILD_TESTS)
   set(bench_faults sigterm kill cellstop)
   if(NOT ISC_SANITIZE)
     list(APPEND bench_faults estop drive_fault heartbeat_loss haptic_link_loss vision_dropout vision_future_timestamp
-         datagram_loss loop_stall vision_killed)
+         datagram_loss loop_stall vision_killed haptic_delay)
   endif()
   foreach(case IN LISTS bench_faults)
     add_test(NAME Bench.Fault.${case}
