@@ -56,6 +56,9 @@ Pose SharedController::gripperPose(const JointVector& q) const noexcept {
 
 void SharedController::reset(const JointVector& qGripper, const JointVector& qCamera, const MasterVector& y) noexcept {
   command_ = JointCommandState{qGripper, JointVector::Zero(), qGripper, false};
+  // Only joints measured from here on are real (before the first reset they may be a
+  // driver's placeholders): a capture older than them meets the oldest.
+  gripperHistory_.clear();
   qCameraCommand_ = qCamera;
   lastGripperPosition_ = gripperPose(qGripper).p;
   gripperVelocity_.setZero();
