@@ -60,13 +60,14 @@ JointVector jointLimitPull(const JointLimits& limits, const CameraServoParameter
 }  // namespace
 
 CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServoParameters& params,
-                                  const JointVector& q, const Vec3& objectInCamera, const Vec3& gripperInCamera,
-                                  const Vec3& gripperVelocityInCamera, double dt) noexcept {
+                                  const JointVector& q, const JointVector& qCommand, const Vec3& objectInCamera,
+                                  const Vec3& gripperInCamera, const Vec3& gripperVelocityInCamera,
+                                  double dt) noexcept {
   CameraServoOutput out;
-  out.qTarget = q;
+  out.qTarget = qCommand;
   ImagePoint object, gripper;
   FeatureSet features;
-  if (!q.allFinite() || !(dt > 0.0) || !gripperVelocityInCamera.allFinite() ||
+  if (!q.allFinite() || !qCommand.allFinite() || !(dt > 0.0) || !gripperVelocityInCamera.allFinite() ||
       !projectPoint(objectInCamera, params.minDepth, object) ||
       !projectPoint(gripperInCamera, params.minDepth, gripper) || !computeFeatures(object, gripper, features)) {
     return out;  // hold still: no features to servo on
@@ -84,15 +85,17 @@ CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServo
   const Eigen::LDLT<Eigen::Matrix3d> solver(AAt);
   const Eigen::Matrix<double, 6, 3> Apinv = A.transpose() * solver.solve(Eigen::Matrix3d::Identity());
   const Mat6 nullSpace = Mat6::Identity() - Apinv * A;
-  JointVector qdot = Apinv * desiredRate + nullSpace * jointLimitPull(cameraArm.limits(), params, q);
+  // The pull acts on the command, the quantity the soft limits clamp: the measured joints
+  // trail it by the drives' lag, and a pull on them would let the command sit on the limit.
+  JointVector qdot = Apinv * desiredRate + nullSpace * jointLimitPull(cameraArm.limits(), params, qCommand);
 
   // One uniform scale keeps the direction of the joint motion while respecting the rate limit.
   const double peak = qdot.cwiseAbs().maxCoeff();
   if (peak > params.maxJointSpeed) qdot *= params.maxJointSpeed / peak;
   if (!qdot.allFinite()) return out;
 
-  out.qTarget = cameraArm.limits().clampSoft(q + qdot * dt);
-  out.qdot = (out.qTarget - q) / dt;
+  out.qTarget = cameraArm.limits().clampSoft(qCommand + qdot * dt);
+  out.qdot = (out.qTarget - qCommand) / dt;
   out.status = CameraServoStatus::kServoing;
   return out;
 }

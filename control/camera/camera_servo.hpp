@@ -4,6 +4,12 @@
 // of the task Jacobian A = L · J_cam (features w.r.t. camera-arm joint rates), a
 // feed-forward term for the gripper's known motion, and joint-limit avoidance in the
 // task's null space; the result is rate- and range-limited joint targets.
+//
+// The joint target is integrated from the previous *command*, not from the measured
+// joints: the drives track a position target with a lag (first order, ~20 ms), so
+// q + qdot·dt is only qdot·dt ahead of where the arm already is and the arm would move at
+// dt/τ of the commanded rate (5 % at 1 kHz against 20 ms). Integrating the command makes
+// the target run at qdot and the drive follow it a lag behind (docs/simulation.md).
 #include <cstdint>
 
 #include "control/camera/image_features.hpp"
@@ -38,20 +44,25 @@ enum class CameraServoStatus : std::uint8_t {
 
 struct CameraServoOutput {
   JointVector qdot = JointVector::Zero();     ///< rad/s, rate-limited
-  JointVector qTarget = JointVector::Zero();  ///< rad: q + qdot dt, inside the soft limits
+  JointVector qTarget = JointVector::Zero();  ///< rad: qCommand + qdot dt, inside the soft limits
   Vec3 error = Vec3::Zero();                  ///< s - s*
   CameraServoStatus status = CameraServoStatus::kFeaturesInvalid;
 };
 
 /// One servo step.
-/// - q: camera arm joints (rad); cameraArm: its model; the camera arm's frames are
-///   its own base frame.
+/// - q: measured camera arm joints (rad), where the camera is (its Jacobian); cameraArm:
+///   its model; the camera arm's frames are its own base frame.
+/// - qCommand: the joint target sent last tick (rad), which the next one continues from
+///   (the caller holds it, and sets it to the measured joints at start-up and whenever the
+///   drives are (re-)enabled, so that the target never jumps). Held when there is nothing
+///   to servo on.
 /// - objectInCamera, gripperInCamera: the two points (m) in the camera frame (from vision).
 /// - gripperVelocityInCamera: the gripper origin's known velocity (m/s) in the camera
 ///   frame, from the gripper arm's commanded motion (feed-forward); zero if unknown.
 CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServoParameters& params,
-                                  const JointVector& q, const Vec3& objectInCamera, const Vec3& gripperInCamera,
-                                  const Vec3& gripperVelocityInCamera, double dt) noexcept;
+                                  const JointVector& q, const JointVector& qCommand, const Vec3& objectInCamera,
+                                  const Vec3& gripperInCamera, const Vec3& gripperVelocityInCamera,
+                                  double dt) noexcept;
 
 /// Geometric Jacobian of the camera frame in the camera frame: [v; w] of the camera
 /// (m/s, rad/s) per joint rate.

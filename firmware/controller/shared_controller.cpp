@@ -115,8 +115,11 @@ void SharedController::commandCamera(const ControllerInputs& in, ControllerOutpu
   if (in.allow.moveArms && in.visionUsable) {
     const Pose baseToCamera = config_.cameraArmBase * flangePose(cameraArm_, in.qCamera) * config_.cameraServo.flangeToCamera;
     const Vec3 velocityInCamera = baseToCamera.R.transpose() * gripperVelocity_;
-    const CameraServoOutput servo = cameraServoStep(cameraArm_, config_.cameraServo, in.qCamera, in.cTo.p, in.cTg.p,
-                                                    velocityInCamera, config_.period);
+    // From the held command (as the gripper's): reset() sets it to the measured joints at
+    // start-up and on every resume, and it is held while the arms may not move, so the
+    // target runs at the servo's rate and never jumps.
+    const CameraServoOutput servo = cameraServoStep(cameraArm_, config_.cameraServo, in.qCamera, qCameraCommand_,
+                                                    in.cTo.p, in.cTg.p, velocityInCamera, config_.period);
     if (servo.status == CameraServoStatus::kServoing) qCameraCommand_ = servo.qTarget;
   }
   out.qCameraCommand = qCameraCommand_;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "tests/support/alloc_counter.hpp"
@@ -106,7 +108,7 @@ TEST_F(CameraServo, ConvergesToCentredAndSpreadFeatures) {
   double initial = 0.0;
   for (int k = 0; k < 5000; ++k) {
     const Pose C = camera(q);
-    out = cameraServoStep(arm, params, q, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), dt);
+    out = cameraServoStep(arm, params, q, q, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), dt);
     ASSERT_EQ(out.status, CameraServoStatus::kServoing) << k;
     if (k == 0) initial = out.error.norm();
     ASSERT_TRUE(arm.limits().containsSoft(out.qTarget));
@@ -114,6 +116,74 @@ TEST_F(CameraServo, ConvergesToCentredAndSpreadFeatures) {
     q = out.qTarget;  // perfect joint tracking
   }
   EXPECT_GT(initial, 0.1);
+  EXPECT_LT(out.error.norm(), 1e-3 * initial);
+}
+
+/// A position-controlled drive as the simulated cell's (docs/simulation.md): the joint
+/// follows its target with a first-order lag, q' = (q_target - q) / tau.
+JointVector laggingDrive(const JointVector& q, const JointVector& target, double tau, double dt) {
+  return q + (1.0 - std::exp(-dt / tau)) * (target - q);
+}
+
+TEST_F(CameraServo, LaggingDrivesAchieveTheCommandedRate) {
+  // GIVEN drives with the cell's 20 ms lag and features far from their goal, so that the
+  // servo asks for its full joint speed for a while
+  JointVector q = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
+  const Pose C0 = camera(q);
+  const Vec3 object = C0 * Vec3(0.25, 0.20, 0.9);
+  const Vec3 gripper = C0 * Vec3(0.45, 0.05, 0.8);
+  params.gain = 5.0;
+  constexpr double dt = 0.001, tau = 0.02;
+  JointVector qCommand = q;  // start-up: the command starts at the measured joints
+  // WHEN the servo runs from its own held command, with the arm a lag behind it
+  constexpr int kSettle = 100, kTicks = 300;  // 5 lags to settle, then 0.2 s measured
+  JointVector qFrom = q;
+  double commanded = 0.0;  // rad: path of the fastest joint's command over the window
+  int fastest = 0;
+  for (int k = 0; k < kTicks; ++k) {
+    const Pose C = camera(q);
+    const CameraServoOutput out =
+        cameraServoStep(arm, params, q, qCommand, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), dt);
+    ASSERT_EQ(out.status, CameraServoStatus::kServoing) << k;
+    ASSERT_LE(out.qdot.cwiseAbs().maxCoeff(), params.maxJointSpeed + 1e-12);
+    // The target never jumps: every step within the rate limit.
+    ASSERT_LE((out.qTarget - qCommand).cwiseAbs().maxCoeff(), params.maxJointSpeed * dt * (1 + 1e-12)) << k;
+    if (k == kSettle) {
+      qFrom = q;
+      out.qdot.cwiseAbs().maxCoeff(&fastest);
+    }
+    if (k >= kSettle) commanded += out.qdot[fastest] * dt;
+    qCommand = out.qTarget;
+    q = laggingDrive(q, qCommand, tau, dt);
+  }
+  // THEN the servo was saturated (a rate to achieve) and the arm achieved >= 90 % of the
+  // commanded rate; integrating from the measured joints, it reaches dt/tau = 5 % of it.
+  const double window = (kTicks - kSettle) * dt;
+  ASSERT_GT(std::abs(commanded), 0.8 * params.maxJointSpeed * window);
+  const double achieved = q[fastest] - qFrom[fastest];
+  EXPECT_GE(achieved / commanded, 0.9) << "joint " << fastest + 1 << ": " << achieved / window << " rad/s of "
+                                       << commanded / window << " rad/s commanded";
+}
+
+TEST_F(CameraServo, LaggingDrivesConvergeToCentredAndSpreadFeatures) {
+  JointVector q = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
+  const Pose C0 = camera(q);
+  const Vec3 object = C0 * Vec3(0.15, 0.05, 0.9);
+  const Vec3 gripper = C0 * Vec3(0.30, -0.10, 0.8);
+  constexpr double dt = 0.001, tau = 0.02;
+  JointVector qCommand = q;
+  CameraServoOutput out;
+  double initial = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    const Pose C = camera(q);
+    out = cameraServoStep(arm, params, q, qCommand, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), dt);
+    ASSERT_EQ(out.status, CameraServoStatus::kServoing) << k;
+    if (k == 0) initial = out.error.norm();
+    qCommand = out.qTarget;
+    q = laggingDrive(q, qCommand, tau, dt);
+  }
+  EXPECT_GT(initial, 0.1);
+  // A loop gain of 2/s against a 20 ms lag: well damped, the error decays as without lag.
   EXPECT_LT(out.error.norm(), 1e-3 * initial);
 }
 
@@ -131,7 +201,7 @@ TEST_F(CameraServo, FeedForwardReducesTrackingErrorOfAMovingGripper) {
       const Pose C = camera(q);
       const Vec3 vCam = feedForward ? Vec3(C.R.transpose() * velocity) : Vec3::Zero();
       const CameraServoOutput out =
-          cameraServoStep(arm, params, q, C.inverse() * object, C.inverse() * gripper, vCam, dt);
+          cameraServoStep(arm, params, q, q, C.inverse() * object, C.inverse() * gripper, vCam, dt);
       worst = std::max(worst, out.error.norm());
       q = out.qTarget;
       gripper += velocity * dt;
@@ -146,10 +216,11 @@ TEST_F(CameraServo, FeedForwardReducesTrackingErrorOfAMovingGripper) {
 
 TEST_F(CameraServo, HoldsWhenAPointIsBehindTheCamera) {
   const JointVector q = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
+  const JointVector qHeld = q + JointVector::Constant(0.005);
   const CameraServoOutput out =
-      cameraServoStep(arm, params, q, Vec3(0, 0, -1), Vec3(0.1, 0, 1), Vec3::Zero(), 0.001);
+      cameraServoStep(arm, params, q, qHeld, Vec3(0, 0, -1), Vec3(0.1, 0, 1), Vec3::Zero(), 0.001);
   EXPECT_EQ(out.status, CameraServoStatus::kFeaturesInvalid);
-  EXPECT_EQ(out.qTarget, q);
+  EXPECT_EQ(out.qTarget, qHeld);  // the held command, not the lagging measurement
   EXPECT_EQ(out.qdot, JointVector::Zero());
 }
 
@@ -162,7 +233,7 @@ TEST_F(CameraServo, NeverLeavesTheSoftLimitsStartingNearOne) {
   for (int k = 0; k < 2000; ++k) {
     const Pose C = camera(q);
     const CameraServoOutput out =
-        cameraServoStep(arm, params, q, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), 0.001);
+        cameraServoStep(arm, params, q, q, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), 0.001);
     ASSERT_TRUE(arm.limits().containsSoft(out.qTarget));
     q = out.qTarget;
   }
@@ -172,7 +243,7 @@ TEST_F(CameraServo, DoesNotAllocate) {
   const JointVector q = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
   test::NoAllocGuard guard;
   const CameraServoOutput out =
-      cameraServoStep(arm, params, q, Vec3(0.05, 0, 0.9), Vec3(0.2, 0, 0.8), Vec3::Zero(), 0.001);
+      cameraServoStep(arm, params, q, q, Vec3(0.05, 0, 0.9), Vec3(0.2, 0, 0.8), Vec3::Zero(), 0.001);
   EXPECT_EQ(guard.allocations(), 0u);
   EXPECT_EQ(out.status, CameraServoStatus::kServoing);
 }
