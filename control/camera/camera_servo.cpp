@@ -1,6 +1,7 @@
 #include "control/camera/camera_servo.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 
 namespace isc {
@@ -57,6 +58,19 @@ JointVector jointLimitPull(const JointLimits& limits, const CameraServoParameter
   return pull;
 }
 
+/// Rate bounds (rad/s) of each joint from its soft limits: towards a limit at most
+/// maxJointSpeed · d/band, d the distance left (a velocity damper: within `band` of the limit
+/// a joint slows down continuously and, at 1 kHz, never reaches it), away from it anything.
+/// Far from a limit the bound is beyond the speed cap, which the caller applies after.
+void limitRateBounds(const JointLimits& limits, const CameraServoParameters& p, const JointVector& q,
+                     JointVector& lo, JointVector& hi) noexcept {
+  const double perRad = p.maxJointSpeed / p.jointLimitBand;
+  for (int i = 0; i < 6; ++i) {
+    lo[i] = -perRad * std::max(0.0, q[i] - (limits.lower[i] + limits.margin[i]));
+    hi[i] = perRad * std::max(0.0, (limits.upper[i] - limits.margin[i]) - q[i]);
+  }
+}
+
 }  // namespace
 
 CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServoParameters& params,
@@ -79,17 +93,52 @@ CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServo
   out.error = features.s - Vec3(0.0, 0.0, params.spread);
   const Vec3 desiredRate = -params.gain * out.error - features.gripperMotion * gripperVelocityInCamera;
   const Mat36 A = features.L * Jc;
-  // Damped pseudo-inverse A^T (A A^T + mu^2 I)^-1: bounded joint rates near singular
-  // configurations of the arm or of the features.
-  const Eigen::Matrix3d AAt = A * A.transpose() + params.damping * params.damping * Eigen::Matrix3d::Identity();
-  const Eigen::LDLT<Eigen::Matrix3d> solver(AAt);
-  const Eigen::Matrix<double, 6, 3> Apinv = A.transpose() * solver.solve(Eigen::Matrix3d::Identity());
-  const Mat6 nullSpace = Mat6::Identity() - Apinv * A;
   // The pull acts on the command, the quantity the soft limits clamp: the measured joints
   // trail it by the drives' lag, and a pull on them would let the command sit on the limit.
-  JointVector qdot = Apinv * desiredRate + nullSpace * jointLimitPull(cameraArm.limits(), params, qCommand);
+  const JointVector pull = jointLimitPull(cameraArm.limits(), params, qCommand);
+  JointVector lo, hi;
+  limitRateBounds(cameraArm.limits(), params, qCommand, lo, hi);
 
-  // One uniform scale keeps the direction of the joint motion while respecting the rate limit.
+  // Saturation in the null space (Flacco, De Luca, Khatib, ICRA 2012): a joint whose rate
+  // would exceed its limit's bound is held at the bound and the task is solved again by the
+  // others (at most six passes: each holds one more joint).
+  // Clamping the result instead (as a plain clampSoft would) leaves the other joints moving
+  // as if the clamped one still did its share: the features stop converging and the arm
+  // drifts along the clamped joint's lost direction (issue #17: joint 5 pinned on its limit
+  // while joint 6 spun the image).
+  JointVector freeJoint = JointVector::Ones();
+  JointVector saturatedRate = JointVector::Zero();
+  JointVector qdot = JointVector::Zero();
+  for (int pass = 0; pass <= 6; ++pass) {
+    const Mat36 Afree = A * freeJoint.asDiagonal();
+    // Damped pseudo-inverse A^T (A A^T + mu^2 I)^-1: bounded joint rates near singular
+    // configurations of the arm or of the features.
+    const Eigen::Matrix3d AAt =
+        Afree * Afree.transpose() + params.damping * params.damping * Eigen::Matrix3d::Identity();
+    const Eigen::LDLT<Eigen::Matrix3d> solver(AAt);
+    const Eigen::Matrix<double, 6, 3> Apinv = Afree.transpose() * solver.solve(Eigen::Matrix3d::Identity());
+    const Mat6 nullSpace = Mat6::Identity() - Apinv * Afree;
+    // A held joint's rows of Apinv are zero and the pull is masked, so it keeps its rate.
+    qdot = saturatedRate + Apinv * (desiredRate - A * saturatedRate) +
+           nullSpace * freeJoint.cwiseProduct(pull);
+    int worst = -1;
+    double worstExcess = 0.0;
+    for (int i = 0; i < 6; ++i) {
+      const double excess = freeJoint[i] * std::max(qdot[i] - hi[i], lo[i] - qdot[i]);
+      if (excess > worstExcess) {
+        worst = i;
+        worstExcess = excess;
+      }
+    }
+    if (worst < 0) break;
+    freeJoint[worst] = 0.0;
+    saturatedRate[worst] = std::clamp(qdot[worst], lo[worst], hi[worst]);
+    qdot[worst] = saturatedRate[worst];
+  }
+  qdot = qdot.cwiseMax(lo).cwiseMin(hi);  // the last pass's free joints, if six passes did not do
+
+  // One uniform scale keeps the direction of the joint motion while respecting the rate
+  // limit; it keeps the limits' bounds too (each holds zero between its lo and hi).
   const double peak = qdot.cwiseAbs().maxCoeff();
   if (peak > params.maxJointSpeed) qdot *= params.maxJointSpeed / peak;
   if (!qdot.allFinite()) return out;

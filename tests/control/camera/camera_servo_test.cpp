@@ -230,13 +230,18 @@ TEST_F(CameraServo, NeverLeavesTheSoftLimitsStartingNearOne) {
   const Pose C0 = camera(q);
   const Vec3 object = C0 * Vec3(-0.3, 0.0, 0.9);  // pulls joint 1 towards its upper limit
   const Vec3 gripper = C0 * Vec3(-0.1, 0.0, 0.9);
+  double initial = 0.0, last = 0.0;
   for (int k = 0; k < 2000; ++k) {
     const Pose C = camera(q);
     const CameraServoOutput out =
         cameraServoStep(arm, params, q, q, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), 0.001);
     ASSERT_TRUE(arm.limits().containsSoft(out.qTarget));
+    if (k == 0) initial = out.error.norm();
+    last = out.error.norm();
     q = out.qTarget;
   }
+  // The joint held near its limit, the others do the task (saturation in the null space).
+  EXPECT_LT(last, 0.05 * initial);
 }
 
 TEST_F(CameraServo, DoesNotAllocate) {
