@@ -1,6 +1,7 @@
 #include "firmware/controller/shared_controller.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -123,6 +124,25 @@ void SharedController::commandCamera(const ControllerInputs& in, ControllerOutpu
     if (servo.status == CameraServoStatus::kServoing) qCameraCommand_ = servo.qTarget;
   }
   out.qCameraCommand = qCameraCommand_;
+  observeImage(in);
+}
+
+void SharedController::observeImage(const ControllerInputs& in) noexcept {
+  // What the servo sees, also while it may not move (telemetry's img_* columns). NaN says
+  // "no view": no usable sample, a point not in front of the camera, or coincident points.
+  constexpr double kNoView = std::numeric_limits<double>::quiet_NaN();
+  telemetry_.imageObject.setConstant(kNoView);
+  telemetry_.imageGripper.setConstant(kNoView);
+  telemetry_.imageFeatures.setConstant(kNoView);
+  ImagePoint object, gripper;
+  FeatureSet features;
+  const double minDepth = config_.cameraServo.minDepth;
+  if (!in.visionUsable || !projectPoint(in.cTo.p, minDepth, object) || !projectPoint(in.cTg.p, minDepth, gripper)) {
+    return;
+  }
+  telemetry_.imageObject = Eigen::Vector2d(object.x, object.y);
+  telemetry_.imageGripper = Eigen::Vector2d(gripper.x, gripper.y);
+  if (computeFeatures(object, gripper, features)) telemetry_.imageFeatures = features.s;
 }
 
 void SharedController::commandGripper(const ControllerInputs& in, ControllerOutputs& out) noexcept {

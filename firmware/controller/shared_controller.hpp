@@ -14,6 +14,7 @@
 //   camera    IBVS step of the camera arm;
 //   gripper   IK at u, rate- and acceleration-limited joint command.
 #include <cstdint>
+#include <limits>
 #include <memory>
 
 #include "control/camera/camera_servo.hpp"
@@ -79,6 +80,13 @@ struct ControllerTelemetry {
   double correctionMagnitude = 0.0;
   bool correctionActive = false;
   int rejectedVisionJumps = 0;
+  /// The camera arm's view (Sect. III-E) in the latest usable vision sample, normalised
+  /// image coordinates (X/Z, Y/Z); NaN when there is none (before the first sample, vision
+  /// stale) or a point is not in front of the camera.
+  Eigen::Vector2d imageGripper = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector2d imageObject = Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+  /// The servo's features s = (x_mid, y_mid, spread); NaN as above or when the points coincide.
+  Vec3 imageFeatures = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 class SharedController {
@@ -104,6 +112,7 @@ class SharedController {
   void planInitialTrajectory(const JointVector& q) noexcept;
   void commandGripper(const ControllerInputs& in, ControllerOutputs& out) noexcept;
   void commandCamera(const ControllerInputs& in, ControllerOutputs& out) noexcept;
+  void observeImage(const ControllerInputs& in) noexcept;
   void haptics(const ControllerInputs& in, ControllerOutputs& out) noexcept;
 
   ControllerConfig config_;

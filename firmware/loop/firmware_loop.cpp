@@ -264,6 +264,9 @@ void FirmwareLoop::publish(const ControllerInputs& in, const ControllerOutputs& 
   r.vision_age_ms = readings.visionAge * 1e3;
   r.deadline_misses = deadlineMisses_;
   r.missed_periods = missedPeriods_;
+  r.img_g = {c.imageGripper.x(), c.imageGripper.y()};
+  r.img_o = {c.imageObject.x(), c.imageObject.y()};
+  r.img_features = {c.imageFeatures.x(), c.imageFeatures.y(), c.imageFeatures.z()};
   if (telemetry_) {
     telemetry_->push(r);
     if (safety_.stopFiredThisTick()) telemetry_->markSafetyStop(tick_);

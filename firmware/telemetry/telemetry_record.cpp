@@ -33,7 +33,8 @@ std::string_view telemetryCsvHeader() noexcept {
          "qc_1,qc_2,qc_3,qc_4,qc_5,qc_6,y_1,y_2,y_3,y_4,tau_1,tau_2,tau_3,tau_4,"
          "psi_1,psi_2,psi_3,psibar_1,psibar_2,psibar_3,tank,"
          "grip_x,grip_y,grip_z,grip_qw,grip_qx,grip_qy,grip_qz,fault,vision_age_ms,"
-         "deadline_misses,missed_periods";
+         "deadline_misses,missed_periods,"
+         "img_g_x,img_g_y,img_o_x,img_o_y,img_mid_x,img_mid_y,img_spread";
 }
 
 namespace {
@@ -83,6 +84,9 @@ std::size_t formatTelemetryCsv(const TelemetryRecord& r, char* buf, std::size_t 
   w.number(r.vision_age_ms);
   w.number(static_cast<double>(r.deadline_misses));
   w.number(static_cast<double>(r.missed_periods));
+  w.numbers(r.img_g);
+  w.numbers(r.img_o);
+  w.numbers(r.img_features);
   if (!w.ok || w.used + 2 > size) return 0;
   buf[w.used++] = '\n';
   buf[w.used] = '\0';

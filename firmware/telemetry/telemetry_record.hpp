@@ -54,6 +54,10 @@ struct TelemetryRecord {
   double vision_age_ms = 0.0;
   std::uint64_t deadline_misses = 0;           ///< ticks that started after their period (since start)
   std::uint64_t missed_periods = 0;            ///< periods no tick ran in (skipped slots, stalls; since start)
+  // The camera arm's view (Sect. III-E), normalised image coordinates (X/Z, Y/Z):
+  std::array<double, 2> img_g{};               ///< the gripper origin
+  std::array<double, 2> img_o{};               ///< the object origin
+  std::array<double, 3> img_features{};        ///< the servo's features: mid-point x, y and spread
 };
 
 /// The CSV header line (without newline), columns in the record's order.
