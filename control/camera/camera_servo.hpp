@@ -23,7 +23,7 @@ namespace isc {
 struct CameraServoParameters {
   Pose flangeToCamera;              ///< eMc: camera frame in the camera arm's flange frame
   double gain = 1.0;                ///< lambda (1/s): feature error decay rate
-  double spread = 0.3;              ///< desired image distance of object and gripper (normalised units)
+  double spread = 0.4;              ///< desired image distance of object and gripper (normalised units)
   double damping = 0.05;            ///< mu of the damped pseudo-inverse (rad/s scale)
   double maxJointSpeed = 0.5;       ///< rad/s, every joint
   double jointLimitGain = 1.0;      ///< 1/s: pull away from the soft limits, in the null space
