@@ -7,8 +7,9 @@ Reads OUT_DIR/telemetry.csv, plan_costs.csv, summary.json, scene.json and scene.
   commands_cues_costs.png  λ, λ_u; cues f; H_JL and H_S along the plan and ∫H du over time
   joints.png               every gripper-arm joint against its limits and cost bands
   haptics.png              the PSPM reservoir, the cue f and the rendered force τ
-  image_plane.png          gripper and object in the camera image (img_* columns when the
-                           telemetry has them, else projected from the simulated truth)
+  image_plane.png          gripper, object and the servo's features (mid-point, spread) in the
+                           camera image against the field of view and the servo's goal (img_*
+                           columns when the telemetry has them, else projected from the truth)
   scene.png                the cell at the run's events (first constraint, cue peaks, end)
   run.mp4 (--animate)      the run, through ffmpeg (run.gif when ffmpeg is missing)
 On every time plot: the scenario's hand windows shaded and labelled with their DOFs, faults
@@ -180,8 +181,12 @@ def haptics(out, title, d, summary, marks):
     plt.close(fig)
 
 
-def image_plane(out, title, d, rows, scene, marks):
+def image_plane(out, title, d, rows, scene, marks, system):
+    """The camera arm's view (Sect. III-E): both points and the servo's features (mid-point,
+    spread) against the field of view and the servo's targets (centre, `[camera_servo] spread`)."""
     half = scene.get("camera_half_fov", 0.6)
+    target = system.get("camera_servo", {}).get("spread", 0.3)
+    features = "img_mid_x" in d
     if "img_g_x" in d:
         t, src = d["t"], {k: d[k] for k in ("img_g_x", "img_g_y", "img_o_x", "img_o_y")}
         g, o = ("img_g_x", "img_g_y"), ("img_o_x", "img_o_y")
@@ -194,20 +199,35 @@ def image_plane(out, title, d, rows, scene, marks):
     else:
         note = "no image features: neither img_* columns nor scene.csv"
         t, src = [], {}
-    fig = plt.figure(figsize=(10, 4.6), constrained_layout=True)
-    grid = fig.add_gridspec(2, 2, width_ratios=(1, 1.5))
+    if src and not features:
+        # The servo's features from the two points, as control/camera/image_features.cpp has them.
+        src["mid_x"] = [0.5 * (a + b) for a, b in zip(src[g[0]], src[o[0]])]
+        src["mid_y"] = [0.5 * (a + b) for a, b in zip(src[g[1]], src[o[1]])]
+        src["spread"] = [math.hypot(a - b, c - e) for a, b, c, e in zip(src[g[0]], src[o[0]], src[g[1]], src[o[1]])]
+    elif features:
+        src.update(mid_x=d["img_mid_x"], mid_y=d["img_mid_y"], spread=d["img_spread"])
+    fig = plt.figure(figsize=(11, 6.2), constrained_layout=True)
+    grid = fig.add_gridspec(3, 2, width_ratios=(1, 1.5))
     a = fig.add_subplot(grid[:, 0])
     a.add_patch(plt.Rectangle((-half, -half), 2 * half, 2 * half, fill=False, color="k", lw=1.0,
                               label=f"field of view ±{half:g}"))
+    # The servo's goal: mid-point at the centre, the points `spread` apart (on this circle).
+    a.add_patch(plt.Circle((0.0, 0.0), 0.5 * target, fill=False, color="tab:green", ls="--", lw=0.9,
+                           label=f"goal: spread {target:g} about the centre"))
+    a.plot([0.0], [0.0], "+", color="tab:green", ms=10, mew=1.5)
     if src:
         a.plot(src[g[0]], src[g[1]], color="tab:blue", lw=1.0, label="gripper")
         a.plot(src[o[0]], src[o[1]], color="tab:red", lw=1.0, label="object")
-        a.plot(src[g[0]][0], src[g[1]][0], "o", color="tab:blue", ms=4)
-        a.plot(src[o[0]][0], src[o[1]][0], "o", color="tab:red", ms=4)
+        a.plot(src["mid_x"], src["mid_y"], color="tab:purple", lw=1.0, label="mid-point (feature)")
+        first = next((k for k in range(len(t)) if math.isfinite(src[g[0]][k]) and math.isfinite(src[o[0]][k])), None)
+        if first is not None:
+            for key, c in ((g, "tab:blue"), (o, "tab:red"), (("mid_x", "mid_y"), "tab:purple")):
+                a.plot(src[key[0]][first], src[key[1]][first], "o", color=c, ms=4)
+                a.plot(src[key[0]][-1], src[key[1]][-1], "s", color=c, ms=4)
     a.set_xlim(-1.15 * half, 1.15 * half)
     a.set_ylim(1.15 * half, -1.15 * half)  # image y points down
     a.set_aspect("equal")
-    a.set_xlabel("x = X/Z")
+    a.set_xlabel("x = X/Z  (o: start, s: end)")
     a.set_ylabel("y = Y/Z")
     legend_above(a, ncol=2)
     for k, (name, pair) in enumerate((("x", (g[0], o[0])), ("y", (g[1], o[1])))):
@@ -216,11 +236,21 @@ def image_plane(out, title, d, rows, scene, marks):
         if src:
             b.plot(t, src[pair[0]], color="tab:blue", label=f"gripper {name}")
             b.plot(t, src[pair[1]], color="tab:red", label=f"object {name}")
+            b.plot(t, src[f"mid_{name}"], color="tab:purple", label=f"mid-point {name}")
         b.axhline(half, color="k", lw=0.6)
         b.axhline(-half, color="k", lw=0.6)
+        b.axhline(0.0, color="tab:green", ls="--", lw=0.8, label="goal (centre)")
         b.set_ylabel(name)
-        legend_above(b, ncol=2)
-    b.set_xlabel("t (s)")
+        legend_above(b, ncol=4)
+    c = fig.add_subplot(grid[2, 1], sharex=b)
+    mark_run([c], *marks, label_windows=False)
+    if src:
+        c.plot(t, src["spread"], color="tab:purple", label="spread (feature)")
+    c.axhline(target, color="tab:green", ls="--", lw=0.8, label=f"goal {target:g}")
+    c.axhspan(0.8 * target, 1.2 * target, color="tab:green", alpha=0.1, lw=0, label="±20 %")
+    c.set_ylabel("spread")
+    c.set_xlabel("t (s)")
+    legend_above(c, ncol=3)
     fig.suptitle(f"{title}: the camera image ({note})", fontsize=8.5)
     fig.savefig(os.path.join(out, "image_plane.png"), dpi=100)
     plt.close(fig)
@@ -319,6 +349,21 @@ def animate(out, title, d, scene, rows):
     return path
 
 
+def load_system(scenario_path):
+    """The scenario's system config (for the servo's targets); {} when it cannot be read."""
+    if not tomllib:
+        return {}
+    try:
+        with open(scenario_path, "rb") as f:
+            system = tomllib.load(f).get("system")
+        if not system:
+            return {}
+        with open(os.path.join(os.path.dirname(scenario_path), system), "rb") as f:
+            return tomllib.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
 def main(argv):
     args = [a for a in argv[1:] if a != "--animate"]
     animated = "--animate" in argv[1:]
@@ -343,7 +388,7 @@ def main(argv):
     commands_cues_costs(out, title, d, plan, marks)
     joints(out, title, d, scene, marks)
     haptics(out, title, d, summary, marks)
-    image_plane(out, title, d, rows, scene, marks)
+    image_plane(out, title, d, rows, scene, marks, load_system(args[1]) if len(args) > 1 else {})
     if rows and "control_points" in scene:
         scene_figure(out, title, scene, rows)
         if animated:
