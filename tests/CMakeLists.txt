@@ -130,10 +130,10 @@ if(ISC_BUILD_TESTS)
   if(NOT ISC_SANITIZE)
     add_test(NAME IscSim.Experiment1
              COMMAND ${sim_check} ${scenarios}/experiment1.toml
-                     final safety energy device-energy cues-off push:7:34:2:2 push:51:57:3:1 no-jump)
+                     final safety energy device-energy cues-off push:7:34:2:2 push:51:57:3:1 no-jump view:5:0.1:1)
     add_test(NAME IscSim.Experiment2
              COMMAND ${sim_check} ${scenarios}/experiment2.toml
-                     final safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump)
+                     final safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump view:5:0.1:1)
     set_tests_properties(IscSim.Experiment1 IscSim.Experiment2 PROPERTIES LABELS experiment TIMEOUT 300)
     # Issue #20: the experiments with the haptic link late, jittered and lossy during the
     # pushes (tests/tools/sim/link_*.toml, appended to the scenario); the work at the device

@@ -24,6 +24,11 @@ Checks (each prints what it measured; any failure exits 1):
   link                  the scenario's haptic_delay / haptic_loss really happened: the round trip the firmware
                         measured reached the delays, the datagrams dropped are the loss fraction (+-20 %)
   no-fault:KIND         KIND never appears in the `fault` column
+  view:SETTLE:MARGIN:PIN  the camera arm's servo (Sect. III-E; telemetry img_*): from the first vision sample
+                        on, both image points at least MARGIN inside the camera's half field of view
+                        (scene.json) on every row; from SETTLE s on, the spread within 20 % of its target
+                        ([camera_servo] spread) and the mid-point within 0.1 of the centre; no camera joint
+                        on its soft limit (within 0.2 deg) for longer than PIN s at a time
 Reads the scenario's system config (or config/sim.toml, the embedded default) for the limits and gains.
 """
 import csv
@@ -93,12 +98,19 @@ def load_system(scenario_path):
         return scenario, tomllib.load(f), os.path.dirname(path)
 
 
-def joint_limits(system, system_dir):
-    robot = system.get("gripper_arm", {}).get("robot", "embedded")
+def robot_limits(system, system_dir, arm):
+    """An arm's hard limits and the soft margin inside them (rad)."""
+    robot = system.get(arm, {}).get("robot", "embedded")
     path = os.path.join(SOURCE, "config", "robot", "viper850.toml") if robot == "embedded" else os.path.join(system_dir, robot)
     with open(path, "rb") as f:
         lim = tomllib.load(f)["limits"]
-    return [v * DEG for v in lim["lower_deg"]], [v * DEG for v in lim["upper_deg"]]
+    margin = lim.get("margin_deg", [0.0] * 6)
+    return [v * DEG for v in lim["lower_deg"]], [v * DEG for v in lim["upper_deg"]], [v * DEG for v in margin]
+
+
+def joint_limits(system, system_dir):
+    lo, hi, _ = robot_limits(system, system_dir, "gripper_arm")
+    return lo, hi
 
 
 def read_rows(out):
@@ -223,6 +235,52 @@ def main():
             expected = sum(fw["loss"] * max(0.0, min(fw["at_s"] + fw["duration_s"], end) - fw["at_s"]) / period for fw in losses)
             for key in ("haptic_commands_dropped", "haptic_states_dropped"):
                 check(abs(s[key] - expected) <= 0.2 * expected + 10, f"{key} = {s[key]} ~ {expected:.0f} (the loss asked)")
+        elif name == "view":
+            settle, margin, pin = float(args[0]), float(args[1]), float(args[2])
+            with open(os.path.join(out, "scene.json")) as fs:
+                half = json.load(fs).get("camera_half_fov", 0.6)
+            spread_target = system.get("camera_servo", {}).get("spread", 0.3)
+            points = ("img_g_x", "img_g_y", "img_o_x", "img_o_y")
+            seen = [k for k in range(n) if all(math.isfinite(d[c][k]) for c in points)]
+            check(bool(seen), f"the image points are in telemetry ({len(seen)} of {n} rows)")
+            if not seen:
+                continue
+            first = seen[0]
+            rows = range(first, n)
+            lost = [k for k in rows if not all(math.isfinite(d[c][k]) for c in points)]
+            check(not lost, f"both points seen on every row from the first vision sample ({t[first]:.3f} s)"
+                  + (f" (not at {t[lost[0]]:.3f} s)" if lost else ""))
+            k_edge = max(rows, key=lambda k: max(abs(d[c][k]) if math.isfinite(d[c][k]) else math.inf for c in points))
+            edge = max(abs(d[c][k_edge]) for c in points)
+            check(edge <= half - margin, f"largest |image coordinate| {edge:.3f} (at {t[k_edge]:.2f} s) "
+                                         f"<= {half:g} - {margin:g} (field of view minus margin)")
+            after = [k for k in rows if t[k] >= settle]
+            spread = [d["img_spread"][k] for k in after]
+            mid = [math.hypot(d["img_mid_x"][k], d["img_mid_y"][k]) for k in after]
+            k_s = max(range(len(after)), key=lambda i: abs(spread[i] - spread_target))
+            k_m = max(range(len(after)), key=lambda i: mid[i])
+            check(abs(spread[k_s] - spread_target) <= 0.2 * spread_target,
+                  f"from {settle:g} s on, spread {min(spread):.3f}..{max(spread):.3f} within 20 % of {spread_target:g} "
+                  f"(worst {spread[k_s]:.3f} at {t[after[k_s]]:.2f} s)")
+            check(mid[k_m] <= 0.1, f"from {settle:g} s on, mid-point at most {mid[k_m]:.3f} <= 0.1 from the centre "
+                                   f"(at {t[after[k_m]]:.2f} s)")
+            lo, hi, soft = robot_limits(system, system_dir, "camera_arm")
+            tol = 0.2 * DEG
+            worst_pin, worst_joint, worst_at = 0.0, 0, 0.0
+            for j in range(6):
+                qc = d[f"qc_{j + 1}"]
+                since = None
+                for k in range(n):
+                    on = qc[k] <= lo[j] + soft[j] + tol or qc[k] >= hi[j] - soft[j] - tol
+                    if on and since is None:
+                        since = t[k]
+                    if since is not None and (not on or k == n - 1):
+                        if t[k] - since > worst_pin:
+                            worst_pin, worst_joint, worst_at = t[k] - since, j, since
+                        since = None
+            check(worst_pin <= pin, f"longest time a camera joint sits on its soft limit: {worst_pin:.3f} s"
+                                    + (f" (joint {worst_joint + 1} from {worst_at:.2f} s)" if worst_pin else "")
+                                    + f" <= {pin:g} s")
         elif name == "no-fault":
             code = FAULT[args[0]]
             rows = [k for k in range(n) if d["fault"][k] == code]
