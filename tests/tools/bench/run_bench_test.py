@@ -54,8 +54,9 @@ with tempfile.TemporaryDirectory() as out:
     if missing:
         fail(f"summary.json lacks isc-sim's keys {missing}")
     header = open(os.path.join(out, "telemetry.csv")).readline().strip().split(",")
-    if header[:6] != ["t", "u", "lambda_1", "lambda_2", "lambda_3", "lambda_u"] or header[-2:] != ["deadline_misses",
-                                                                                                   "missed_periods"]:
+    tail = ["deadline_misses", "missed_periods", "img_g_x", "img_g_y", "img_o_x", "img_o_y", "img_mid_x", "img_mid_y",
+            "img_spread"]
+    if header[:6] != ["t", "u", "lambda_1", "lambda_2", "lambda_3", "lambda_u"] or header[-len(tail):] != tail:
         fail(f"telemetry.csv columns are not isc-sim's: {header}")
     rows = open(os.path.join(out, "telemetry.csv")).read().splitlines()[1:]
     u0 = float(rows[0].split(",")[1])

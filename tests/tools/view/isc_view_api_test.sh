@@ -19,7 +19,7 @@ start_view "$work/view.log" --replay "$work/run"
 echo "isc-view at $view_url"
 
 python3 - "$view_url" "$work/run" "$kin" <<'PY'
-import csv, json, subprocess, sys, urllib.error, urllib.request
+import csv, json, math, subprocess, sys, urllib.error, urllib.request
 url, run, kin = sys.argv[1:]
 get = lambda path: json.load(urllib.request.urlopen(url + path, timeout=10))
 rows = list(csv.DictReader(open(run + "/telemetry.csv")))
@@ -30,7 +30,10 @@ for asked in (0.0, 0.73, 1.5, 2.2, 2.95, 99.0, -5.0):
     assert list(frame) == columns, "frame keys are not the CSV's columns in order"
     best = min(range(len(times)), key=lambda i: (abs(times[i] - asked), i))
     for k in columns:
-        assert frame[k] == float(rows[best][k]), f"t={asked}: {k} = {frame[k]}, the CSV row says {rows[best][k]}"
+        want = float(rows[best][k])
+        # nan in the CSV (no value, e.g. img_* before the first vision sample) is JSON null.
+        assert frame[k] == want or (frame[k] is None and math.isnan(want)), \
+            f"t={asked}: {k} = {frame[k]}, the CSV row says {rows[best][k]}"
     pose = get(f"/api/pose?t={asked}")
     q = [rows[best][f"q_{i}"] for i in range(1, 7)]
     fk = subprocess.run([kin, "fk", *q], check=True, capture_output=True, text=True).stdout.split()
@@ -48,7 +51,8 @@ assert 2.0 <= stale["t"] <= 2.2 and stale["category"] == "fault", stale
 print("events:", kinds)
 pose = get("/api/pose?t=2.5")
 assert pose["trajectory"] and len(pose["trajectory"]["control_points"]) == get("/api/scene")["control_points"]
-assert pose["image"]["source"] == "projection" and pose["object_source"] == "scene", pose["image"]
+# The run has the img_* columns (issue #17): the image plane is the tracker's, not a projection.
+assert pose["image"]["source"] == "telemetry" and pose["object_source"] == "scene", pose["image"]
 newest = get("/api/frame")
 assert newest["t"] == times[-1], "no t: the newest row"
 series = get("/api/series?columns=q_1,tank,nope&from=1&to=2&max=5")
