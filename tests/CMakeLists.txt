@@ -193,12 +193,11 @@ if(ISC_BUILD_TESTS)
                          IscSim.Experiment2.Link.delay110_loss50 IscSim.Experiment2.Link.delay140_beyond
                          PROPERTIES LABELS experiment TIMEOUT 400)
     # Issue #18: experiment 2 with the ViSP tracker measuring every capture, lock-step (about
-    # 2.5 min of CPU: 2400 frames rendered and tracked). Not `final`: its end pose is not yet
-    # within the 5 mm / 2 deg of the ideal tracker (docs/vision.md, "In the closed loop").
+    # 2.5 min of CPU: 2400 frames rendered and tracked), every check of the ideal run.
     if(TARGET isc-visp-tracker)
       add_test(NAME IscSim.Experiment2.Visp
                COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/vision_visp.toml
-                       safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump)
+                       final safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump view:5:0.1:1)
       set_tests_properties(IscSim.Experiment2.Visp PROPERTIES LABELS experiment TIMEOUT 900)
       add_test(NAME IscSim.Visp.LockStepTrackingIsReproducible
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_visp_test.sh $<TARGET_FILE:isc-sim>
