@@ -4,7 +4,8 @@
 # isc::sim (drivers/sim/), a sibling backend the production firmware can leave out.
 
 # The vision writer is its own small library so a ViSP program links only it (C API).
-add_library(isc_vision_writer STATIC vision_shm/isc_vision_writer.cpp vision_shm/vision_shm_record.cpp)
+add_library(isc_vision_writer STATIC vision_shm/isc_vision_writer.cpp vision_shm/vision_shm_record.cpp
+                                     vision_shm/writer_segment.cpp)
 add_library(isc::vision_writer ALIAS isc_vision_writer)
 target_include_directories(isc_vision_writer PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
