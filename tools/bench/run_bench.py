@@ -13,7 +13,9 @@ exit code checked) and writes, besides the cell's files (cell_events.jsonl, cell
 cell_summary.json) and each program's log:
   DIR/telemetry.csv  isc-record's, every N-th tick (default 10, as isc-sim): isc-sim's columns
   DIR/summary.json   isc-sim's keys, from the recorded ring and the cell's truth, plus "bench"
-DIR/cell.toml is config/bench/cell.toml with only what a bench run must change: the vision
+DIR/cell.toml is config/bench/cell.toml — or, when the scenario names a system config, that config with
+the bench's hal, [realtime] and [hardware.*] tables grafted on (the scenario's control law, costs, cue,
+PSPM, safety and [sim] as they are) — with only what a bench run must change: the vision
 writer and telemetry group are the running user's, the shared-memory names and (with
 --port-offset) the ports are this run's own, --can socketcan puts the gripper arm's CAN on
 vcan0, and --stall-limit-ms / --deadline-miss-limit / --timeouts-ms (every link, heartbeat and
@@ -77,9 +79,46 @@ def set_keys(text, table, values, drop=()):
     return "\n".join(out) + "\n"
 
 
-def bench_config(args, tag):
+def tables(text):
+    """The TOML text split at its table headers: [(name or None for the top, lines)]."""
+    blocks, name, lines = [], None, []
+    for line in text.splitlines():
+        m = re.match(r"^\s*\[\[?([^\[\]]+)\]\]?", line)
+        if m:
+            blocks.append((name, lines))
+            name, lines = m.group(1).strip(), []
+        lines.append(line)
+    blocks.append((name, lines))
+    return blocks
+
+
+def grafted(system_text, cell_text):
+    """The scenario's system config on the bench's devices: its control law, costs, cue, PSPM,
+    safety and [sim] as they are, with the bench's hal, [realtime] and [hardware.*] tables."""
+    cell = dict((n, l) for n, l in tables(cell_text) if n is not None and not n.startswith("hardware"))
+    out = []
+    for name, lines in tables(system_text):
+        if name is None:
+            lines = [re.sub(r'^hal\s*=.*', 'hal = "hardware"', l) for l in lines]
+        elif name == "realtime":
+            lines = cell["realtime"]
+        elif name.startswith("hardware"):
+            continue
+        out.extend(lines)
+    out.extend(l for name, lines in tables(cell_text) if name and name.startswith("hardware") for l in lines)
+    return "\n".join(out) + "\n"
+
+
+def bench_config(args, tag, scenario_text):
     text = open(os.path.join(ROOT, "config", "bench", "cell.toml")).read()
     changes = {}
+    # A scenario that names its system config runs with it (the experiments' gains), on the
+    # bench's devices; without one, config/bench/cell.toml as it is.
+    m = re.search(r'^system\s*=\s*"([^"]*)"', scenario_text, re.M)
+    if m:
+        path = m.group(1) if m.group(1).startswith("/") else os.path.join(os.path.dirname(os.path.abspath(args.scenario)), m.group(1))
+        text = grafted(open(path).read(), text)
+        changes["system"] = os.path.relpath(path, ROOT) if path.startswith(ROOT) else path
 
     def change(table, values, drop=()):
         nonlocal text
@@ -276,7 +315,7 @@ def main():
     if not duration:
         p.error("the scenario has no duration_s: give --duration")
     tag = f"{os.getpid()}"
-    config_text, changes = bench_config(args, tag)
+    config_text, changes = bench_config(args, tag, scenario_text)
     config_path = os.path.join(out, "cell.toml")
     with open(config_path, "w") as f:
         f.write(config_text)

@@ -143,7 +143,12 @@ def main():
     t = d["t"]
     n = len(t)
     period = system.get("period_s", 1e-3)
-    if n < 2 or abs((t[1] - t[0]) - period) > 1e-9:
+    # `realtime`: rows of a real-time run (tools/run-bench --every 1): one per tick, t on the
+    # loop's clock, so the spacing jitters around the period instead of being exact.
+    realtime = "realtime" in checks
+    checks = [c for c in checks if c != "realtime"]
+    spacing = sorted(b - a for a, b in zip(t, t[1:]))[len(t) // 2] if n >= 2 else 0.0
+    if n < 2 or (not realtime and abs((t[1] - t[0]) - period) > 1e-9) or (realtime and abs(spacing - period) > 0.05 * period):
         print("check_run: needs a run written with --every 1")
         return 2
     f = list(zip(d["f_1"], d["f_2"], d["f_3"]))
@@ -165,7 +170,8 @@ def main():
         elif name == "safety":
             lo, hi = joint_limits(system, system_dir)
             worst = min(min(min(q - lo[j], hi[j] - q) for q in d[f"q_{j + 1}"]) for j in range(6))
-            check(s["min_joint_margin_rad"] >= 0.0, f"summary min_joint_margin_rad = {s['min_joint_margin_rad']:.4f} >= 0")
+            if s["min_joint_margin_rad"] is not None:  # null from the bench: it has no model probe, the rows below
+                check(s["min_joint_margin_rad"] >= 0.0, f"summary min_joint_margin_rad = {s['min_joint_margin_rad']:.4f} >= 0")
             check(worst >= 0.0, f"smallest margin to a limit over the rows = {worst:.4f} rad >= 0")
             check(s["min_tank_J"] >= 0.0 and min(d["tank"]) >= 0.0, f"min reservoir {s['min_tank_J']:.4g} J >= 0")
         elif name == "energy":
@@ -298,11 +304,14 @@ def main():
             if name == "push":
                 for j in (int(c) - 1 for c in args[3]):
                     check(f[k][j] * lam[k][j] < 0.0, f"at the peak f_{j + 1} = {f[k][j]:.3f} N opposes lambda_{j + 1} = {lam[k][j]:.5f}")
-                plan = read_plan(out)
-                pw = [i for i in range(len(plan["t"])) if a <= plan["t"][i] <= b]
-                hjl = max(plan["max_H_JL"][i] for i in pw)
-                hs = max(plan["max_H_S"][i] for i in pw)
-                check(max(hjl, hs) > 1e-3, f"the plan is in a band meanwhile: max along it H_JL {hjl:.3g}, H_S {hs:.3g} > 1e-3")
+                if os.path.exists(os.path.join(out, "plan_costs.csv")):
+                    plan = read_plan(out)
+                    pw = [i for i in range(len(plan["t"])) if a <= plan["t"][i] <= b]
+                    hjl = max(plan["max_H_JL"][i] for i in pw)
+                    hs = max(plan["max_H_S"][i] for i in pw)
+                    check(max(hjl, hs) > 1e-3, f"the plan is in a band meanwhile: max along it H_JL {hjl:.3g}, H_S {hs:.3g} > 1e-3")
+                else:
+                    print("  --   no plan_costs.csv (a bench run: the plan probe is isc-sim's); H_traj below")
                 check(d["H_traj"][k] > 0.0, f"H_traj = {d['H_traj'][k]:.3g} > 0 at the peak")
         elif name == "no-jump":
             tr = system.get("trajectory", {})
