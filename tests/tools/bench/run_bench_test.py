@@ -1,6 +1,7 @@
 """The bench end to end (tools/run-bench): isc-cell, isc-firmware (hal = "hardware",
-config/bench/cell.toml over real sockets on 127.0.0.1) and isc-record, a short scenario
-in real time. Asserts the contract (isc-sim's telemetry columns and summary keys), that u
+over real sockets on 127.0.0.1) and isc-record, a short scenario in real time that names the
+experiments' system config (short_bench_experiment.toml): the firmware runs that controller
+with the bench's hardware tables (run-bench's graft; the fault tests run config/bench/cell.toml). Asserts the contract (isc-sim's telemetry columns and summary keys), that u
 progressed, and what the drives did *at the device end* (cell_events.jsonl): every drive
 of both arms went operation_enabled, then quick_stop_active or switch_on_disabled when the
 firmware stopped; the gripper arm's drives were configured with the heartbeat consumer (SDO 0x601/0x581 and the
@@ -42,7 +43,7 @@ with tempfile.TemporaryDirectory() as out:
     env = dict(os.environ, ISC_BUILD_DIR=build)
     offset = 10000 + (os.getpid() % 400) * 50  # this run's own ports (127.0.0.1 only)
     r = subprocess.run([os.path.join(src, "tools", "run-bench"), "--scenario",
-                        os.path.join(src, "tests", "tools", "bench", "short_bench.toml"), "--out", out,
+                        os.path.join(src, "tests", "tools", "bench", "short_bench_experiment.toml"), "--out", out,
                         "--stall-limit-ms", "500", "--deadline-miss-limit", "1000", "--timeouts-ms", "400",
                         "--port-offset", str(offset), "--candump"],
                        env=env, capture_output=True, text=True, timeout=120)
@@ -53,6 +54,12 @@ with tempfile.TemporaryDirectory() as out:
     missing = [k for k in SIM_KEYS if k not in summary]
     if missing:
         fail(f"summary.json lacks isc-sim's keys {missing}")
+    # The scenario's system config ran, on the bench's devices (run-bench's graft).
+    if summary["bench"]["config_changes"].get("system") != "config/scenarios/experiment_system.toml":
+        fail(f"the scenario's system config was not used: {summary['bench']['config_changes']}")
+    ran = open(os.path.join(out, "cell.toml")).read()
+    if not re.search(r'^hal = "hardware"', ran, re.M) or "k_tau = [1500.0" not in ran or "[hardware.haptic]" not in ran:
+        fail("DIR/cell.toml is not experiment_system.toml with the bench's hardware tables")
     header = open(os.path.join(out, "telemetry.csv")).readline().strip().split(",")
     tail = ["deadline_misses", "missed_periods", "img_g_x", "img_g_y", "img_o_x", "img_o_y", "img_mid_x", "img_mid_y",
             "img_spread"]
