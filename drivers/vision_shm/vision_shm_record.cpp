@@ -3,35 +3,12 @@
 #include <bit>
 #include <cmath>
 
-#include "drivers/common/crc32.hpp"
-#include "drivers/common/little_endian.hpp"
 
 namespace isc::drivers::vision_shm {
 
 std::uint32_t checksum(const Words& words) noexcept {
-  std::array<std::uint8_t, 8 * kChecksum + 8> bytes{};
-  le::Writer w(bytes.data());
-  w.u64(kHeaderWord);
-  for (std::size_t i = 0; i < kChecksum; ++i) w.u64(words[i]);
-  return crc32(bytes.data(), bytes.size());
+  return recordChecksum<kChecksum>(kHeaderWord, words);
 }
-
-namespace {
-void putPose(const PoseValues& pose, Words& w, std::size_t p, std::size_t q) noexcept {
-  for (std::size_t i = 0; i < 3; ++i) w[p + i] = std::bit_cast<std::uint64_t>(pose.p[i]);
-  for (std::size_t i = 0; i < 4; ++i) w[q + i] = std::bit_cast<std::uint64_t>(pose.q[i]);
-}
-bool getPose(const Words& w, std::size_t p, std::size_t q, PoseValues& pose) noexcept {
-  bool finite = true;
-  for (std::size_t i = 0; i < 3; ++i) finite = std::isfinite(pose.p[i] = std::bit_cast<double>(w[p + i])) && finite;
-  for (std::size_t i = 0; i < 4; ++i) finite = std::isfinite(pose.q[i] = std::bit_cast<double>(w[q + i])) && finite;
-  return finite;
-}
-bool unit(const PoseValues& pose, double tolerance) noexcept {
-  const double n2 = pose.q[0] * pose.q[0] + pose.q[1] * pose.q[1] + pose.q[2] * pose.q[2] + pose.q[3] * pose.q[3];
-  return std::abs(std::sqrt(n2) - 1.0) <= tolerance;
-}
-}  // namespace
 
 void pack(const Values& v, Words& w) noexcept {
   putPose(v.cTo, w, kCtoP, kCtoQ);
@@ -48,7 +25,7 @@ Validation unpack(const Words& w, double tolerance, Values& v) noexcept {
   finite = getPose(w, kCtgP, kCtgQ, v.cTg) && finite;
   v.captureTime = std::bit_cast<double>(w[kCaptureTime]);
   if (!finite || !std::isfinite(v.captureTime)) return Validation::nonFinite;
-  if (!unit(v.cTo, tolerance) || !unit(v.cTg, tolerance)) return Validation::notUnitQuaternion;
+  if (!unitQuaternion(v.cTo, tolerance) || !unitQuaternion(v.cTg, tolerance)) return Validation::notUnitQuaternion;
   v.sequence = w[kSequence];
   if ((w[kQuality] >> 16) != 0) return Validation::badQuality;
   v.cToQuality = static_cast<std::uint8_t>(w[kQuality] & 0xFFu);

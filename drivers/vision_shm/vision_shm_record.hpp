@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "drivers/vision_shm/pose_words.hpp"
+
 namespace isc::drivers::vision_shm {
 
 inline constexpr std::uint32_t kMagic = 0x53564349u;  // "ICVS"
@@ -43,11 +45,6 @@ static_assert(sizeof(Record) == 8 * (2 + kPayloadWords));
 static_assert(alignof(Record) == 8);
 
 using Words = std::array<std::uint64_t, kPayloadWords>;
-
-struct PoseValues {
-  std::array<double, 3> p{};            ///< m
-  std::array<double, 4> q{1, 0, 0, 0};  ///< w, x, y, z
-};
 
 struct Values {
   PoseValues cTo{};

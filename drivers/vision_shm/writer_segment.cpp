@@ -76,17 +76,15 @@ void* openWriterSegment(const char* kind, const char* name, unsigned mode, const
 }
 
 bool copyPose(const isc_vision_pose* in, PoseValues& out) noexcept {
-  double n2 = 0.0;
-  for (int i = 0; i < 3; ++i) {
+  for (std::size_t i = 0; i < 3; ++i) {
     if (!std::isfinite(in->p[i])) return false;
-    out.p[static_cast<std::size_t>(i)] = in->p[i];
+    out.p[i] = in->p[i];
   }
-  for (int i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < 4; ++i) {
     if (!std::isfinite(in->q[i])) return false;
-    out.q[static_cast<std::size_t>(i)] = in->q[i];
-    n2 += in->q[i] * in->q[i];
+    out.q[i] = in->q[i];
   }
-  return std::abs(std::sqrt(n2) - 1.0) <= 1e-6;
+  return unitQuaternion(out, 1e-6);
 }
 
 }  // namespace isc::drivers::vision_shm
