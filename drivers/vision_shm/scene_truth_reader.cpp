@@ -83,6 +83,11 @@ SceneTruthReading SceneTruthReader::latest() noexcept {
     ++counters_.truncated;
     return result(SceneTruthStatus::untrusted);
   }
+  // Created and sized by its writer, not yet stamped (see VisionShmReader::latest).
+  if (header == 0 && (!haveSample || reopened_)) {
+    ++counters_.notYetWritten;
+    return result(SceneTruthStatus::noNewSample);
+  }
   if (header != st::kHeaderWord) {
     ++counters_.badHeader;
     return result(SceneTruthStatus::invalid);

@@ -43,6 +43,7 @@ struct SceneTruthCounters {
   std::uint64_t newSamples = 0;
   std::uint64_t busy = 0;
   std::uint64_t badHeader = 0;
+  std::uint64_t notYetWritten = 0;  ///< reads of a fresh segment whose writer has not stamped its header yet
   std::uint64_t badChecksum = 0;
   std::uint64_t nonFinite = 0;
   std::uint64_t notUnitQuaternion = 0;

@@ -122,6 +122,13 @@ hal::VisionReading VisionShmReader::latest() noexcept {
     ++counters_.truncated;
     return result(hal::VisionReadStatus::untrusted);
   }
+  // A segment its writer has created and sized but not yet stamped: between the writer's
+  // ftruncate and its first store the record is zero pages. Nothing to read yet, and no
+  // reason to call it forged; a zero header after this segment's samples is.
+  if (header == 0 && (!haveSample || reopened_)) {
+    ++counters_.notYetWritten;
+    return result(hal::VisionReadStatus::noNewSample);
+  }
   if (header != vs::kHeaderWord) {
     ++counters_.badHeader;
     return result(hal::VisionReadStatus::invalid);

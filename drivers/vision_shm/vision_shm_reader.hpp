@@ -30,6 +30,7 @@ struct VisionShmCounters {
   std::uint64_t retries = 0;    ///< extra seqlock attempts (writer busy or copy torn)
   std::uint64_t busy = 0;       ///< reads that gave up after maxAttempts
   std::uint64_t badHeader = 0;  ///< magic / version / layout mismatch
+  std::uint64_t notYetWritten = 0;  ///< reads of a fresh segment whose writer has not stamped its header yet
   std::uint64_t badChecksum = 0;
   std::uint64_t nonFinite = 0;
   std::uint64_t notUnitQuaternion = 0;

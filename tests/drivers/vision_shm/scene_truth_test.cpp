@@ -160,6 +160,26 @@ TEST(SceneTruth, GivenACorruptRecordWhenReadThenItIsRejectedCountedAndTheLastGoo
   EXPECT_EQ(reader.counters().newSamples, 1u);
 }
 
+TEST(SceneTruth, GivenASegmentNotYetStampedWhenReadThenNoSampleAndAfterSamplesAZeroHeaderIsInvalid) {
+  Writer writer(uniqueName("unstamped"));
+  ASSERT_NE(writer.w, nullptr) << writer.err;
+  SceneTruthReader reader(configFor(writer.name));
+  RawRecord raw(writer.name);
+  raw.p->header.store(0, std::memory_order_relaxed);  // as between ftruncate and the first store
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::noSample);
+  EXPECT_EQ(reader.counters().notYetWritten, 1u);
+  EXPECT_EQ(reader.counters().badHeader, 0u);
+
+  raw.p->header.store(st::kHeaderWord, std::memory_order_relaxed);
+  const isc_vision_pose cMo = pose(0.9, 0.4), cMg = pose(0.7, 0.1);
+  ASSERT_EQ(isc_scene_truth_publish(writer.w, &cMo, &cMg, 3u, 1.0), 0);
+  ASSERT_EQ(reader.latest().status, SceneTruthStatus::newSample);
+
+  raw.p->header.store(0, std::memory_order_relaxed);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::invalid);
+  EXPECT_EQ(reader.counters().badHeader, 1u);
+}
+
 TEST(SceneTruth, GivenAWriterDeadMidWriteWhenReadThenTheReaderGivesUpBoundedAndTheNextWriterRepairsIt) {
   Writer writer(uniqueName("dead"));
   ASSERT_NE(writer.w, nullptr) << writer.err;

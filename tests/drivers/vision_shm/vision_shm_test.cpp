@@ -173,6 +173,35 @@ TEST(VisionShm, InvalidRecordsAreRejectedAndCounted) {
   EXPECT_EQ(reader.counters().newSamples, 0u);
 }
 
+// The writer creates and sizes the segment before it stamps the header: a reader that maps
+// it in between sees zero pages. That is "nothing yet" (the CI once saw it as invalid);
+// a header zeroed after samples were read is not.
+TEST(VisionShm, GivenASegmentNotYetStampedWhenReadThenNoSampleAndAfterSamplesAZeroHeaderIsInvalid) {
+  Writer writer(uniqueName("unstamped"));
+  ASSERT_NE(writer.w, nullptr) << writer.err;
+  VisionShmReader reader({writer.name, 16, 1e-6});
+  RawRecord raw(writer.name);
+  raw.p->header.store(0, std::memory_order_relaxed);  // as between ftruncate and the first store
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::noSample);
+  EXPECT_EQ(reader.counters().notYetWritten, 1u);
+  EXPECT_EQ(reader.counters().badHeader, 0u);
+
+  raw.p->header.store(vs::kHeaderWord, std::memory_order_relaxed);
+  vs::Values v;
+  v.cTo.p = {0.1, 0.2, 0.3};
+  v.sequence = 1;
+  v.captureTime = 1.0;
+  vs::Words words{};
+  vs::pack(v, words);
+  vs::writeRecord(*raw.p, words);
+  ASSERT_EQ(reader.latest().status, hal::VisionReadStatus::newSample);
+
+  raw.p->header.store(0, std::memory_order_relaxed);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.counters().badHeader, 1u);
+  EXPECT_EQ(reader.counters().notYetWritten, 1u);
+}
+
 TEST(VisionShm, TornCopyFailsTheChecksum) {
   vs::Values a;
   a.cTo.p = {1, 1, 1};
