@@ -2,6 +2,9 @@
 
 namespace isc {
 
+static_assert(SimConfig::kMaxVisionFramesInFlight < sim::kVisionInFlight - 1,
+              "the simulated cell must hold every frame the config lets be in flight");
+
 sim::SimCellParameters simCellParameters(const SystemConfig& config) {
   const ControllerConfig& c = config.controller;
   const SimConfig& s = config.sim;
@@ -18,7 +21,8 @@ sim::SimCellParameters simCellParameters(const SystemConfig& config) {
   p.baseToObject = s.baseToObject;
   p.visionRate = s.visionRate;
   p.visionLatency = s.visionLatency;
-  p.visionNoise = s.visionNoise;
+  p.visionPositionNoise = s.visionPositionNoise;
+  p.visionAngleNoise = s.visionAngleNoise;
   p.seed = s.seed;
   p.deviceMass = s.deviceMass;
   p.deviceFriction = s.deviceFriction;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "control/camera/image_features.hpp"
 #include "control/math/so3.hpp"
@@ -19,6 +20,10 @@ SimJointDrivesParams driveParams(const SimCellParameters& p, double maxVelocity)
 
 SimCellParameters checked(SimCellParameters p) {
   if (!p.gripperArm || !p.cameraArm) throw std::invalid_argument("SimCell: both arm models are required");
+  if (!(p.visionRate > 0.0) || !(p.visionLatency >= 0.0) || p.visionLatency * p.visionRate >= kVisionInFlight - 1) {
+    throw std::invalid_argument("SimCell: vision latency x rate must be below " + std::to_string(kVisionInFlight - 1) +
+                                " frames in flight");
+  }
   return p;
 }
 
@@ -165,9 +170,11 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
 void SimCell::stepVision(const SimFaults& faults) noexcept {
   const double t = clock_.now();
   const SimCellParameters& s = p_;
-  if (pending_ && t >= pendingRelease_) {
-    if (!faults.visionDropout) vision_.publish(pendingSample_);
-    pending_ = false;
+  while (inFlightReleased_ < inFlightCaptured_) {
+    const InFlightSample& oldest = inFlight_[inFlightReleased_ % kVisionInFlight];
+    if (t < oldest.release) break;
+    if (!faults.visionDropout) vision_.publish(oldest.sample);
+    ++inFlightReleased_;
   }
   if (t + 1e-12 < nextCapture_) return;
   nextCapture_ += 1.0 / s.visionRate;
@@ -185,30 +192,31 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
     sample.cToQuality = measured.cToQuality;
     sample.cTgQuality = measured.cTgQuality;
     lost_ = sample.cToQuality == hal::PoseQuality::lost || sample.cTgQuality == hal::PoseQuality::lost;
-    pendingSample_ = sample;
-    pendingRelease_ = t + s.visionLatency;
-    pending_ = true;
-    return;
-  }
-  if (s.visionNoise > 0.0) {
-    std::normal_distribution<double> n(0.0, s.visionNoise);
-    for (Pose* p : {&sample.cTo, &sample.cTg}) {
-      p->p += Vec3(n(rng_), n(rng_), n(rng_));
-      p->R = (so3Exp(Vec3(n(rng_), n(rng_), n(rng_))) * Quat(p->R)).normalized().toRotationMatrix();
+  } else {
+    if (s.visionPositionNoise > 0.0 || s.visionAngleNoise > 0.0) {
+      // Six draws per body in a fixed order: a run is reproducible from its seed.
+      std::normal_distribution<double> n(0.0, 1.0);
+      for (Pose* p : {&sample.cTo, &sample.cTg}) {
+        const Vec3 dp(n(rng_), n(rng_), n(rng_));
+        const Vec3 da(n(rng_), n(rng_), n(rng_));
+        p->p += s.visionPositionNoise * dp;
+        p->R = (so3Exp(s.visionAngleNoise * da) * Quat(p->R)).normalized().toRotationMatrix();
+      }
     }
+    auto visible = [](const Vec3& point) {
+      ImagePoint ip;
+      return projectPoint(point, 0.05, ip) && std::fabs(ip.x) < kHalfFieldOfView && std::fabs(ip.y) < kHalfFieldOfView;
+    };
+    const bool objectSeen = visible(sample.cTo.p);
+    const bool gripperSeen = visible(sample.cTg.p);
+    lost_ = !objectSeen || !gripperSeen;
+    sample.cToQuality = objectSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
+    sample.cTgQuality = gripperSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
   }
-  auto visible = [](const Vec3& point) {
-    ImagePoint ip;
-    return projectPoint(point, 0.05, ip) && std::fabs(ip.x) < kHalfFieldOfView && std::fabs(ip.y) < kHalfFieldOfView;
-  };
-  const bool objectSeen = visible(sample.cTo.p);
-  const bool gripperSeen = visible(sample.cTg.p);
-  lost_ = !objectSeen || !gripperSeen;
-  sample.cToQuality = objectSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
-  sample.cTgQuality = gripperSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
-  pendingSample_ = sample;
-  pendingRelease_ = t + s.visionLatency;
-  pending_ = true;
+  // checked() keeps latency x rate below the capacity; were it full, the oldest would go.
+  if (inFlightCaptured_ - inFlightReleased_ == kVisionInFlight) ++inFlightReleased_;
+  inFlight_[inFlightCaptured_ % kVisionInFlight] = InFlightSample{sample, t + s.visionLatency};
+  ++inFlightCaptured_;
 }
 
 void SimCell::setExternalJoints(Arm arm, const JointVector& q) noexcept {

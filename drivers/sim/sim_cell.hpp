@@ -70,8 +70,9 @@ struct SimCellParameters {
   double jointTimeConstant = 0.02;        ///< s: first-order position loop of the simulated drives
   Pose baseToObject;                      ///< the object in the gripper arm's base frame
   double visionRate = 30.0;               ///< Hz
-  double visionLatency = 0.03;            ///< s
-  double visionNoise = 0.0;               ///< m (and rad) standard deviation, seeded
+  double visionLatency = 0.03;            ///< s, capture to arrival (< kVisionInFlight frames)
+  double visionPositionNoise = 0.0;       ///< m: σ per axis of the ideal tracker's positions (seeded)
+  double visionAngleNoise = 0.0;          ///< rad: σ per axis of its rotation vectors (seeded)
   std::uint64_t seed = 1;
   MasterVector deviceMass = MasterVector::Constant(0.5);      ///< kg (kg m² for the rotation)
   MasterVector deviceFriction = MasterVector::Constant(2.0);  ///< N s/m (N m s/rad)
@@ -86,7 +87,7 @@ struct SimCellParameters {
 };
 
 /// What measures the camera's view: by default the cell's ideal tracker (the true poses,
-/// `visionNoise`, the ideal field of view); a simulator may plug in another, run lock-step at
+/// `visionPositionNoise`, `visionAngleNoise`, the ideal field of view); a simulator may plug in another, run lock-step at
 /// each capture (isc-sim's `[vision] source = "visp"`: the ViSP tracker on rendered images).
 /// Not for the firmware's process: a tracker may allocate and take tens of ms a frame.
 class SimVisionTracker {
@@ -97,9 +98,13 @@ class SimVisionTracker {
   virtual hal::VisionSample measure(const hal::VisionSample& truth) = 0;
 };
 
+/// Captures a simulated tracker keeps in flight at most: latency × rate must stay below it.
+inline constexpr int kVisionInFlight = 16;
+
 class SimCell {
  public:
-  /// Throws std::invalid_argument when an arm model is missing.
+  /// Throws std::invalid_argument when an arm model is missing, or when the vision latency
+  /// holds kVisionInFlight frames or more.
   SimCell(SimCellParameters parameters, const HandScript& hand);
 
   hal::Devices devices() noexcept { return {haptic_, gripper_, camera_, vision_, clock_}; }
@@ -163,9 +168,15 @@ class SimCell {
   std::uint64_t hapticSequence_ = 0;
   std::uint64_t visionSequence_ = 0;
   double nextCapture_ = 0.0;
-  bool pending_ = false;
-  hal::VisionSample pendingSample_{};
-  double pendingRelease_ = 0.0;
+  // Captures on their way to the reader, oldest first: a latency longer than the frame period
+  // keeps several in flight, as a real tracker's pipeline does.
+  struct InFlightSample {
+    hal::VisionSample sample;
+    double release = 0.0;
+  };
+  std::array<InFlightSample, kVisionInFlight> inFlight_{};
+  std::uint64_t inFlightReleased_ = 0;  ///< captures released (or dropped) so far
+  std::uint64_t inFlightCaptured_ = 0;  ///< captures taken so far
   bool lost_ = false;
   bool driveFaultInjected_ = false;
   // The haptic link, one datagram each way per period, in flight in a ring (older ones than

@@ -169,6 +169,10 @@ void readCosts(TomlReader& t, SystemConfig& config) {
 void readSim(TomlReader& t, SystemConfig& c) {
   SimConfig& s = c.sim;
   readDeclaredTable(t, "sim", c);
+  if (s.visionLatency * s.visionRate > SimConfig::kMaxVisionFramesInFlight) {
+    t.fail("vision_latency_s", "with vision_rate_hz keeps " + std::to_string(s.visionLatency * s.visionRate) +
+                                   " frames in flight; at most " + std::to_string(SimConfig::kMaxVisionFramesInFlight));
+  }
   s.baseToObject = readPose(t, "object_");
   s.seed = static_cast<std::uint64_t>(t.integerOr("seed", static_cast<long>(s.seed), 0, 1L << 62));
 }

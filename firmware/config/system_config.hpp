@@ -42,9 +42,14 @@ struct SimConfig {
   JointVector gripperQ0 = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
   JointVector cameraQ0 = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
   Pose baseToObject;  ///< object pose in the gripper arm's base frame
-  double visionRate = 30.0;      ///< Hz
-  double visionLatency = 0.03;   ///< s
-  double visionNoise = 0.0;      ///< m (and rad) standard deviation, seeded
+  /// latency × rate at most: the simulated cell's in-flight queue holds them (sim_setup.cpp).
+  static constexpr int kMaxVisionFramesInFlight = 14;
+  // The simulated tracker: what the ViSP tracker measured on the experiments' views
+  // (docs/vision.md, "What the simulated tracker's default noise should be").
+  double visionRate = 25.0;            ///< Hz
+  double visionLatency = 0.045;        ///< s, capture to arrival
+  double visionPositionNoise = 0.002;  ///< m, σ per axis, seeded
+  double visionAngleNoise = 0.0035;    ///< rad, σ per axis of the rotation vector, seeded
   std::uint64_t seed = 1;
   double jointTimeConstant = 0.02;  ///< s: first-order position loop of the simulated drives
   MasterVector deviceMass = MasterVector::Constant(0.5);      ///< kg (kg m² for the rotation)

@@ -11,6 +11,8 @@ ParameterList<EstimatorParameters> EstimatorParameters::parameters() {
        "first-order filter on bT_o: vision noise must not shake the target"},
       {"max_jump_m", &P::maxJump, "m", Interval::closed(1e-4, 10.0), 1.0,
        "an estimate farther than this from the filtered one is rejected (10 in a row are followed)"},
+      {"settle_frames", &P::settleFrames, "", Interval::closed(1, 1000), 1.0,
+       "frames averaged into the first estimate before the trajectory is planned from it"},
   };
   return kList;
 }
@@ -47,7 +49,10 @@ ParameterList<SimConfig> SimConfig::parameters() {
       {"camera_q0_rad", &P::cameraQ0, "rad", Interval::closed(-10.0, 10.0), 1.0, "the camera arm's joints at start"},
       {"vision_rate_hz", &P::visionRate, "Hz", Interval::closed(1.0, 1000.0), 1.0, "the simulated camera's frame rate"},
       {"vision_latency_s", &P::visionLatency, "s", Interval::closed(0.0, 1.0), 1.0, "from capture to the poses' arrival"},
-      {"vision_noise", &P::visionNoise, "m, rad", Interval::closed(0.0, 0.1), 1.0, "standard deviation of the poses' noise (seeded)"},
+      {"vision_position_noise_m", &P::visionPositionNoise, "m", Interval::closed(0.0, 0.1), 1.0,
+       "σ per axis of the ideal tracker's positions (seeded)"},
+      {"vision_angle_noise_rad", &P::visionAngleNoise, "rad", Interval::closed(0.0, 0.5), 1.0,
+       "σ per axis of its rotation vectors (seeded)"},
       {"joint_time_constant_s", &P::jointTimeConstant, "s", Interval::closed(1e-4, 1.0), 1.0,
        "first-order position loop of the simulated drives"},
       {"device_mass", &P::deviceMass, "kg, kg·m²", Interval::closed(1e-3, 100.0), 1.0, "the haptic device's mass on its 4 DOFs"},

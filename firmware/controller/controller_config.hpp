@@ -22,8 +22,12 @@ struct CommandLimits {
 
 /// How the object pose in the gripper arm's base frame is estimated from vision.
 struct EstimatorParameters {
-  double timeConstant = 0.1;  ///< s: first-order filter on bT_o (vision noise must not shake the target)
+  double timeConstant = 0.5;  ///< s: first-order filter on bT_o (vision noise must not shake the target)
   double maxJump = 0.05;      ///< m: a new estimate farther than this from the filtered one is rejected
+  /// Frames averaged before the first estimate is trusted and the trajectory planned from it:
+  /// one frame's noise would otherwise stay in the plan, and the arm move as the filter
+  /// forgets it.
+  int settleFrames = 10;
 
   /// The file's keys for these members, with unit, range and doc (the initialisers are the
   /// defaults).

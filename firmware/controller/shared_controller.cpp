@@ -76,9 +76,8 @@ void SharedController::estimate(const ControllerInputs& in) noexcept {
     if (!measured.R.allFinite() || !measured.p.allFinite()) {
       ++telemetry_.rejectedVisionJumps;
     } else if (!haveEstimate_) {
-      baseToObject_ = measured;
-      target_ = measured;
-      haveEstimate_ = true;
+      settle(measured);
+      return;
     } else if ((measured.p - target_.p).norm() > config_.estimator.maxJump && ++consecutiveJumps_ < kResyncAfter) {
       ++telemetry_.rejectedVisionJumps;  // an outlier: not followed blindly
     } else {
@@ -89,12 +88,41 @@ void SharedController::estimate(const ControllerInputs& in) noexcept {
     }
   }
   if (!haveEstimate_) return;
-  // First-order filter every tick towards the latest accepted measurement: the IK target
-  // moves smoothly between 30 Hz vision samples.
-  const double alpha = 1.0 - std::exp(-config_.period / config_.estimator.timeConstant);
-  baseToObject_.p += alpha * (target_.p - baseToObject_.p);
-  const Quat q = Quat(baseToObject_.R).slerp(alpha, Quat(target_.R)).normalized();
-  baseToObject_.R = q.toRotationMatrix();
+  // Two first-order stages of time_constant_s / 2 every tick towards the latest accepted
+  // measurement (the noise bandwidth of one stage of time_constant_s). One stage would move
+  // smoothly but change its velocity at every frame by the frame's step / τ, and the joint
+  // command, which rides the target's velocity under an acceleration limit, would overshoot
+  // each change (±9 mrad on q3 at idle with the default noise); after two stages only the
+  // acceleration steps.
+  const double alpha = 1.0 - std::exp(-2.0 * config_.period / config_.estimator.timeConstant);
+  auto follow = [alpha](Pose& pose, const Pose& towards) {
+    pose.p += alpha * (towards.p - pose.p);
+    pose.R = Quat(pose.R).slerp(alpha, Quat(towards.R)).normalized().toRotationMatrix();
+  };
+  follow(smoothed_, target_);
+  follow(baseToObject_, smoothed_);
+}
+
+void SharedController::settle(const Pose& measured) noexcept {
+  // The first estimate is the mean of settle_frames frames (the object stands still while
+  // the controller waits): the running mean, a slerp by 1/n for the orientation. A frame
+  // farther than max_jump from the mean starts it again from that frame.
+  if (settledFrames_ > 0 && (measured.p - target_.p).norm() > config_.estimator.maxJump) {
+    ++telemetry_.rejectedVisionJumps;
+    settledFrames_ = 0;
+  }
+  ++settledFrames_;
+  if (settledFrames_ == 1) {
+    target_ = measured;
+  } else {
+    const double w = 1.0 / settledFrames_;
+    target_.p += w * (measured.p - target_.p);
+    target_.R = Quat(target_.R).slerp(w, Quat(measured.R)).normalized().toRotationMatrix();
+  }
+  if (settledFrames_ >= config_.estimator.settleFrames) {
+    smoothed_ = baseToObject_ = target_;
+    haveEstimate_ = true;
+  }
 }
 
 void SharedController::planInitialTrajectory(const JointVector& q) noexcept {

@@ -112,6 +112,7 @@ class SharedController {
 
  private:
   void estimate(const ControllerInputs& in) noexcept;
+  void settle(const Pose& measured) noexcept;
   void planInitialTrajectory(const JointVector& q) noexcept;
   void commandGripper(const ControllerInputs& in, ControllerOutputs& out) noexcept;
   void commandCamera(const ControllerInputs& in, ControllerOutputs& out) noexcept;
@@ -131,9 +132,11 @@ class SharedController {
 
   ControllerPhase phase_ = ControllerPhase::kWaitingForVision;
   bool haveEstimate_ = false;
+  int settledFrames_ = 0;  ///< frames averaged into the first estimate so far
   JointHistory gripperHistory_;  ///< q of the last ticks: vision meets the arm of its capture time
   Pose baseToObject_;
   Pose target_;  ///< latest accepted vision measurement of bT_o
+  Pose smoothed_;  ///< the estimate's first filter stage (baseToObject_ is the second)
   Pose gripTarget_;  ///< the commanded gripper pose in the object frame, oT_g(u): what the arm is driven to
   /// Vision samples in a row that jumped beyond maxJump; after kResyncAfter the estimate follows.
   int consecutiveJumps_ = 0;

@@ -182,6 +182,7 @@ int main(int argc, char** argv) {
     };
 
     double maxH = 0.0, maxHtraj = 0.0, initialTank = 0.0;
+    std::optional<isc::Pose> originalGoal;
     Minimum minMargin, minTank, minPlanMargin;
     const isc::ConstraintCost probeCost(*cc.gripperArm, cc.scene, cc.costs);
     const isc::Corrector probe(*cc.gripperArm, probeCost, cc.corrector);
@@ -222,6 +223,11 @@ int main(int argc, char** argv) {
         csv.write({line, n});
       }
       events.add(r.t, r.H_traj, r.f, r.fault);
+      // The pre-grasp pose as first planned (object frame): the corrector may move the goal
+      // along its sphere, so the final error is also reported against this one.
+      if (!originalGoal && loop.controller().phase() == isc::ControllerPhase::kRunning) {
+        originalGoal = loop.controller().trajectory().pose(1.0);
+      }
       maxH = std::max(maxH, r.H);
       maxHtraj = std::max(maxHtraj, r.H_traj);
       minMargin.add(cc.gripperArm->limits().minMargin(cell.gripperJoints()));
@@ -283,6 +289,21 @@ int main(int argc, char** argv) {
     summary["u_final"] = loop.lastRecord().u;
     summary["final_distance_error_m"] = distanceError;
     summary["final_pointing_error_rad"] = pointingError;
+    // Against the pre-grasp pose first planned, and how far the corrector moved the goal
+    // (null when no trajectory was ever planned).
+    summary["final_error_to_original_goal_m"] = nullptr;
+    summary["final_error_to_original_goal_rad"] = nullptr;
+    summary["goal_drift_m"] = nullptr;
+    summary["goal_drift_rad"] = nullptr;
+    if (originalGoal) {
+      const isc::Pose inObject = o.inverse() * g;  // the true final gripper, in the object's frame
+      const isc::Pose goal = loop.controller().trajectory().pose(1.0);
+      auto angle = [](const isc::Mat3& a, const isc::Mat3& b) { return Eigen::AngleAxisd(a.transpose() * b).angle(); };
+      summary["final_error_to_original_goal_m"] = (inObject.p - originalGoal->p).norm();
+      summary["final_error_to_original_goal_rad"] = angle(originalGoal->R, inObject.R);
+      summary["goal_drift_m"] = (goal.p - originalGoal->p).norm();
+      summary["goal_drift_rad"] = angle(originalGoal->R, goal.R);
+    }
     summary["max_H"] = maxH;
     summary["max_H_traj"] = maxHtraj;
     summary["min_joint_margin_rad"] = minMargin.json();

@@ -74,6 +74,20 @@ void readScenario(TomlReader& r, const std::string& directory, Scenario& s) {
     const std::string tracker = v.has("tracker_config") ? v.string("tracker_config") : "../vision/tracker.toml";
     if (v.has("tracker_config") && s.vision != VisionSource::kVisp) v.fail("tracker_config", "only for source = \"visp\"");
     s.trackerConfig = !tracker.empty() && tracker[0] == '/' ? tracker : directory + "/" + tracker;
+    // The camera's timing, for either source; the noise is the ideal tracker's (ViSP's error
+    // is what it measures on the rendered images).
+    SimConfig& sim = c.sim;
+    sim.visionRate = v.numberOr("rate_hz", sim.visionRate, {1.0, 1000.0});
+    sim.visionLatency = v.numberOr("latency_ms", sim.visionLatency * 1e3, {0.0, 1000.0}) * 1e-3;
+    if (sim.visionLatency * sim.visionRate > SimConfig::kMaxVisionFramesInFlight) {
+      v.fail(v.has("latency_ms") ? "latency_ms" : "rate_hz",
+             "latency x rate keeps more than " + std::to_string(SimConfig::kMaxVisionFramesInFlight) + " frames in flight");
+    }
+    for (const char* key : {"position_noise_m", "angle_noise_rad"}) {
+      if (v.has(key) && s.vision == VisionSource::kVisp) v.fail(key, "only for source = \"ideal\"");
+    }
+    sim.visionPositionNoise = v.numberOr("position_noise_m", sim.visionPositionNoise, {0.0, 0.1});
+    sim.visionAngleNoise = v.numberOr("angle_noise_rad", sim.visionAngleNoise, {0.0, 0.5});
     v.finish();
   }
   for (TomlReader& h : r.tables("hand")) {

@@ -53,7 +53,7 @@ inline constexpr double kMaxScenarioJitterMs = 50.0;
 
 /// Who measures the camera's view in isc-sim ([vision] source).
 enum class VisionSource : std::uint8_t {
-  kIdeal,  ///< the simulated cell's ideal tracker (true poses, [sim] vision_noise)
+  kIdeal,  ///< the simulated cell's ideal tracker (true poses with seeded noise, [sim] vision_*_noise)
   kVisp,   ///< the ViSP tracker on rendered images, lock-step (tools/visp_tracker, docs/vision.md)
 };
 

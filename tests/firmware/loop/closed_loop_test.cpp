@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <vector>
 
@@ -40,8 +41,10 @@ struct CellRun {
   }
 };
 
-TEST(ClosedLoop, GivenAnIdleOperatorWhenTheCellRunsThenNothingMovesAndNoFaultIsRaised) {
+TEST(ClosedLoop, GivenAnIdleOperatorAndAnIdealTrackerWhenTheCellRunsThenNothingMovesAndNoFaultIsRaised) {
   CellRun run;
+  run.config.sim.visionPositionNoise = 0.0;
+  run.config.sim.visionAngleNoise = 0.0;
   run.build();
   run.runFor(3.0);
   EXPECT_EQ(run.loop().controller().phase(), ControllerPhase::kRunning);
@@ -51,6 +54,37 @@ TEST(ClosedLoop, GivenAnIdleOperatorWhenTheCellRunsThenNothingMovesAndNoFaultIsR
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(last.qcmd[static_cast<std::size_t>(i)], run.config.sim.gripperQ0[i], 2e-3);
   EXPECT_LT(last.vision_age_ms, 100.0);
   EXPECT_GE(last.vision_age_ms, 0.0);
+}
+
+// With the default tracker's noise (σ 2 mm and 3.5 mrad per axis and body, 25 Hz) the
+// commanded pose follows the filtered object estimate, so an idle gripper moves a little.
+// How little it must: within the tolerance the experiments hold the final pose to (5 mm,
+// 2°). Measured: 2.1 mm and 3.5 mrad (with a one-stage filter, whose velocity steps at
+// every frame, the joint command overshot to 3.4 mm and 10.3 mrad; docs/corrector.md).
+TEST(ClosedLoop, GivenAnIdleOperatorAndANoisyTrackerWhenTheCellRunsThenTheGripperHoldsWithinTheFilteredNoise) {
+  CellRun run;
+  ASSERT_GT(run.config.sim.visionPositionNoise, 0.0) << "the default tracker is noisy";
+  run.build();
+  run.runFor(3.0);
+  const TelemetryRecord& last = run.records.back();
+  EXPECT_EQ(last.fault, 0) << "fault " << last.fault;
+  EXPECT_NEAR(last.u, 0.0, 1e-12);
+  const ViperModel& arm = *run.config.controller.gripperArm;
+  const Pose start = flangePose(arm, run.config.sim.gripperQ0);
+  double worstP = 0.0, worstR = 0.0;
+  for (std::size_t k = 500; k < run.records.size(); ++k) {  // after the first estimate settles
+    JointVector q;
+    for (int i = 0; i < 6; ++i) q[i] = run.records[k].qcmd[static_cast<std::size_t>(i)];
+    const Pose p = flangePose(arm, q);
+    worstP = std::max(worstP, (p.p - start.p).norm());
+    worstR = std::max(worstR, Eigen::AngleAxisd(start.R.transpose() * p.R).angle());
+  }
+  EXPECT_LT(worstP, 5e-3);
+  EXPECT_LT(worstR, 2.0 * M_PI / 180.0);
+  RecordProperty("worst_position_m", std::to_string(worstP));
+  RecordProperty("worst_angle_rad", std::to_string(worstR));
+  std::printf("idle with the default tracker's noise: the command within %.2f mm and %.2f mrad of q0's pose\n",
+              worstP * 1e3, worstR * 1e3);
 }
 
 TEST(ClosedLoop, GivenTheOperatorPushesForwardWhenItRunsThenTheGripperReachesThePreGraspPose) {

@@ -261,7 +261,13 @@ with tempfile.TemporaryDirectory() as out:
                 within("vision_bad_timestamp", t0 - 0.05, t0 + 1.0)
             if case == "vision_killed" and exits.get("vision") != -9:
                 fail(f"the vision process was not the one killed: exit codes {exits}", out)
-            stale = within("vision_stale", t0 + 0.03, t0 + 1.0)
+            # The last pose may have been captured a frame and the latency before the fault
+            # (the cell's [sim] camera), and the two clocks differ by a few ms.
+            cell_config = tomllib.load(open(os.path.join(out, "cell.toml"), "rb"))
+            camera = cell_config["sim"]
+            freeze = cell_config["safety"]["vision_freeze_ms"] * 1e-3
+            earliest = freeze - 1.0 / camera["vision_rate_hz"] - camera["vision_latency_s"] - 0.01
+            stale = within("vision_stale", t0 + earliest, t0 + 1.0)
             lost = within("vision_lost", stale + 0.2, t0 + 2.0)
             if not 0.2 <= lost - stale <= 0.8:
                 fail(f"vision lost {lost - stale:.3f} s after stale (configured 0.4)", out)

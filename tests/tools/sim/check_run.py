@@ -167,6 +167,10 @@ def main():
             check(s["u_final"] >= 0.999, f"u_final = {s['u_final']:.6f} >= 0.999")
             check(s["final_distance_error_m"] <= 0.005, f"final distance error {s['final_distance_error_m'] * 1e3:.3f} mm <= 5 mm")
             check(s["final_pointing_error_rad"] <= 2 * DEG, f"final pointing error {s['final_pointing_error_rad'] / DEG:.3f} deg <= 2 deg")
+            if s.get("goal_drift_m") is not None:  # reported, not bounded: the corrector may move the goal on its sphere
+                print(f"  --   against the pre-grasp pose first planned: {s['final_error_to_original_goal_m'] * 1e3:.2f} mm, "
+                      f"{s['final_error_to_original_goal_rad'] / DEG:.2f} deg; the goal moved {s['goal_drift_m'] * 1e3:.2f} mm, "
+                      f"{s['goal_drift_rad'] / DEG:.2f} deg along its sphere")
         elif name == "safety":
             lo, hi = joint_limits(system, system_dir)
             worst = min(min(min(q - lo[j], hi[j] - q) for q in d[f"q_{j + 1}"]) for j in range(6))
@@ -323,7 +327,16 @@ def main():
             # Before the first object estimate there is no trajectory: the placeholder is the
             # identity in the object frame (docs/telemetry.md), and nothing is commanded from it.
             first = next(k for k in range(n) if p[k] != (0.0, 0.0, 0.0) or q[k] != (1.0, 0.0, 0.0, 0.0))
-            check(t[first] <= 0.2, f"the commanded pose exists from {t[first]:.3f} s (first vision sample) on")
+            # The first estimate averages settle_frames frames: the last of them captured at
+            # (settle - 1) / rate, then the latency, then a few ticks.
+            camera = {**system.get("sim", {})}
+            vision = scenario.get("vision", {})
+            rate = vision.get("rate_hz", camera.get("vision_rate_hz", 25.0))
+            latency = vision.get("latency_ms", camera.get("vision_latency_s", 0.045) * 1e3) * 1e-3
+            settle = system.get("estimator", {}).get("settle_frames", 10)
+            ready = (settle - 1) / rate + latency + 0.01
+            check(t[first] <= ready, f"the commanded pose exists from {t[first]:.3f} s (the first estimate, "
+                  f"{settle} frames at {rate:g} Hz + {latency * 1e3:g} ms: {ready:.3f} s) on")
             step = max(math.dist(p[k], p[k - 1]) for k in range(first + 1, n))
             turn = max(quat_angle(q[k], q[k - 1]) for k in range(first + 1, n))
             qstep = [max(abs(d[f"qcmd_{j + 1}"][k] - d[f"qcmd_{j + 1}"][k - 1]) for k in range(1, n)) / period for j in range(6)]

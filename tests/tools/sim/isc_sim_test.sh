@@ -47,7 +47,8 @@ n = scene["control_points"]
 assert f"cp_{n}_z" in rows[0] and "path_40_z" in rows[0] and "proj_o_y" in rows[0], list(rows[0])[:5]
 dt = [float(b["t"]) - float(a["t"]) for a, b in zip(rows, rows[1:])]
 assert all(abs(x - 0.1) < 1e-9 for x in dt), "scene.csv is not at 10 Hz"
-assert len(rows) >= 29, len(rows)
+# From the first estimate (10 frames at 25 Hz + 45 ms: 0.405 s) to the end of the 3 s run.
+assert len(rows) >= int((3.0 - 0.405) * 10), len(rows)
 print(f"scene files: {len(rows)} rows at 10 Hz, events {kinds}")
 PY
 
@@ -65,7 +66,8 @@ for key in ("ticks", "u_final", "final_distance_error_m", "final_pointing_error_
             "min_joint_margin_rad", "initial_tank_J", "min_tank_J", "energy_to_operator_J", "energy_dissipated_J",
             "deadline_misses", "faults", "faults_dropped", "object_position_m", "approach_distance_m",
             "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad", "haptic_coupling",
-            "device_min_tank_J", "max_haptic_round_trip_ms", "haptic_commands_dropped", "haptic_states_dropped"):
+            "device_min_tank_J", "max_haptic_round_trip_ms", "haptic_commands_dropped", "haptic_states_dropped",
+            "final_error_to_original_goal_m", "final_error_to_original_goal_rad", "goal_drift_m", "goal_drift_rad"):
     assert key in s, "missing key " + key
 for key, v in s.items():
     assert not (isinstance(v, float) and abs(v) >= 1e8), f"{key} = {v}: a sentinel reached the output"

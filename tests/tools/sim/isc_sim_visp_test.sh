@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # isc-sim with [vision] source = "visp" (docs/simulation.md, docs/vision.md): the ViSP
-# tracker measures every capture of a 3 s run lock-step (90 frames at 30 Hz), both bodies
+# tracker measures every capture of a 3 s run lock-step (90 frames at the scenario's
+# [vision] rate_hz = 30, not the system config's 25), both bodies
 # are tracked, two runs give the same bytes, and a tracker configuration that does not exist
 # is a bad input (exit 2) naming it.   isc_sim_visp_test.sh ISC_SIM SOURCE_DIR
 set -euo pipefail
@@ -9,7 +10,7 @@ src="$2"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-{ cat "$src/tests/tools/sim/short.toml"; printf '\n[vision]\nsource = "visp"\ntracker_config = "%s"\n' \
+{ cat "$src/tests/tools/sim/short.toml"; printf '\n[vision]\nsource = "visp"\nrate_hz = 30.0\ntracker_config = "%s"\n' \
     "$src/config/vision/tracker.toml"; } > "$out/visp.toml"
 for run in a b; do
   "$sim" --scenario "$out/visp.toml" --out "$out/$run" --every 1 --no-plots > "$out/$run.log" 2>&1 ||

@@ -29,11 +29,15 @@ assert report["ready"] and report["webgl"], report
 times = [float(r["t"]) for r in rows]
 events = json.load(urllib.request.urlopen(url + "/api/events"))
 nearest = lambda t: min(range(len(times)), key=lambda i: (abs(times[i] - t), i))
-previous = None
+previous, jumped_to = None, -math.inf
 for step in report["steps"]:
     asked = step["asked"]
     if asked == "next":
-        expected_t = next(e["t"] for e in events if e["t"] > previous + 1e-6)
+        # From the event last jumped to (its row may be shown a little before it); after the
+        # last event, the end of the run.
+        later = [e["t"] for e in events if e["t"] > max(previous, jumped_to) + 1e-6]
+        expected_t = later[0] if later else times[-1]
+        jumped_to = expected_t
     elif asked.startswith("play"):
         assert step["t_shown"] > previous + 0.05, f"play did not move the time: {previous} -> {step['t_shown']}"
         expected_t = step["t_shown"]
