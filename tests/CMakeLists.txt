@@ -66,6 +66,7 @@ if(ISC_BUILD_TESTS)
     drivers/sim/cia402_sim_node_test.cpp
     drivers/sim/inprocess_can_transport_test.cpp
     drivers/sim/sim_cell_test.cpp
+    drivers/sim/sim_cell_vision_test.cpp
     drivers/sim/sim_devices_test.cpp
     drivers/virtuose/virtuose_coupling_test.cpp
     drivers/virtuose/virtuose_link_test.cpp

@@ -87,6 +87,29 @@ TEST(ClosedLoop, GivenAnIdleOperatorAndANoisyTrackerWhenTheCellRunsThenTheGrippe
               worstP * 1e3, worstR * 1e3);
 }
 
+// The first estimate is the mean of settle_frames frames: until the last of them arrives the
+// arms are held, no trajectory exists and no force is rendered.
+TEST(ClosedLoop, GivenTheFirstFramesWhenTheyArriveThenTheTrajectoryIsPlannedOnlyAfterSettleFrames) {
+  CellRun run;
+  const SimConfig& camera = run.config.sim;
+  const int settle = run.config.controller.estimator.settleFrames;
+  ASSERT_GT(settle, 1);
+  run.build();
+  double firstRunning = -1.0;
+  for (int k = 0; k < 1000 && firstRunning < 0.0; ++k) {
+    run.sim->tick(run.faults);
+    if (run.loop().controller().phase() == ControllerPhase::kRunning) {
+      firstRunning = run.loop().lastRecord().t;
+    } else {
+      for (const double f : run.loop().lastRecord().tau) EXPECT_EQ(f, 0.0) << "a force before the plan, tick " << k;
+    }
+  }
+  // The settle-th capture is at (settle - 1) / rate; it is read the tick after its latency.
+  const double ready = (settle - 1) / camera.visionRate + camera.visionLatency;
+  EXPECT_GE(firstRunning, ready - 1e-9);
+  EXPECT_LE(firstRunning, ready + 2e-3 + 1e-9);
+}
+
 TEST(ClosedLoop, GivenTheOperatorPushesForwardWhenItRunsThenTheGripperReachesThePreGraspPose) {
   CellRun run;
   run.hand.push_back({.from = 1.0, .to = 1e9, .lambdaU = 1.0});

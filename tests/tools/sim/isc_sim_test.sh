@@ -136,6 +136,24 @@ rc=$?
 set -e
 [[ $rc -eq 2 ]] && grep -qF "fault[0].delay_ms" <<<"$msg" || fail "a delay beyond the link's capacity at 5 kHz: exit $rc: $msg"
 echo "haptic link keys: validated, each named"
+# The camera's [vision] keys: ranged, the noise only for the ideal tracker, latency x rate
+# within the frames the cell keeps in flight; each named (exit 2).
+bad_vision() {  # bad_vision KEY TOML-LINES...
+  local key="$1"; shift
+  { printf 'duration_s = 1.0\n[vision]\n'; printf '%s\n' "$@"; } > "$out/bad_vision.toml"
+  set +e
+  msg=$("$sim" --scenario "$out/bad_vision.toml" --out "$out/v" --no-plots 2>&1)
+  rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || fail "bad vision ($*): exit code $rc"
+  grep -qF "vision.$key" <<<"$msg" || fail "bad vision ($*): message does not name vision.$key: $msg"
+}
+bad_vision rate_hz 'rate_hz = 0.5'
+bad_vision latency_ms 'latency_ms = -1.0'
+bad_vision latency_ms 'rate_hz = 100.0' 'latency_ms = 200.0'
+bad_vision position_noise_m 'position_noise_m = 0.5'
+bad_vision angle_noise_rad 'source = "visp"' 'angle_noise_rad = 0.001'
+echo "vision keys: validated, each named"
 # A fault only the bench applies on the wire (docs/bench.md) is refused, not silently ignored.
 printf 'duration_s = 1.0\n[[fault]]\nat_s = 0.5\nduration_s = 0.1\nkind = "estop"\n' > "$out/estop.toml"
 set +e
