@@ -61,8 +61,9 @@ struct CorrectionResult {
   CostBreakdown atStart;        ///< the terms of H at the first sample (the current pose)
   int unreachableSamples = 0;   ///< samples out of reach or only reachable beyond limits
   std::uint64_t pass = 0;       ///< count of completed passes
-  /// RMS over movable points of |ẋ_A,i| + |ω_A,i| r_ref (m/s): the "size of the correction"
-  /// compared with the hold threshold of motion along the trajectory.
+  /// RMS over movable points of √(|ẋ_A,i|² + (|ω_A,i|·1 m)²) (m/s; rad/s counted as m/s at
+  /// 1 m): the "size of the correction" compared with the hold threshold of motion along the
+  /// trajectory.
   double magnitude = 0.0;
 };
 

@@ -12,7 +12,11 @@
 // 1/‖P_s,i‖ rad/s, so that the linear speed is at most 1 m/s (exactly 1 when x_i ⊥ axis): the
 // point slides on the sphere of radius ‖P_s,i‖ and a gripper pointing at O_O keeps pointing at it.
 // (e_y × x_i = s_i × e_y ‖P_s,i‖, the notes' form.) Sign: +λ_1 turns the pose positively about +y_O,
-// +λ_2 about +x_O, +λ_3 about +s_i (right-hand rule).
+// +λ_2 about +x_O, +λ_3 about +s_i (right-hand rule). This differs from the printed eq. (7) for m_1
+// alone: its linear part −[s_i]× e_y = e_y × s_i turns the point about −y_O, while its m_2,
+// [s_i]× e_x, turns it about +x_O as here. One right-hand convention for both is kept; the notes
+// leave the signs as a convention of which way +λ goes, and only the direction of λ_1 on the
+// device changes (the cue f_1 = K_τ (Q†Π)_1 changes with it, so the feel does not).
 #include <Eigen/Core>
 
 #include "control/math/types.hpp"
