@@ -54,6 +54,6 @@ target_link_libraries(isc-visp-tracker PRIVATE isc_visp isc::drivers isc::vision
 install(TARGETS isc-visp-tracker)
 
 # The accuracy sweep and replay behind docs/vision.md's tables.
-add_executable(isc-visp-sweep sweep_main.cpp frame_log.cpp)
+add_executable(isc-visp-sweep sweep_main.cpp frame_log.cpp detection_overlay.cpp)
 target_link_libraries(isc-visp-sweep PRIVATE isc_visp isc_tool_common isc_warnings)
 install(TARGETS isc-visp-sweep)

@@ -1,5 +1,6 @@
 // isc-visp-sweep --config FILE [--body object|gripper] [--tag-size M] [--views N]
 //                [--distances LIST] [--angles LIST] [--poses CSV] [--csv FILE]
+//                [--out DIR] [--overlay-every N]
 // The tracker's accuracy on the simulated camera's images against the true poses
 // (docs/vision.md, "Accuracy"). Sweep: one tag of the body (its first, or --tag-size) at
 // each distance and view angle (the angle between the tag's normal and the line of sight),
@@ -7,7 +8,9 @@
 // noise), rendered, tracked alone (no previous pose: a lone tag's two planar solutions are
 // told apart by their fit only) and compared. Replay (--poses): the true cTo and cTg of a run
 // (one line each: t, cTo x y z qw qx qy qz, cTg x y z qw qx qy qz), rendered with the whole
-// configuration. Prints a Markdown table; --csv writes every view.
+// configuration. Prints a Markdown table; --csv writes every view. With --poses, --out DIR
+// also writes the tracker's own per-frame log (DIR/frames.csv, isc-visp-tracker's columns,
+// with the errors against the truth) and an overlay every N frames (DIR/overlay_N.png).
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -15,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -23,6 +27,7 @@
 #include "firmware/config/config_error.hpp"
 #include "tools/common/command_line.hpp"
 #include "tools/common/output_file.hpp"
+#include "tools/visp_tracker/detection_overlay.hpp"
 #include "tools/visp_tracker/frame_log.hpp"
 #include "tools/visp_tracker/pose_record.hpp"
 #include "tools/visp_tracker/tag_scene_renderer.hpp"
@@ -169,7 +174,8 @@ Pose readPose(std::istream& in) {
   return isc::visp::toPose(p);
 }
 
-int replay(const isc::visp::TrackerConfig& config, const std::string& posesPath, const std::string& csvPath) {
+int replay(const isc::visp::TrackerConfig& config, const std::string& posesPath, const std::string& csvPath,
+           const std::string& outDir, long overlayEvery) {
   std::ifstream in(posesPath);
   if (!in) {
     std::fprintf(stderr, "isc-visp-sweep: cannot open %s\n", posesPath.c_str());
@@ -183,6 +189,8 @@ int replay(const isc::visp::TrackerConfig& config, const std::string& posesPath,
     csv->write("t,object_quality,object_error_mm,object_error_deg,gripper_quality,gripper_error_mm,gripper_error_deg,"
                "ids_used\n");
   }
+  std::optional<isc::visp::FrameLog> log;
+  if (!outDir.empty()) log.emplace(outDir + "/frames.csv");
   Cell bodies[2];
   std::uint64_t frame = 0;
   double lostObjectFor = 0.0, lostGripperFor = 0.0, longestObject = 0.0, longestGripper = 0.0, previous = NAN;
@@ -198,7 +206,18 @@ int replay(const isc::visp::TrackerConfig& config, const std::string& posesPath,
       std::fprintf(stderr, "isc-visp-sweep: %s: a line needs t and 14 numbers\n", posesPath.c_str());
       return 2;
     }
-    const isc::visp::TrackResult r = tracker.track(renderer.render(truth, frame++), t);
+    const isc::visp::GrayImage image = renderer.render(truth, frame);
+    const isc::visp::TrackResult r = tracker.track(image, t);
+    if (log && !log->write(static_cast<long>(frame), t, t, r, truth)) {
+      std::fprintf(stderr, "isc-visp-sweep: %s\n", log->error().c_str());
+      return 1;
+    }
+    if (log && overlayEvery > 0 && frame % static_cast<std::uint64_t>(overlayEvery) == 0) {
+      char file[64];
+      std::snprintf(file, sizeof file, "/overlay_%06llu.png", static_cast<unsigned long long>(frame));
+      isc::visp::writeOverlay(outDir + file, image, r, config);
+    }
+    ++frame;
     const double dt = std::isnan(previous) ? 0.0 : t - previous;
     previous = t;
     const isc::visp::BodyEstimate* e[2] = {&r.object, &r.gripper};
@@ -241,6 +260,10 @@ int replay(const isc::visp::TrackerConfig& config, const std::string& posesPath,
     std::fprintf(stderr, "isc-visp-sweep: %s\n", csv->error().c_str());
     return 1;
   }
+  if (log && !log->close()) {
+    std::fprintf(stderr, "isc-visp-sweep: %s\n", log->error().c_str());
+    return 1;
+  }
   return 0;
 }
 
@@ -251,8 +274,9 @@ int main(int argc, char** argv) {
   isc::cli::configure(app, "isc-visp-sweep",
                       "Exit codes: 0 done; 1 a file could not be read or written; 2 bad arguments or configuration.");
   std::string config, body = "object", distances = "0.3,0.45,0.6,0.75,0.9,1.05,1.2", angles = "0,15,30,45,60",
-                      poses, csvPath;
+                      poses, csvPath, outDir;
   double tagSize = 0.0;
+  long overlayEvery = -1;
   int views = 30;
   app.add_option("--config", config, "Tracker configuration (TOML)")->required();
   app.add_option("--body", body, "Sweep the object's or the gripper's first tag (default object)")
@@ -263,6 +287,9 @@ int main(int argc, char** argv) {
   app.add_option("--angles", angles, "View angles (deg), comma-separated");
   app.add_option("--poses", poses, "Replay true poses from this file instead of sweeping");
   app.add_option("--csv", csvPath, "Write every view to this CSV");
+  app.add_option("--out", outDir, "With --poses: write DIR/frames.csv (every frame) and DIR/overlay_N.png (every N frames)");
+  app.add_option("--overlay-every", overlayEvery, "Frames between two overlays (default: the config's; 0: none)")
+      ->check(isc::cli::atLeast(0));
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
   isc::visp::TrackerConfig c;
   try {
@@ -272,7 +299,7 @@ int main(int argc, char** argv) {
     return isc::cli::kExitUsage;
   }
   try {
-    if (!poses.empty()) return replay(c, poses, csvPath);
+    if (!poses.empty()) return replay(c, poses, csvPath, outDir, overlayEvery >= 0 ? overlayEvery : c.overlayEvery);
     return sweep(c, body, tagSize, views, parseList(distances), parseList(angles), csvPath);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "isc-visp-sweep: %s\n", e.what());
