@@ -20,6 +20,8 @@ ParameterList<CameraServoParameters> CameraServoParameters::parameters() {
        "the pull acts within this band of a soft limit"},
       {"min_depth_m", &P::minDepth, "m", Interval::closed(1e-3, 10.0), 1.0,
        "a point closer than this (or behind the camera) is not servoed on"},
+      {"min_view_depth_m", &P::minViewDepth, "m", Interval::closed(0.0, 10.0), 1.0,
+       "the camera backs away from a point nearer than this (so its markers fit the view), in the task's null space; 0: off"},
   };
   return kList;
 }
@@ -71,6 +73,42 @@ void limitRateBounds(const JointLimits& limits, const CameraServoParameters& p, 
   }
 }
 
+/// d Z / d(camera twist) of a point fixed in the scene, seen at p (camera frame): the point
+/// moves as -v - w x P in the camera frame, so dZ = -v_z - w_x Y + w_y X.
+Eigen::Matrix<double, 1, 6> depthRow(const ImagePoint& p) noexcept {
+  Eigen::Matrix<double, 1, 6> row;
+  row << 0.0, 0.0, -1.0, -p.y * p.Z, p.x * p.Z, 0.0;
+  return row;
+}
+
+/// Joint rates within `nullSpace` (the features' null space, held joints masked) that bring
+/// each point nearer than minViewDepth back out towards it at `gain`: the damped least-norm
+/// solution of (dZ/dq) N z = gain (Z_min - Z), both points at once when both are near (task
+/// priority: the depth is reached through the motions that leave the features alone, e.g.
+/// turning the view of the pair square on, not by backing straight off, which would shrink
+/// the spread). Zero while both stand at least minViewDepth away, so it starts continuously.
+JointVector viewDepthPush(const ImagePoint& object, const ImagePoint& gripper, const Mat6& Jc, const Mat6& nullSpace,
+                          const CameraServoParameters& p) noexcept {
+  Eigen::Matrix<double, 2, 6> rows = Eigen::Matrix<double, 2, 6>::Zero();
+  Eigen::Vector2d rate = Eigen::Vector2d::Zero();
+  int n = 0;
+  for (const ImagePoint* point : {&object, &gripper}) {
+    if (!(point->Z < p.minViewDepth)) continue;
+    rows.row(n) = depthRow(*point) * Jc * nullSpace;
+    rate[n] = p.gain * (p.minViewDepth - point->Z);
+    ++n;
+  }
+  // Fixed sizes (no allocation in the loop): one row, or both.
+  if (n == 0) return JointVector::Zero();
+  const double mu2 = p.damping * p.damping;
+  if (n == 1) {
+    const Eigen::Matrix<double, 1, 6> b = rows.row(0);
+    return nullSpace * (b.transpose() * (rate[0] / (b.squaredNorm() + mu2)));
+  }
+  const Eigen::Matrix2d BBt = rows * rows.transpose() + mu2 * Eigen::Matrix2d::Identity();
+  return nullSpace * (rows.transpose() * BBt.ldlt().solve(rate));
+}
+
 }  // namespace
 
 CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServoParameters& params,
@@ -109,6 +147,7 @@ CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServo
   JointVector freeJoint = JointVector::Ones();
   JointVector saturatedRate = JointVector::Zero();
   JointVector qdot = JointVector::Zero();
+  Mat6 nullSpace = Mat6::Identity();
   for (int pass = 0; pass <= 6; ++pass) {
     const Mat36 Afree = A * freeJoint.asDiagonal();
     // Damped pseudo-inverse A^T (A A^T + mu^2 I)^-1: bounded joint rates near singular
@@ -117,7 +156,7 @@ CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServo
         Afree * Afree.transpose() + params.damping * params.damping * Eigen::Matrix3d::Identity();
     const Eigen::LDLT<Eigen::Matrix3d> solver(AAt);
     const Eigen::Matrix<double, 6, 3> Apinv = Afree.transpose() * solver.solve(Eigen::Matrix3d::Identity());
-    const Mat6 nullSpace = Mat6::Identity() - Apinv * Afree;
+    nullSpace = Mat6::Identity() - Apinv * Afree;
     // A held joint's rows of Apinv are zero and the pull is masked, so it keeps its rate.
     qdot = saturatedRate + Apinv * (desiredRate - A * saturatedRate) +
            nullSpace * freeJoint.cwiseProduct(pull);
@@ -136,6 +175,22 @@ CameraServoOutput cameraServoStep(const ViperModel& cameraArm, const CameraServo
     qdot[worst] = saturatedRate[worst];
   }
   qdot = qdot.cwiseMax(lo).cwiseMin(hi);  // the last pass's free joints, if six passes did not do
+
+  // The view depth (header) in the null space of the features and of the held joints, with
+  // what is left of the rate budget only: the largest share s in [0, 1] of it that keeps every
+  // joint within the speed cap and its limit's bounds, so that it never slows the features'
+  // task or the limits' avoidance down (none when they already use the whole budget).
+  const JointVector backAway =
+      viewDepthPush(object, gripper, Jc, Mat6(nullSpace * freeJoint.asDiagonal()), params);
+  if (backAway.allFinite() && qdot.cwiseAbs().maxCoeff() <= params.maxJointSpeed) {
+    double share = 1.0;
+    for (int i = 0; i < 6; ++i) {
+      const double top = std::min(hi[i], params.maxJointSpeed), bottom = std::max(lo[i], -params.maxJointSpeed);
+      if (backAway[i] > 0.0) share = std::min(share, std::max(0.0, (top - qdot[i]) / backAway[i]));
+      if (backAway[i] < 0.0) share = std::min(share, std::max(0.0, (bottom - qdot[i]) / backAway[i]));
+    }
+    qdot += share * backAway;
+  }
 
   // One uniform scale keeps the direction of the joint motion while respecting the rate
   // limit; it keeps the limits' bounds too (each holds zero between its lo and hi).

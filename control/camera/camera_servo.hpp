@@ -2,8 +2,18 @@
 // Image-based visual servo of the camera arm (Sect. III-E): keeps the object and the
 // gripper centred and spread in the image. Camera twist from the damped pseudo-inverse
 // of the task Jacobian A = L · J_cam (features w.r.t. camera-arm joint rates), a
-// feed-forward term for the gripper's known motion, and joint-limit avoidance in the
-// task's null space; the result is rate- and range-limited joint targets.
+// feed-forward term for the gripper's known motion, and in the task's null space a minimum
+// view depth and joint-limit avoidance; the result is rate- and range-limited joint targets.
+//
+// The three features leave three of the camera's six degrees of freedom free; one of them
+// trades the camera's distance against the obliquity of its view of the pair (at a given
+// spread, the more obliquely the pair is seen, the nearer the camera must stand to one of
+// them). Left free, where the camera ends up depends on the path: at the end of experiment
+// 1 it stood 0.18 m from the gripper and 0.30 m from the object, where the gripper's tags
+// (which reach 0.1 m from its origin) run out of the image (docs/vision.md, "In the closed
+// loop"). A point nearer than `min_view_depth_m` makes the camera back away from it in the
+// features' null space (turning the pair's view square on, the spread kept), with what is
+// left of the joint-rate budget, so the features' task is never slowed by it.
 //
 // The joint target is integrated from the previous *command*, not from the measured
 // joints: the drives track a position target with a lag (first order, ~20 ms), so
@@ -29,6 +39,7 @@ struct CameraServoParameters {
   double jointLimitGain = 1.0;      ///< 1/s: pull away from the soft limits, in the null space
   double jointLimitBand = 0.3;      ///< rad: the pull acts within this band of a soft limit
   double minDepth = 0.05;           ///< m: a point closer than this (or behind) is not servoed on
+  double minViewDepth = 0.3;        ///< m: the camera backs away from a nearer point, in the null space (0: off)
 
   /// The file's keys for these members, with unit, range and doc (the initialisers are the
   /// defaults).

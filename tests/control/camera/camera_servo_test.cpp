@@ -119,6 +119,32 @@ TEST_F(CameraServo, ConvergesToCentredAndSpreadFeatures) {
   EXPECT_LT(out.error.norm(), 1e-3 * initial);
 }
 
+TEST_F(CameraServo, BacksAwayFromAPointNearerThanTheViewDepthKeepingTheFeatures) {
+  // GIVEN the pair seen obliquely, the gripper point nearer than min_view_depth_m (as at the
+  // end of experiment 1's approach, docs/vision.md) and the object farther
+  params.spread = 0.4;
+  params.minViewDepth = 0.3;
+  JointVector q = (JointVector() << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0).finished();
+  const Pose C0 = camera(q);
+  const Vec3 object = C0 * Vec3(0.05, 0.04, 0.32);
+  const Vec3 gripper = C0 * Vec3(-0.02, -0.05, 0.2);
+  constexpr double dt = 0.001;
+  CameraServoOutput out;
+  double nearest = 1.0;
+  // WHEN the servo runs for 15 s with perfect joint tracking
+  for (int k = 0; k < 15000; ++k) {
+    const Pose C = camera(q);
+    out = cameraServoStep(arm, params, q, q, C.inverse() * object, C.inverse() * gripper, Vec3::Zero(), dt);
+    ASSERT_EQ(out.status, CameraServoStatus::kServoing) << k;
+    ASSERT_LE(out.qdot.cwiseAbs().maxCoeff(), params.maxJointSpeed + 1e-12);
+    q = out.qTarget;
+    if (k > 10000) nearest = std::min({nearest, (C.inverse() * object).z(), (C.inverse() * gripper).z()});
+  }
+  // THEN both points stand at least the view depth away and the features still converged
+  EXPECT_GT(nearest, params.minViewDepth - 2e-3);
+  EXPECT_LT(out.error.norm(), 1e-3);
+}
+
 /// A position-controlled drive as the simulated cell's (docs/simulation.md): the joint
 /// follows its target with a first-order lag, q' = (q_target - q) / tau.
 JointVector laggingDrive(const JointVector& q, const JointVector& target, double tau, double dt) {
@@ -249,8 +275,15 @@ TEST_F(CameraServo, DoesNotAllocate) {
   test::NoAllocGuard guard;
   const CameraServoOutput out =
       cameraServoStep(arm, params, q, q, Vec3(0.05, 0, 0.9), Vec3(0.2, 0, 0.8), Vec3::Zero(), 0.001);
+  // and with one point, then both, nearer than min_view_depth_m (the view-depth push active)
+  const CameraServoOutput near1 =
+      cameraServoStep(arm, params, q, q, Vec3(0.05, 0, 0.9), Vec3(0.06, 0, 0.2), Vec3::Zero(), 0.001);
+  const CameraServoOutput near2 =
+      cameraServoStep(arm, params, q, q, Vec3(0.05, 0, 0.25), Vec3(0.06, 0, 0.2), Vec3::Zero(), 0.001);
   EXPECT_EQ(guard.allocations(), 0u);
   EXPECT_EQ(out.status, CameraServoStatus::kServoing);
+  EXPECT_EQ(near1.status, CameraServoStatus::kServoing);
+  EXPECT_EQ(near2.status, CameraServoStatus::kServoing);
 }
 
 TEST(CameraServoParameters, ValidateNamesTheProblem) {
