@@ -192,13 +192,17 @@ if(ISC_BUILD_TESTS)
                          IscSim.Experiment1.Link.delay124 IscSim.Experiment2.Link.delay124
                          IscSim.Experiment2.Link.delay110_loss50 IscSim.Experiment2.Link.delay140_beyond
                          PROPERTIES LABELS experiment TIMEOUT 400)
-    # Issue #18: experiment 2 with the ViSP tracker measuring every capture, lock-step (about
-    # 2.5 min of CPU: 2400 frames rendered and tracked), every check of the ideal run.
+    # Issue #18: both experiments with the ViSP tracker measuring every capture, lock-step
+    # (about 3.5 and 2.5 min of CPU: 3300 and 2400 frames rendered and tracked), every check
+    # of the ideal runs.
     if(TARGET isc-visp-tracker)
+      add_test(NAME IscSim.Experiment1.Visp
+               COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/vision_visp.toml
+                       final safety energy device-energy cues-off push:7:34:2:2 push:51:57:3:1 no-jump view:5:0.1:1)
       add_test(NAME IscSim.Experiment2.Visp
                COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/vision_visp.toml
                        final safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump view:5:0.1:1)
-      set_tests_properties(IscSim.Experiment2.Visp PROPERTIES LABELS experiment TIMEOUT 900)
+      set_tests_properties(IscSim.Experiment1.Visp IscSim.Experiment2.Visp PROPERTIES LABELS experiment TIMEOUT 900)
       add_test(NAME IscSim.Visp.LockStepTrackingIsReproducible
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_visp_test.sh $<TARGET_FILE:isc-sim>
                        ${PROJECT_SOURCE_DIR})
