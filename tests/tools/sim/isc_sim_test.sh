@@ -104,17 +104,20 @@ set -e
 [[ $rc -eq 2 ]] || fail "bad scenario exit code $rc"
 grep -q 'hand\[0\].lamda' <<<"$msg" || fail "message does not name the key: $msg"
 
+# A bad scenario exits 2 and names the key: refused SCENARIO-TEXT KEY-PATH.
+refused() {
+  printf '%s\n' "$1" > "$out/refused.toml"
+  set +e
+  msg=$("$sim" --scenario "$out/refused.toml" --out "$out/d" --no-plots 2>&1)
+  rc=$?
+  set -e
+  [[ $rc -eq 2 ]] || fail "$1: exit code $rc"
+  grep -qF "$2" <<<"$msg" || fail "$1: the message does not name $2: $msg"
+}
 # The haptic link's keys: each validated, each only on its kinds, the key named (exit 2).
 bad_fault() {  # bad_fault KEY TOML-LINES...
   local key="$1"; shift
-  printf 'duration_s = 1.0\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\n' > "$out/bad_fault.toml"
-  printf '%s\n' "$@" >> "$out/bad_fault.toml"
-  set +e
-  msg=$("$sim" --scenario "$out/bad_fault.toml" --out "$out/d" --no-plots 2>&1)
-  rc=$?
-  set -e
-  [[ $rc -eq 2 ]] || fail "bad fault ($*): exit code $rc"
-  grep -qF "fault[0].$key" <<<"$msg" || fail "bad fault ($*): message does not name fault[0].$key: $msg"
+  refused "$(printf 'duration_s = 1.0\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\n'; printf '%s\n' "$@")" "fault[0].$key"
 }
 bad_fault loss 'kind = "haptic_loss"' 'loss = 1.5'
 bad_fault loss 'kind = "haptic_loss"'
@@ -128,25 +131,14 @@ bad_fault seed 'kind = "haptic_loss"' 'loss = 0.1' 'seed = 0'
 bad_fault seed 'kind = "drive_fault"' 'seed = 3'
 # At a shorter period the simulated link holds less time in flight (511 periods).
 sed 's/^period_s = .*/period_s = 0.0002/' "$here/../../../config/sim.toml" > "$out/fast_system.toml"
-printf 'duration_s = 1.0\nsystem = "%s"\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\nkind = "haptic_delay"\ndelay_ms = 150.0\n' \
-  "$out/fast_system.toml" > "$out/fast.toml"
-set +e
-msg=$("$sim" --scenario "$out/fast.toml" --out "$out/e" --no-plots 2>&1)
-rc=$?
-set -e
-[[ $rc -eq 2 ]] && grep -qF "fault[0].delay_ms" <<<"$msg" || fail "a delay beyond the link's capacity at 5 kHz: exit $rc: $msg"
+refused "$(printf 'duration_s = 1.0\nsystem = "%s"\n[[fault]]\nat_s = 0.1\nduration_s = 0.2\nkind = "haptic_delay"\ndelay_ms = 150.0\n' \
+  "$out/fast_system.toml")" "fault[0].delay_ms"  # a delay beyond the link's capacity at 5 kHz
 echo "haptic link keys: validated, each named"
 # The camera's [vision] keys: ranged, the noise only for the ideal tracker, latency x rate
 # within the frames the cell keeps in flight; each named (exit 2).
 bad_vision() {  # bad_vision KEY TOML-LINES...
   local key="$1"; shift
-  { printf 'duration_s = 1.0\n[vision]\n'; printf '%s\n' "$@"; } > "$out/bad_vision.toml"
-  set +e
-  msg=$("$sim" --scenario "$out/bad_vision.toml" --out "$out/v" --no-plots 2>&1)
-  rc=$?
-  set -e
-  [[ $rc -eq 2 ]] || fail "bad vision ($*): exit code $rc"
-  grep -qF "vision.$key" <<<"$msg" || fail "bad vision ($*): message does not name vision.$key: $msg"
+  refused "$(printf 'duration_s = 1.0\n[vision]\n'; printf '%s\n' "$@")" "vision.$key"
 }
 bad_vision rate_hz 'rate_hz = 0.5'
 bad_vision latency_ms 'latency_ms = -1.0'
