@@ -113,6 +113,7 @@ if(ISC_BUILD_TESTS)
   target_compile_definitions(isc_firmware_tests PRIVATE ISC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   isc_test_executable(isc_tools_tests tools
+    tools/cell/bench_cell_events_test.cpp
     tools/cell/cell_setup_test.cpp
     tools/heap_counter_test.cpp
     tools/isc_kin_test.cpp

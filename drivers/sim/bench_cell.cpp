@@ -395,19 +395,22 @@ bool BenchCell::tick(double t, int steps) {
     }
   }
 
-  // 4. What changed, as events.
+  // 4. What changed, as events, stamped when seen: a wake-up stopped after reading its t
+  // (SIGSTOP, a CPU-quota pause) resumes with t from before the stop, and what its wires
+  // brought in after the resumption must not be dated before it.
+  const double seen = std::max(t, clock_.now() - start_);
   const bool linkUp = haptic_.commandLinkUp() && !linkLoss;
-  if (linkUp != lastHapticLink_) event(t, "haptic", linkUp ? "link_up" : "link_down");
-  if (hs.buttons.deadman != lastDeadman_) event(t, "haptic", hs.buttons.deadman ? "deadman_pressed" : "deadman_released");
-  if (estop != lastEstop_) event(t, "haptic", estop ? "estop_pressed" : "estop_released");
+  if (linkUp != lastHapticLink_) event(seen, "haptic", linkUp ? "link_up" : "link_down");
+  if (hs.buttons.deadman != lastDeadman_) event(seen, "haptic", hs.buttons.deadman ? "deadman_pressed" : "deadman_released");
+  if (estop != lastEstop_) event(seen, "haptic", estop ? "estop_pressed" : "estop_released");
   const bool forces = appliedForce_.squaredNorm() > 0.0;
-  if (forces != lastForces_) event(t, "haptic", forces ? "force_applied" : "force_zero");
+  if (forces != lastForces_) event(seen, "haptic", forces ? "force_applied" : "force_zero");
   lastHapticLink_ = linkUp;
   lastDeadman_ = hs.buttons.deadman;
   lastEstop_ = estop;
   lastForces_ = forces;
-  recordArm(gripper_, t);
-  recordArm(camera_, t);
+  recordArm(gripper_, seen);
+  recordArm(camera_, seen);
   lastT_ = t;
   return error_.empty();
 }

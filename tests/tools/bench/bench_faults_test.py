@@ -280,5 +280,6 @@ with tempfile.TemporaryDirectory() as out:
             fail(f"no link loss among the faults {summary['faults']}", out)
         for a, j in arms:
             if first(events, f"{a}.joint{j}", ("quick_stop_active", "switch_on_disabled"), t0, 5.0) is None:
-                fail(f"{a}.joint{j} was not stopped after the cell resumed", out)
+                seen = [e for e in events if e["device"] in (f"{a}.joint{j}", a, "cell")]
+                fail(f"{a}.joint{j} was not stopped after the cell resumed; its events: {seen}", out)
     print(f"bench fault {case}: ok (fault at {t0:.3f} s, {', '.join(measured) + ', ' if measured else ''}exit codes {exits})")
