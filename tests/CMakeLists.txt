@@ -307,6 +307,13 @@ if(ISC_BUILD_TESTS)
                      ${PROJECT_BINARY_DIR} ${case})
     set_tests_properties(Bench.Fault.${case} PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
   endforeach()
+  # The bench with the ViSP tracker as its own process (issue #18): release only, alone.
+  if(TARGET isc-visp-tracker AND NOT ISC_SANITIZE)
+    add_test(NAME Bench.Visp.AShortScenarioOnTheTrackersPoses
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/bench/bench_visp_test.py ${PROJECT_SOURCE_DIR}
+                     ${PROJECT_BINARY_DIR})
+    set_tests_properties(Bench.Visp.AShortScenarioOnTheTrackersPoses PROPERTIES RUN_SERIAL TRUE TIMEOUT 180)
+  endif()
   add_test(NAME IscRecord.DrainsTheFirmwaresTelemetryRing
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/record/isc_record_test.sh
                    $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-record> ${PROJECT_SOURCE_DIR}/config/sim.toml)

@@ -4,7 +4,7 @@ processes (docs/bench.md).
   tools/run-bench --scenario FILE --out DIR [--duration S] [--can udp|socketcan]
                   [--stall-limit-ms MS] [--deadline-miss-limit N] [--timeouts-ms MS] [--port-offset N]
                   [--every N] [--candump] [--signal-firmware TERM:T|KILL:T] [--stop-cell T:S]
-                  [--vision cell|relay|visp] [--kill-vision T]
+                  [--vision cell|relay|visp] [--tracker-config FILE] [--vision-freeze-ms MS] [--kill-vision T]
 
 Starts isc-cell (every device on the wire), isc-firmware --config DIR/cell.toml (hal =
 "hardware": real sockets, its real-time runner) and isc-record, runs the scenario in real
@@ -27,8 +27,10 @@ devices silent) for S s: the fault tests (tests/tools/bench/bench_faults_test.py
 --vision: who publishes the poses the firmware reads. cell (default): isc-cell itself; relay:
 isc-cell publishes only the camera's view (a scene truth segment) and a process of its own,
 isc-vision-sim --scene, publishes it exactly; visp: that process is isc-visp-tracker --source
-sim: (config/vision/tracker.toml: it renders the view and tracks the AprilTags; built with
-ViSP). --kill-vision T kills that process (SIGKILL) at T s.
+sim: (config/vision/tracker.toml, or --tracker-config FILE: it renders the view and tracks the
+AprilTags; built with ViSP). --vision-freeze-ms raises the firmware's vision_freeze_ms for a
+tracker that shares this host's cores (docs/bench.md). --kill-vision T kills that process
+(SIGKILL) at T s.
 Environment: ISC_BUILD_DIR (default build/release) holds the programs.
 Exit codes: 0 every program ran and exited 0 (a firmware killed by --signal-firmware KILL: -9)
 and every file was written; 1 a program failed
@@ -136,6 +138,8 @@ def bench_config(args, tag, scenario_text):
         change("safety", {"stall_limit_ms": repr(args.stall_limit_ms)})
     if args.deadline_miss_limit is not None:
         change("safety", {"deadline_miss_limit": str(args.deadline_miss_limit)})
+    if args.vision_freeze_ms is not None:
+        change("safety", {"vision_freeze_ms": repr(args.vision_freeze_ms)})
     if args.timeouts_ms is not None:
         t = repr(args.timeouts_ms)
         change("hardware.haptic", {"link_timeout_ms": t})
@@ -259,6 +263,8 @@ def main():
     p.add_argument("--stall-limit-ms", type=float)
     p.add_argument("--deadline-miss-limit", type=int)
     p.add_argument("--timeouts-ms", type=float, help="every link, heartbeat and drive-watchdog timeout (a loaded host)")
+    p.add_argument("--vision-freeze-ms", type=float, help="the vision's freeze bound (safety.vision_freeze_ms): a "
+                   "tracker sharing this host's cores delivers its poses later than the cell's camera would")
     p.add_argument("--port-offset", type=int, default=0)
     p.add_argument("--every", type=int, default=10)
     p.add_argument("--candump", action="store_true", help="record the gripper arm's bus to DIR/can0.log (candump format)")
@@ -268,6 +274,9 @@ def main():
     p.add_argument("--vision", choices=("cell", "relay", "visp"), default="cell",
                    help="the vision writer: isc-cell (default), a relay process (isc-vision-sim --scene) or the ViSP "
                    "tracker (isc-visp-tracker --source sim:)")
+    p.add_argument("--tracker-config", metavar="FILE", default=os.path.join(ROOT, "config", "vision", "tracker.toml"),
+                   help="--vision visp: isc-visp-tracker's --config (default config/vision/tracker.toml; "
+                   "config/vision/tracker_bench.toml trades accuracy for speed on a host it shares)")
     p.add_argument("--kill-vision", metavar="T", type=float, help="kill the vision process (SIGKILL) at T s "
                    "(--vision relay or visp)")
     args = p.parse_args()
@@ -289,6 +298,10 @@ def main():
             actions.append((float(at), "stop_cell", float(length)))
     except ValueError:
         p.error("--signal-firmware takes TERM:T or KILL:T, --stop-cell T:S (seconds)")
+    if args.vision_freeze_ms is not None and not 10.0 <= args.vision_freeze_ms <= 450.0:
+        p.error("--vision-freeze-ms must be in 10..450 (below the config's vision_stop_ms, 500)")
+    if not os.path.isfile(args.tracker_config):
+        p.error(f"--tracker-config {args.tracker_config}: no such file")
     if args.kill_vision is not None:
         if args.vision == "cell":
             p.error("--kill-vision needs a vision process of its own: --vision relay or visp")
@@ -353,7 +366,7 @@ def main():
             if args.vision == "relay":
                 command = [programs["vision"], "--scene", scene, "--name", vision_shm, "--group", gid]
             else:
-                command = [programs["vision"], "--config", os.path.join(ROOT, "config", "vision", "tracker.toml"),
+                command = [programs["vision"], "--config", args.tracker_config,
                            "--source", "sim:" + scene, "--name", vision_shm, "--group", gid]
             procs["vision"] = subprocess.Popen(command, stdout=open(logs["vision"], "w"), stderr=subprocess.STDOUT)
             # The firmware opens the vision segment at start-up: it must exist by then.
