@@ -163,7 +163,12 @@ if(ISC_BUILD_TESTS)
     add_test(NAME IscSim.Experiment2
              COMMAND ${sim_check} ${scenarios}/experiment2.toml
                      final safety energy device-energy cues-off push:4:33:3:13 push:40:47:2:1 no-jump view:5:0.1:1)
-    set_tests_properties(IscSim.Experiment1 IscSim.Experiment2 PROPERTIES LABELS experiment TIMEOUT 300)
+    # Issue #17 §3: at the goal the wrist holds still (docs/experiments.md, "The wrist at the goal").
+    add_test(NAME IscSim.WristAtTheGoal
+             COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/wrist_at_goal.toml
+                     final safety energy device-energy cues-off no-jump held:110:140:0.1)
+    set_tests_properties(IscSim.Experiment1 IscSim.Experiment2 IscSim.WristAtTheGoal PROPERTIES LABELS experiment
+                         TIMEOUT 300)
     # Issue #20: the experiments with the haptic link late, jittered and lossy during the
     # pushes (tests/tools/sim/link_*.toml, appended to the scenario); the work at the device
     # within the reservoir at every tick, and the cues still felt (docs/haptics.md).

@@ -29,6 +29,8 @@ Checks (each prints what it measured; any failure exits 1):
                         (scene.json) on every row; from SETTLE s on, the spread within 20 % of its target
                         ([camera_servo] spread) and the mid-point within 0.1 of the centre; no camera joint
                         on its soft limit (within 0.2 deg) for longer than PIN s at a time
+  held:FROM:TO:BOUND     at the goal (u = 1 from FROM s on) the gripper arm holds still: every joint's range
+                        over FROM..TO s (q_1..q_6) at most BOUND rad
 Reads the scenario's system config (or config/sim.toml, the embedded default) for the limits and gains.
 """
 import csv
@@ -291,6 +293,13 @@ def main():
             check(worst_pin <= pin, f"longest time a camera joint sits on its soft limit: {worst_pin:.3f} s"
                                     + (f" (joint {worst_joint + 1} from {worst_at:.2f} s)" if worst_pin else "")
                                     + f" <= {pin:g} s")
+        elif name == "held":
+            a, b, bound = float(args[0]), float(args[1]), float(args[2])
+            w = window(a, b)
+            check(bool(w) and min(d["u"][k] for k in w) >= 0.999999, f"u = 1 over {a}..{b} s")
+            for j in range(6):
+                q = [d[f"q_{j + 1}"][k] for k in w]
+                check(max(q) - min(q) <= bound, f"q_{j + 1} moves {max(q) - min(q):.4f} rad over {a}..{b} s <= {bound} rad")
         elif name == "no-fault":
             code = FAULT[args[0]]
             rows = [k for k in range(n) if d["fault"][k] == code]
