@@ -209,9 +209,15 @@ with tempfile.TemporaryDirectory() as out:
         offset = min(e["t"] for e in events if e["device"] == "haptic" and e["event"] == "link_up")
 
         def within(code, low, high):
-            seen = detected(code)
+            # Detections before the fault cannot be its own: this loaded host can pause a
+            # process past a bound (a transient vision_stale at 1.5 s was seen); they are
+            # reported, and the first one from the fault on must fall in [low, high].
+            before = [t + offset for t in detected(code) if t + offset < t0 - 0.05]
+            if before:
+                measured.append(f"{len(before)} {code} before the fault (first at {before[0]:.3f} s)")
+            seen = [t for t in detected(code) if t + offset >= t0 - 0.05]
             if not seen:
-                fail(f"no {code} in the firmware's fault log (exit codes {exits})", out)
+                fail(f"no {code} in the firmware's fault log from the fault on (exit codes {exits})", out)
             t = seen[0] + offset
             if not low <= t <= high:
                 fail(f"{code} at {t:.3f} s (cell clock), outside [{low:.3f}, {high:.3f}]; fault at {t0:.3f}", out)
