@@ -14,7 +14,7 @@ MotionDirectionMatrix motionDirections(const Vec3& x) noexcept {
   Q.block<3, 1>(3, 0) = rate * ey;
   Q.block<3, 1>(0, 1) = rate * ex.cross(x);
   Q.block<3, 1>(3, 1) = rate * ex;
-  Q.block<3, 1>(3, 2) = s;
+  Q.block<3, 1>(3, 2) = rate * s;  // the rate of m_1, m_2 (not the printed 1 rad/s): see the header
   return Q;
 }
 

@@ -7,10 +7,17 @@
 // With P_s,i = O_O - x_i and s_i = P_s,i / ‖P_s,i‖:
 //   m_1 = [ (e_y × x_i) / ‖P_s,i‖ ; e_y / ‖P_s,i‖ ]   rigid rotation about the object's y axis
 //   m_2 = [ (e_x × x_i) / ‖P_s,i‖ ; e_x / ‖P_s,i‖ ]   rigid rotation about the object's x axis
-//   m_3 = [ 0 ; s_i ]                                 rotation about the line of sight
+//   m_3 = [ 0 ; s_i / ‖P_s,i‖ ]                      rotation about the line of sight
 // m_1, m_2 are one rigid rotation of the whole pose about an axis through O_O, with angular rate
 // 1/‖P_s,i‖ rad/s, so that the linear speed is at most 1 m/s (exactly 1 when x_i ⊥ axis): the
 // point slides on the sphere of radius ‖P_s,i‖ and a gripper pointing at O_O keeps pointing at it.
+// m_3 is the rigid rotation about the third axis through O_O, s_i, at the same rate (the point,
+// on that axis, does not move). The printed eq. (7) has m_3 = [0; s_i], 1 rad/s per unit λ:
+// 1/‖P_s,i‖ ≈ 6.7 times slower than m_1, m_2 at the pre-grasp radius 0.15 m, so λ_3 was not
+// commensurate with λ_1, λ_2 — a roll of the corrector's of a given rate came out 6.7 times larger
+// in λ_A = Q†Π than a tilt of the same rate, and the cue's largest component was f_3 in every push
+// of both experiments (issue #17 §2, docs/corrector.md "The cue"). With one rate for all three,
+// a unit of λ turns the pose by the same angle whichever direction it is on.
 // (e_y × x_i = s_i × e_y ‖P_s,i‖, the notes' form.) Sign: +λ_1 turns the pose positively about +y_O,
 // +λ_2 about +x_O, +λ_3 about +s_i (right-hand rule). This differs from the printed eq. (7) for m_1
 // alone: its linear part −[s_i]× e_y = e_y × s_i turns the point about −y_O, while its m_2,

@@ -143,6 +143,8 @@ void SharedController::haptics(const ControllerInputs& in, ControllerOutputs& ou
   out.tau = in.allow.force ? coupling_.force(in.y, yDot, psiBar) : MasterVector::Zero();
   out.psi = psi;
   telemetry_.f = cue.f;
+  telemetry_.lambdaA = cue.lambdaA;
+  telemetry_.lambdaAAngular = cue.lambdaAngular;
   telemetry_.psi = psi;
   telemetry_.psiBar = psiBar;
   telemetry_.tank = pspm_.reservoir();

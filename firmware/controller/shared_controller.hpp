@@ -72,6 +72,8 @@ struct ControllerTelemetry {
   Vec3 lambda = Vec3::Zero();
   double lambda_u = 0.0;
   Vec3 f = Vec3::Zero();
+  Vec3 lambdaA = Vec3::Zero();         ///< Q†_W Π (eq. 16 before K_τ), unclamped
+  Vec3 lambdaAAngular = Vec3::Zero();  ///< the part of lambdaA from Π's rotations (ForceCue)
   CostBreakdown cost;             ///< H and its terms at the current pose
   double H_traj = 0.0;            ///< ∫_{u}^1 H du of the last complete corrector pass
   MasterVector psi = MasterVector::Zero();

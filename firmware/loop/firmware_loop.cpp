@@ -268,6 +268,8 @@ void FirmwareLoop::publish(const ControllerInputs& in, const ControllerOutputs& 
   r.img_g = {c.imageGripper.x(), c.imageGripper.y()};
   r.img_o = {c.imageObject.x(), c.imageObject.y()};
   r.img_features = {c.imageFeatures.x(), c.imageFeatures.y(), c.imageFeatures.z()};
+  r.lambda_A = {c.lambdaA.x(), c.lambdaA.y(), c.lambdaA.z()};
+  r.lambda_A_ang = {c.lambdaAAngular.x(), c.lambdaAAngular.y(), c.lambdaAAngular.z()};
   if (telemetry_) {
     telemetry_->push(r);
     if (safety_.stopFiredThisTick()) telemetry_->markSafetyStop(tick_);

@@ -34,7 +34,8 @@ std::string_view telemetryCsvHeader() noexcept {
          "psi_1,psi_2,psi_3,psibar_1,psibar_2,psibar_3,tank,"
          "grip_x,grip_y,grip_z,grip_qw,grip_qx,grip_qy,grip_qz,fault,vision_age_ms,"
          "deadline_misses,missed_periods,"
-         "img_g_x,img_g_y,img_o_x,img_o_y,img_mid_x,img_mid_y,img_spread";
+         "img_g_x,img_g_y,img_o_x,img_o_y,img_mid_x,img_mid_y,img_spread,"
+         "lambda_A_1,lambda_A_2,lambda_A_3,lambda_A_ang_1,lambda_A_ang_2,lambda_A_ang_3";
 }
 
 namespace {
@@ -87,6 +88,8 @@ std::size_t formatTelemetryCsv(const TelemetryRecord& r, char* buf, std::size_t 
   w.numbers(r.img_g);
   w.numbers(r.img_o);
   w.numbers(r.img_features);
+  w.numbers(r.lambda_A);
+  w.numbers(r.lambda_A_ang);
   if (!w.ok || w.used + 2 > size) return 0;
   buf[w.used++] = '\n';
   buf[w.used] = '\0';

@@ -58,6 +58,10 @@ struct TelemetryRecord {
   std::array<double, 2> img_g{};               ///< the gripper origin
   std::array<double, 2> img_o{};               ///< the object origin
   std::array<double, 3> img_features{};        ///< the servo's features: mid-point x, y and spread
+  // The cue's source (issue #17 §2): λ_A = Q†_W Π before K_τ, and the part of it that Π's
+  // rotations contribute (the rest is the translations').
+  std::array<double, 3> lambda_A{};
+  std::array<double, 3> lambda_A_ang{};
 };
 
 /// The CSV header line (without newline), columns in the record's order.

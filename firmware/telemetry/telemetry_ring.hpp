@@ -13,7 +13,7 @@
 namespace isc {
 
 inline constexpr std::uint32_t kTelemetryMagic = 0x54435349;  // "ISCT"
-inline constexpr std::uint32_t kTelemetryVersion = 3;  // 2: deadline_misses, missed_periods; 3: img_*
+inline constexpr std::uint32_t kTelemetryVersion = 4;  // 2: deadline_misses, missed_periods; 3: img_*; 4: lambda_A*
 
 struct TelemetrySlot {
   std::atomic<std::uint64_t> stamp{0};  ///< 2i+1 while record i is written, 2i+2 once complete

@@ -80,9 +80,10 @@ TEST(MotionDirections, LineOfSightRotationTurnsInPlace) {
     const MotionDirectionMatrix Q = motionDirections(x);
     EXPECT_EQ(Q.col(2).head<3>(), Vec3::Zero());
     const Vec3 s = -x.normalized();
-    EXPECT_LT((Q.col(2).tail<3>() - s).norm(), 1e-15);
+    // At 1/‖P_s,i‖ rad/s per unit λ, as m_1 and m_2 (issue #17 §2: commensurate directions).
+    EXPECT_LT((Q.col(2).tail<3>() - s / x.norm()).norm(), 1e-14);
     const double angle = 0.3;
-    const Quat p1 = so3Exp(angle * Q.col(2).tail<3>()) * p;
+    const Quat p1 = so3Exp(angle * x.norm() * Q.col(2).tail<3>()) * p;
     const Mat3 R0 = p.toRotationMatrix();
     const Mat3 R1 = p1.toRotationMatrix();
     EXPECT_LT((R1.col(2) - R0.col(2)).norm(), 1e-14);  // still looking at the object

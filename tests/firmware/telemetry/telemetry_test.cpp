@@ -41,9 +41,11 @@ TEST(TelemetryCsv, HeaderHasTheContractColumnsInOrder) {
                           "qcmd_6,qc_1", "y_4,tau_1", "psibar_3,tank,grip_x", "grip_qz,fault,vision_age_ms"}) {
     EXPECT_NE(h.find(col), std::string::npos) << col;
   }
-  // Issue #17's columns come last, after every older one: readers by position keep working.
+  // Issue #17's columns come last, after every older one: readers by position keep working
+  // (§1's image columns, then §2's lambda_A ones).
   const std::string tail =
-      "deadline_misses,missed_periods,img_g_x,img_g_y,img_o_x,img_o_y,img_mid_x,img_mid_y,img_spread";
+      "deadline_misses,missed_periods,img_g_x,img_g_y,img_o_x,img_o_y,img_mid_x,img_mid_y,img_spread,"
+      "lambda_A_1,lambda_A_2,lambda_A_3,lambda_A_ang_1,lambda_A_ang_2,lambda_A_ang_3";
   EXPECT_EQ(h.substr(h.size() - std::min(h.size(), tail.size())), tail);
   char line[kTelemetryCsvLineMax];
   const std::size_t n = formatTelemetryCsv(recordFor(7), line, sizeof line);

@@ -62,7 +62,7 @@ with tempfile.TemporaryDirectory() as out:
         fail("DIR/cell.toml is not experiment_system.toml with the bench's hardware tables")
     header = open(os.path.join(out, "telemetry.csv")).readline().strip().split(",")
     tail = ["deadline_misses", "missed_periods", "img_g_x", "img_g_y", "img_o_x", "img_o_y", "img_mid_x", "img_mid_y",
-            "img_spread"]
+            "img_spread", "lambda_A_1", "lambda_A_2", "lambda_A_3", "lambda_A_ang_1", "lambda_A_ang_2", "lambda_A_ang_3"]
     if header[:6] != ["t", "u", "lambda_1", "lambda_2", "lambda_3", "lambda_u"] or header[-len(tail):] != tail:
         fail(f"telemetry.csv columns are not isc-sim's: {header}")
     rows = open(os.path.join(out, "telemetry.csv")).read().splitlines()[1:]

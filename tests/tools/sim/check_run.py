@@ -13,6 +13,11 @@ Checks (each prints what it measured; any failure exits 1):
                         opposes the command on each of DOFS (e.g. 13: f_1 lambda_1 < 0 and f_3 lambda_3 < 0),
                         the plan is in a constraint's band (plan_costs.csv) and H_traj > 0
   cue-on:FROM:TO:N      |f| > N somewhere in FROM..TO s (no direction asked)
+  cue-dir:FROM:TO:I     the paper's "highest force cue along the direction of the commanded motion" (Sect.
+                        IV-A; IV-B: pushed back along lambda_1): over FROM..TO s, |f_I| is the largest of the
+                        three at the row of peak |f| and its largest value beats each other component's;
+                        prints the share of cue-on rows (|f| >= 10 % of the peak) where f_I leads, and at the
+                        peak lambda_A (lambda_A_*) split into the rotations' and the translations' parts
   no-jump               per tick, the commanded gripper pose moves at most max_speed_m_s * T and turns at
                         most max_angular_speed_rad_s * T; qcmd moves at most max_joint_velocity * T
   fault:KIND:FROM:TO    the fault injected over FROM..TO s is visible in the `fault` column and in the
@@ -317,6 +322,26 @@ def main():
                 else:
                     print("  --   no plan_costs.csv (a bench run: the plan probe is isc-sim's); H_traj below")
                 check(d["H_traj"][k] > 0.0, f"H_traj = {d['H_traj'][k]:.3g} > 0 at the peak")
+        elif name == "cue-dir":
+            a, b, i = float(args[0]), float(args[1]), int(args[2]) - 1
+            w = window(a, b)
+            k = max(w, key=lambda r: fnorm[r])
+            others = [j for j in range(3) if j != i]
+            comps = ", ".join(f"{f[k][j]:.3f}" for j in range(3))
+            check(all(abs(f[k][i]) > abs(f[k][j]) for j in others),
+                  f"at the peak ({t[k]:.2f} s, |f| = {fnorm[k]:.3f} N) f = ({comps}) N: |f_{i + 1}| is the largest")
+            peak = [max(abs(f[r][j]) for r in w) for j in range(3)]
+            check(all(peak[i] > peak[j] for j in others),
+                  f"over {a:g}..{b:g} s max |f_j| = " + ", ".join(f"{v:.3f}" for v in peak) + f" N: f_{i + 1}'s is the largest")
+            on = [r for r in w if fnorm[r] >= 0.1 * fnorm[k]]
+            leads = sum(1 for r in on if all(abs(f[r][i]) >= abs(f[r][j]) for j in others))
+            print(f"  --   f_{i + 1} leads on {leads} of {len(on)} cue-on rows ({100.0 * leads / max(len(on), 1):.1f} %)")
+            if "lambda_A_1" in d:
+                la = [d[f"lambda_A_{j + 1}"][k] for j in range(3)]
+                ang = [d[f"lambda_A_ang_{j + 1}"][k] for j in range(3)]
+                print("  --   at the peak lambda_A = (" + ", ".join(f"{v:.3g}" for v in la) + ") 1/s: from the rotations ("
+                      + ", ".join(f"{v:.3g}" for v in ang) + "), from the translations ("
+                      + ", ".join(f"{x - y:.3g}" for x, y in zip(la, ang)) + ")")
         elif name == "no-jump":
             tr = system.get("trajectory", {})
             vmax = tr.get("max_speed_m_s", 0.05) * period
