@@ -201,7 +201,7 @@ HardwareDevices::HardwareDevices(const HardwareConfig& config, const ControllerC
     a.maxTorque = config.maxTorque;
     a.couplingAtDevice = controller.couplingAtDevice;
     a.coupling = controller.master;
-    a.pspm = controller.pspm;  // K_M, B_M the coupling's, T the tick = the API's time step
+    a.pspm = controller.pspm;  // PSPM runs on a.coupling at a.timeStep
     impl_->haptic = std::make_unique<drivers::VirtuoseApiDevice>(a, impl_->clock);
 #else
     // The config parser refuses it already in such a build; a second guard, not a path.

@@ -30,7 +30,7 @@ sim::SimCellParameters simCellParameters(const SystemConfig& config) {
   p.handDamping = s.handDamping;
   p.couplingAtDevice = c.couplingAtDevice;
   p.coupling = c.master;
-  p.pspm = c.pspm;  // K_M, B_M the coupling's, T the tick (readSystemConfig)
+  p.pspm = c.pspm;  // PSPM runs on p.coupling at p.period
   return p;
 }
 

@@ -1,19 +1,8 @@
 #include "control/haptics/device_coupling.hpp"
 
-#include <stdexcept>
-
 namespace isc {
-namespace {
-
-const PspmParameters& matching(const MasterCouplingParameters& c, const PspmParameters& p) {
-  if (!(p.K_M == c.K_M && p.B_M == c.B_M)) throw std::invalid_argument("pspm: K_M and B_M must be the coupling's");
-  return p;
-}
-
-}  // namespace
-
-DeviceCoupling::DeviceCoupling(const MasterCouplingParameters& coupling, const PspmParameters& pspm)
-    : coupling_(coupling), pspm_(matching(coupling, pspm)) {
+DeviceCoupling::DeviceCoupling(const MasterCouplingParameters& coupling, double period, const PspmParameters& pspm)
+    : coupling_(coupling), pspm_(coupling, period, pspm) {
   reset(MasterVector::Zero());
 }
 
@@ -41,7 +30,7 @@ const MasterVector& DeviceCoupling::step(const MasterVector& y_k, const MasterVe
   }
   const MasterVector& psiBar = pspm_.update(y_k, psi);
   // The backward difference PSPM's harvested dissipation assumes (as in the firmware).
-  const MasterVector yDot = (y_k - yPrev_) / pspm_.parameters().T;
+  const MasterVector yDot = (y_k - yPrev_) / pspm_.period();
   yPrev_ = y_k;
   tau_ = coupling_.force(y_k, yDot, psiBar);
   return tau_;

@@ -16,9 +16,10 @@ namespace isc {
 
 class DeviceCoupling {
  public:
-  /// Throws std::invalid_argument when the parameters are invalid or PSPM's K_M, B_M are not
-  /// the coupling's.
-  DeviceCoupling(const MasterCouplingParameters& coupling, const PspmParameters& pspm);
+  /// step() is called every `period` (s), the device's sample time; PSPM runs on the
+  /// coupling's K_M, B_M at that period. Throws std::invalid_argument when the parameters are
+  /// invalid.
+  DeviceCoupling(const MasterCouplingParameters& coupling, double period, const PspmParameters& pspm);
 
   /// The device end's own switch, the same for every device end (the simulated cell, the
   /// gateway's stand-in, the VirtuoseAPI backend): forces only while the newest command

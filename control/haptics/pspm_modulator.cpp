@@ -16,15 +16,16 @@ ParameterList<PspmParameters> PspmParameters::parameters() {
 }
 
 std::string PspmParameters::validate() const {
-  if (!K_M.allFinite() || K_M.minCoeff() <= 0.0) return "K_M: must be finite and > 0";
-  if (!B_M.allFinite() || B_M.minCoeff() <= 0.0) return "B_M: must be finite and > 0";
-  if (!std::isfinite(T) || T <= 0.0) return "T: must be finite and > 0";
   if (std::string why = checkRanges(*this, parameters()); !why.empty()) return why;
   if (E_0 > E_max) return "initial_energy_j: must be at most max_energy_j";
   return {};
 }
 
-PspmModulator::PspmModulator(const PspmParameters& parameters) : p_(parameters) {
+PspmModulator::PspmModulator(const MasterCouplingParameters& coupling, double period, const PspmParameters& parameters)
+    : p_(parameters), K_M_(coupling.K_M), B_M_(coupling.B_M), T_(period) {
+  if (!K_M_.allFinite() || K_M_.minCoeff() <= 0.0) throw std::invalid_argument("pspm: the coupling's K_M must be finite and > 0");
+  if (!B_M_.allFinite() || B_M_.minCoeff() <= 0.0) throw std::invalid_argument("pspm: the coupling's B_M must be finite and > 0");
+  if (!std::isfinite(T_) || T_ <= 0.0) throw std::invalid_argument("pspm: the period must be finite and > 0");
   if (const std::string problem = p_.validate(); !problem.empty()) throw std::invalid_argument(problem);
   E_ = p_.E_0;
 }
@@ -38,13 +39,13 @@ void PspmModulator::reset(const MasterVector& y_0, const MasterVector& psi_bar_0
 
 double PspmModulator::springEnergy(const MasterVector& y, const MasterVector& a) const noexcept {
   const MasterVector e = y - a;
-  return 0.5 * e.dot(p_.K_M.cwiseProduct(e));
+  return 0.5 * e.dot(K_M_.cwiseProduct(e));
 }
 
 const MasterVector& PspmModulator::update(const MasterVector& y_k, const MasterVector& psi_k) noexcept {
   if (!y_k.allFinite()) return psi_bar_;
   const MasterVector dy = y_k - y_prev_;
-  const double D = dy.dot(p_.B_M.cwiseProduct(dy)) / p_.T;
+  const double D = dy.dot(B_M_.cwiseProduct(dy)) / T_;
   last_D_ = D;
   y_prev_ = y_k;
   const MasterVector target = psi_k.allFinite() ? psi_k : psi_bar_;
@@ -65,14 +66,14 @@ const MasterVector& PspmModulator::update(const MasterVector& y_k, const MasterV
     if (!(bound > 0.0)) {
       next = y_k;
     } else {
-      const double k_min = p_.K_M.minCoeff();
+      const double k_min = K_M_.minCoeff();
       double lo = 0.0;
       double hi = (std::sqrt(phi0 / bound) - 1.0) / k_min;
       const auto phiAt = [&](double mu) noexcept {
         double phi = 0.0;
         for (int i = 0; i < kMasterDofs; ++i) {
-          const double e = delta[i] / (1.0 + mu * p_.K_M[i]);
-          phi += 0.5 * p_.K_M[i] * e * e;
+          const double e = delta[i] / (1.0 + mu * K_M_[i]);
+          phi += 0.5 * K_M_[i] * e * e;
         }
         return phi;
       };
@@ -84,7 +85,7 @@ const MasterVector& PspmModulator::update(const MasterVector& y_k, const MasterV
           lo = mid;
         }
       }
-      for (int i = 0; i < kMasterDofs; ++i) next[i] = y_k[i] + delta[i] / (1.0 + hi * p_.K_M[i]);
+      for (int i = 0; i < kMasterDofs; ++i) next[i] = y_k[i] + delta[i] / (1.0 + hi * K_M_[i]);
     }
   }
   psi_bar_ = next;

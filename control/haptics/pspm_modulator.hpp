@@ -8,8 +8,13 @@
 //   E(k)     = E(k−1) + D(k−1) − [φ(y_k, ψ̄(k)) − φ(y_k, ψ̄(k−1))], clamped to [0, E_max]
 // D comes from sampled positions: by Cauchy–Schwarz it never exceeds what a damper B_M
 // dissipates over the tick, and no noisy differentiated velocity enters the budget.
+//
+// K_M and B_M are the coupling's own spring and damper (MasterCouplingParameters) and T the
+// period the modulator is sampled at: the constructor takes them from there, so the budget is
+// always computed with the spring that stores the energy and the damper that dissipates it.
 #include <string>
 
+#include "control/haptics/master_coupling.hpp"
 #include "control/haptics/master_types.hpp"
 #include "control/parameters/parameter.hpp"
 
@@ -19,10 +24,8 @@ namespace isc {
 /// double rounding of μ, at a fixed cost per tick.
 inline constexpr int kPspmBisectionIterations = 60;
 
+/// PSPM's own parameters: the reservoir. K_M, B_M and T are not here (see the header comment).
 struct PspmParameters {
-  MasterVector K_M = (MasterVector() << 150.0, 150.0, 150.0, 1.5).finished();  ///< N/m ×3, N·m/rad
-  MasterVector B_M = (MasterVector() << 5.0, 5.0, 5.0, 0.05).finished();       ///< N·s/m ×3, N·m·s/rad
-  double T = 1e-3;      ///< sampling period (s)
   double E_max = 0.5;   ///< reservoir cap (J): stored energy cannot come back as a burst
   double E_0 = 0.0;     ///< initial reservoir E(0) (J), 0 <= E_0 <= E_max
 
@@ -34,8 +37,10 @@ struct PspmParameters {
 
 class PspmModulator {
  public:
-  /// Throws std::invalid_argument with validate()'s message. Starts at rest: y = ψ̄ = 0, E = E_0.
-  explicit PspmModulator(const PspmParameters& parameters);
+  /// K_M, B_M from `coupling` (N/m ×3, N·m/rad; N·s/m ×3, N·m·s/rad), T = `period` (s), the
+  /// period update() is called at. Throws std::invalid_argument when K_M, B_M or T is not
+  /// finite and > 0, or with validate()'s message. Starts at rest: y = ψ̄ = 0, E = E_0.
+  PspmModulator(const MasterCouplingParameters& coupling, double period, const PspmParameters& parameters);
 
   /// Restarts from device position y_0 (m, rad) with ψ̄(0) = psi_bar_0 and E(0) = E_0
   /// (clamped to [0, E_max]).
@@ -52,9 +57,15 @@ class PspmModulator {
   /// φ(y, a) (J).
   double springEnergy(const MasterVector& y, const MasterVector& a) const noexcept;
   const PspmParameters& parameters() const noexcept { return p_; }
+  const MasterVector& stiffness() const noexcept { return K_M_; }  ///< K_M, the coupling's
+  const MasterVector& damping() const noexcept { return B_M_; }    ///< B_M, the coupling's
+  double period() const noexcept { return T_; }                    ///< T (s)
 
  private:
   PspmParameters p_;
+  MasterVector K_M_;
+  MasterVector B_M_;
+  double T_;
   MasterVector y_prev_ = MasterVector::Zero();
   MasterVector psi_bar_ = MasterVector::Zero();
   double E_ = 0.0;

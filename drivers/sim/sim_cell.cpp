@@ -36,7 +36,7 @@ SimCell::SimCell(SimCellParameters parameters, const HandScript& hand)
       camera_(driveParams(p_, 2.0), p_.cameraQ0),
       rng_(p_.seed),
       gripperQ_(p_.gripperQ0),
-      deviceCoupling_(p_.coupling, p_.pspm) {
+      deviceCoupling_(p_.coupling, p_.period, p_.pspm) {
   hal::HapticState s;
   s.status = hal::HapticLinkStatus::ok;
   s.buttons.deadman = hand_.deadman(0.0);

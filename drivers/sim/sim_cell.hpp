@@ -82,7 +82,7 @@ struct SimCellParameters {
   /// commands' set-point ψ (docs/haptics.md); false, the commands' forces are applied as sent.
   bool couplingAtDevice = false;
   MasterCouplingParameters coupling;      ///< the device's coupling (couplingAtDevice)
-  PspmParameters pspm;                    ///< the device's PSPM (couplingAtDevice; T = period)
+  PspmParameters pspm;                    ///< the device's PSPM (couplingAtDevice; K_M, B_M the coupling's, T = period)
   double linkTimeout = 0.05;              ///< s: silence after which either end counts the link lost
 };
 

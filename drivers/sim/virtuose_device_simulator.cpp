@@ -80,15 +80,12 @@ bool VirtuoseDeviceSimulator::adopt(const w::CommandPayload& c, const MasterVect
     mc.B_M[i] = c.damping[i];
     mc.tau_max[i] = c.maxForce[i];
   }
-  pp.K_M = mc.K_M;
-  pp.B_M = mc.B_M;
-  pp.T = period_;
   pp.E_max = c.maxEnergy;
   if (coupling_) {
     if (coupling_->active()) return true;  // the spring is connected: new gains wait for a disconnection
-    const PspmParameters& held = coupling_->pspm().parameters();
-    if (held.K_M == pp.K_M && held.B_M == pp.B_M && held.E_max == pp.E_max &&
-        coupling_->law().parameters().tau_max == mc.tau_max) {
+    const MasterCouplingParameters& law = coupling_->law().parameters();
+    if (law.K_M == mc.K_M && law.B_M == mc.B_M && coupling_->pspm().parameters().E_max == pp.E_max &&
+        law.tau_max == mc.tau_max) {
       return true;
     }
     // E(0) is the device's, once: a firmware that sends another one (restarted, reconfigured)
@@ -98,7 +95,7 @@ bool VirtuoseDeviceSimulator::adopt(const w::CommandPayload& c, const MasterVect
     pp.E_0 = c.initialEnergy;
   }
   try {
-    coupling_.emplace(mc, pp);  // validated ranges on the wire: this does not throw
+    coupling_.emplace(mc, period_, pp);  // validated ranges on the wire: this does not throw
   } catch (...) {
     coupling_.reset();
     return false;

@@ -28,7 +28,7 @@ VirtContext vc(void* p) {
 VirtuoseApiDevice::VirtuoseApiDevice(const VirtuoseApiConfig& config, const hal::Clock& clock)
     : config_(config), clock_(clock) {
   // Before the device is opened: a bad coupling is a configuration error, not a powered handle.
-  if (config.couplingAtDevice) deviceCoupling_.emplace(config.coupling, config.pspm);
+  if (config.couplingAtDevice) deviceCoupling_.emplace(config.coupling, config.timeStep, config.pspm);
   VirtContext c = virtOpen(config.address.c_str());
   if (c == nullptr) fail(nullptr, "virtOpen(" + config.address + ")");
   context_ = c;

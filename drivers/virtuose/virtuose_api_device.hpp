@@ -35,7 +35,7 @@ struct VirtuoseApiConfig {
   /// Render the coupling here (the set-point's spring with PSPM), not the command's force.
   bool couplingAtDevice = false;
   MasterCouplingParameters coupling;  ///< couplingAtDevice: K_M, B_M, τ_max of eq. (17)
-  PspmParameters pspm;                ///< couplingAtDevice: K_M, B_M the coupling's, T = timeStep
+  PspmParameters pspm;                ///< couplingAtDevice: the reservoir (K_M, B_M the coupling's, T = timeStep)
 };
 
 class VirtuoseApiDevice final : public hal::HapticDevice {

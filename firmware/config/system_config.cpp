@@ -326,10 +326,6 @@ void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   section(r, "sim", [&](TomlReader& t) { readSim(t, c); });
   strictSection("hardware", [&](TomlReader& t) { readHardware(t, c.hardware, dir); });
 
-  // The passivity layer works on the master's own spring and damper, at the tick.
-  cc.pspm.K_M = cc.master.K_M;
-  cc.pspm.B_M = cc.master.B_M;
-  cc.pspm.T = cc.period;
   if (!cc.gripperArm) cc.gripperArm.emplace(defaultViperModel());
   if (!cc.cameraArm) cc.cameraArm.emplace(defaultViperModel());
   cc.costs.collision.base_T_camera_base = cc.cameraArmBase;

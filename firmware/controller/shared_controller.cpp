@@ -20,9 +20,6 @@ const ControllerConfig& checked(const ControllerConfig& c) {
   if (const std::string why = c.corrector.validate(); !why.empty()) fail("corrector." + why);
   if (const std::string why = c.cue.validate(); !why.empty()) fail("cue." + why);
   if (const std::string why = c.cameraServo.validate(); !why.empty()) fail("camera_servo." + why);
-  if (!(c.pspm.K_M == c.master.K_M && c.pspm.B_M == c.master.B_M && c.pspm.T == c.period)) {
-    fail("pspm: K_M, B_M and T must be the master coupling's and the tick's");
-  }
   if ((c.gripperCommand.maxVelocity.array() <= 0.0).any() || (c.gripperCommand.maxAcceleration.array() <= 0.0).any()) {
     fail("gripper_arm.command: velocity and acceleration limits must be > 0");
   }
@@ -41,7 +38,7 @@ SharedController::SharedController(const ControllerConfig& config)
       cost_(std::make_unique<ConstraintCost>(gripperArm_, config_.scene, config_.costs)),
       corrector_(std::make_unique<Corrector>(gripperArm_, *cost_, config_.corrector)),
       coupling_(config_.master),
-      pspm_(config_.pspm),
+      pspm_(config_.master, config_.period, config_.pspm),
       editor_(config_.trajectory),
       along_(config_.trajectory),
       trajectory_(config_.trajectory.controlPointCount) {

@@ -107,6 +107,8 @@ class SharedController {
   const Trajectory& trajectory() const noexcept { return trajectory_; }
   ControllerPhase phase() const noexcept { return phase_; }
   const ControllerConfig& config() const noexcept { return config_; }
+  /// The passivity layer: K_M, B_M the coupling's ([haptics]), T the tick (period_s).
+  const PspmModulator& pspm() const noexcept { return pspm_; }
   /// The gripper pose (base frame) the kinematics give for q.
   Pose gripperPose(const JointVector& q) const noexcept;
 

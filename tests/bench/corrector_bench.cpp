@@ -32,7 +32,7 @@ void runPass(benchmark::State& state, bool collisions) {
   }
   Corrector corrector(cell.arm, *cost, cell.correctorParams);
   const Trajectory t = cell.initial();
-  PspmModulator pspm{PspmParameters{}};
+  PspmModulator pspm{MasterCouplingParameters{}, 1e-3, PspmParameters{}};
   MasterCoupling coupling{MasterCouplingParameters{}};
   const MasterVector y = MasterVector::Constant(0.01);
   for (auto _ : state) {

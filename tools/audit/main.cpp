@@ -133,9 +133,8 @@ int main(int argc, char** argv) {
     isc::SystemConfig config = configPath.empty() ? isc::defaultSystemConfig() : isc::loadSystemConfig(configPath);
     if (worst) makeWorstCase(config);
     if (periodUs > 0) {
-      // As if the config said period_s (same range); PSPM's sample time follows it there.
+      // As if the config said period_s (same range); PSPM is sampled at it (SharedController).
       config.controller.period = static_cast<double>(periodUs) * 1e-6;
-      config.controller.pspm.T = config.controller.period;
     }
     const isc::sim::SineHand hand = isc::sim::busyHand(config.sim.deviceTravel);
     // The telemetry phase writes a real ring (in process memory).

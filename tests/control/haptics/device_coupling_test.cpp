@@ -18,8 +18,7 @@ namespace {
 constexpr double kT = 1e-3;
 
 PspmParameters pspmParameters(double E_0 = 0.05) {
-  PspmParameters p;  // K_M, B_M as MasterCouplingParameters' defaults
-  p.T = kT;
+  PspmParameters p;  // the reservoir; K_M, B_M come from the coupling, T = kT
   p.E_0 = E_0;
   p.E_max = 0.5;
   return p;
@@ -133,7 +132,7 @@ struct Bound {
 /// on its own samples.
 Excess atTheDevice(std::uint64_t seed, int ticks, int delay, int jitter, double loss) {
   const PspmParameters pp = pspmParameters();
-  DeviceCoupling device(MasterCouplingParameters{}, pp);
+  DeviceCoupling device(MasterCouplingParameters{}, kT, pp);
   Bench bench(seed);
   Link<MasterVector> down(seed + 7, delay, jitter, loss);
   device.reset(bench.y);
@@ -170,7 +169,7 @@ TEST(DeviceCoupling, TheWorkAtTheDeviceStaysWithinTheReservoirWhateverTheLinkDoe
 /// it arrives. The bound is the same; this run shows that it can fail.
 double inTheFirmware(std::uint64_t seed, int ticks, int delay) {
   const PspmParameters pp = pspmParameters();
-  PspmModulator pspm(pp);
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pp);
   const MasterCoupling coupling{MasterCouplingParameters{}};
   Bench bench(seed);
   Link<MasterVector> up(seed + 3, delay, 0, 0.0), down(seed + 5, delay, 0, 0.0);
@@ -203,8 +202,8 @@ TEST(DeviceCoupling, ComputedBeyondTheLinkTheSameBoundFailsAtTheIssuesDelays) {
 TEST(DeviceCoupling, WithoutDelayItIsTheFirmwaresLawBitForBit) {
   // ControllerOutputs' τ (SharedController::haptics) and the device's, fed the same samples.
   const PspmParameters pp = pspmParameters();
-  DeviceCoupling device(MasterCouplingParameters{}, pp);
-  PspmModulator pspm(pp);
+  DeviceCoupling device(MasterCouplingParameters{}, kT, pp);
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pp);
   const MasterCoupling coupling{MasterCouplingParameters{}};
   Bench bench(5);
   device.reset(bench.y);
@@ -224,7 +223,7 @@ TEST(DeviceCoupling, WithoutDelayItIsTheFirmwaresLawBitForBit) {
 }
 
 TEST(DeviceCoupling, DisabledItAppliesNothingAndReconnectsWithoutStoredEnergy) {
-  DeviceCoupling device(MasterCouplingParameters{}, pspmParameters(0.0));
+  DeviceCoupling device(MasterCouplingParameters{}, kT, pspmParameters(0.0));
   const MasterVector y = MasterVector::Constant(0.01);
   device.reset(y);
   EXPECT_EQ(device.step(y, MasterVector::Constant(0.05), false), MasterVector::Zero());
@@ -253,7 +252,7 @@ TEST(DeviceCoupling, DisabledItAppliesNothingAndReconnectsWithoutStoredEnergy) {
 }
 
 TEST(DeviceCoupling, NonFiniteSamplesOrSetPointsApplyNoForce) {
-  DeviceCoupling device(MasterCouplingParameters{}, pspmParameters());
+  DeviceCoupling device(MasterCouplingParameters{}, kT, pspmParameters());
   device.reset(MasterVector::Zero());
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(device.step(MasterVector::Constant(nan), MasterVector::Zero(), true), MasterVector::Zero());
@@ -261,14 +260,19 @@ TEST(DeviceCoupling, NonFiniteSamplesOrSetPointsApplyNoForce) {
   EXPECT_TRUE(device.force().allFinite());
 }
 
-TEST(DeviceCoupling, RejectsAPspmThatIsNotTheCouplingsSpring) {
-  PspmParameters p = pspmParameters();
-  p.K_M[0] *= 2.0;
-  EXPECT_THROW(DeviceCoupling(MasterCouplingParameters{}, p), std::invalid_argument);
+TEST(DeviceCoupling, ItsPspmRunsOnTheCouplingsSpringAndDamperAtTheDevicePeriod) {
+  MasterCouplingParameters mc;
+  mc.K_M[0] *= 2.0;
+  mc.B_M[3] *= 3.0;
+  const DeviceCoupling device(mc, 5e-4, pspmParameters());
+  EXPECT_EQ(device.pspm().stiffness(), mc.K_M);
+  EXPECT_EQ(device.pspm().damping(), mc.B_M);
+  EXPECT_EQ(device.pspm().period(), 5e-4);
+  EXPECT_THROW(DeviceCoupling(mc, 0.0, pspmParameters()), std::invalid_argument);
 }
 
 TEST(DeviceCoupling, StepDoesNotAllocate) {
-  DeviceCoupling device(MasterCouplingParameters{}, pspmParameters());
+  DeviceCoupling device(MasterCouplingParameters{}, kT, pspmParameters());
   device.reset(MasterVector::Zero());
   const test::NoAllocGuard guard;
   for (int k = 0; k < 100; ++k) (void)device.step(MasterVector::Constant(1e-4 * k), MasterVector::Constant(0.05), k % 7 != 0);

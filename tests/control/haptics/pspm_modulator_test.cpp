@@ -17,8 +17,7 @@ namespace {
 constexpr double kT = 1e-3;
 
 PspmParameters pspmParameters(double E_0 = 0.1, double E_max = 0.5) {
-  PspmParameters p;  // K_M, B_M as MasterCouplingParameters' defaults
-  p.T = kT;
+  PspmParameters p;  // the reservoir; K_M, B_M come from the coupling, T = kT
   p.E_0 = E_0;
   p.E_max = E_max;
   return p;
@@ -104,7 +103,7 @@ struct PassivityRun {
 // dissipation (K_M T / 2B_M = 1.5 % here); everything else must come from the reservoir.
 PassivityRun runPassivity(std::uint64_t seed, int ticks, bool modulate) {
   const PspmParameters pp = pspmParameters();
-  PspmModulator pspm(pp);
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pp);
   const MasterCoupling coupling(MasterCouplingParameters{});
   SetPositionChannel channel(seed);
   Simulation sim(seed + 1);
@@ -113,7 +112,7 @@ PassivityRun runPassivity(std::uint64_t seed, int ticks, bool modulate) {
   PassivityRun r;
   double W = 0.0, spring_zoh = 0.0, damper_dd = 0.0;
   MasterVector y_prev = sim.y, dy_prev = MasterVector::Zero();
-  const MasterVector& B = pp.B_M;
+  const MasterVector& B = pspm.damping();
   for (int k = 0; k < ticks; ++k) {
     const MasterVector psi = channel.next();
     const MasterVector y_k = sim.y;
@@ -136,7 +135,7 @@ PassivityRun runPassivity(std::uint64_t seed, int ticks, bool modulate) {
     sim.step(tau + sim.humanForce());
     const MasterVector dy_next = sim.y - y_k;
     W += tau.dot(dy_next);
-    spring_zoh += 0.5 * dy_next.dot(pp.K_M.cwiseProduct(dy_next));
+    spring_zoh += 0.5 * dy_next.dot(pspm.stiffness().cwiseProduct(dy_next));
     const MasterVector ddy = dy_next - dy;
     damper_dd += ddy.dot(B.cwiseProduct(ddy));
     y_prev = y_k;
@@ -170,7 +169,7 @@ TEST(PspmModulator, WithoutModulationTheSameRunsViolateTheBound) {
 }
 
 TEST(PspmModulator, PassesPsiThroughUnchangedWhenTheReservoirAllows) {
-  PspmModulator pspm(pspmParameters(100.0, 100.0));
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pspmParameters(100.0, 100.0));
   SetPositionChannel channel(610);
   Simulation sim(611);
   pspm.reset(sim.y, MasterVector::Zero(), 100.0);
@@ -185,10 +184,10 @@ TEST(PspmModulator, PassesPsiThroughUnchangedWhenTheReservoirAllows) {
 TEST(PspmModulator, ForAScalarStiffnessItIsTheProjectionOntoTheEnergyBall) {
   // Notes: for K_M = k I, ψ̄ is ψ projected onto the ball around y of radius
   // r = sqrt(2 (φ(y, ψ̄(k−1)) + E(k−1) + D(k−1)) / k).
-  PspmParameters p = pspmParameters(0.02, 0.5);
-  p.K_M.setConstant(200.0);
-  p.B_M.setConstant(4.0);
-  PspmModulator pspm(p);
+  MasterCouplingParameters mc;
+  mc.K_M.setConstant(200.0);
+  mc.B_M.setConstant(4.0);
+  PspmModulator pspm(mc, kT, pspmParameters(0.02, 0.5));
   std::mt19937_64 rng(620);
   std::uniform_real_distribution<double> u(-0.1, 0.1);
   MasterVector y = MasterVector::Zero(), psi_bar_prev = MasterVector::Zero();
@@ -202,7 +201,7 @@ TEST(PspmModulator, ForAScalarStiffnessItIsTheProjectionOntoTheEnergyBall) {
       psi[i] = u(rng);
     }
     const MasterVector dy = y_k - y;
-    const double D = dy.dot(p.B_M.cwiseProduct(dy)) / p.T;
+    const double D = dy.dot(mc.B_M.cwiseProduct(dy)) / kT;
     const double budget = 0.5 * 200.0 * (y_k - psi_bar_prev).squaredNorm() + E + D;
     const double r = std::sqrt(2.0 * budget / 200.0);
     const MasterVector e = psi - y_k;
@@ -220,8 +219,7 @@ TEST(PspmModulator, ForAScalarStiffnessItIsTheProjectionOntoTheEnergyBall) {
 
 TEST(PspmModulator, DiagonalStiffnessGivesTheConstrainedNearestPoint) {
   // KKT of argmin ‖a − ψ‖ s.t. φ(y, a) <= c: a on the boundary, and a − ψ parallel to −K (a − y).
-  PspmModulator pspm(pspmParameters(0.0, 0.5));
-  const PspmParameters& p = pspm.parameters();
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pspmParameters(0.0, 0.5));
   std::mt19937_64 rng(630);
   std::uniform_real_distribution<double> u(-0.2, 0.2);
   pspm.reset(MasterVector::Zero(), MasterVector::Zero(), 0.01);
@@ -234,7 +232,7 @@ TEST(PspmModulator, DiagonalStiffnessGivesTheConstrainedNearestPoint) {
     const MasterVector a = pspm.update(y, psi);
     if (a == psi) continue;
     EXPECT_NEAR(pspm.springEnergy(y, a), c, 1e-9 * (1.0 + c));
-    const MasterVector g = p.K_M.cwiseProduct(a - y);
+    const MasterVector g = pspm.stiffness().cwiseProduct(a - y);
     const MasterVector d = psi - a;
     EXPECT_NEAR(std::fabs(d.dot(g)), d.norm() * g.norm(), 1e-9 * (1.0 + d.norm() * g.norm()));
     EXPECT_GE(d.dot(g), 0.0);
@@ -242,7 +240,7 @@ TEST(PspmModulator, DiagonalStiffnessGivesTheConstrainedNearestPoint) {
 }
 
 TEST(PspmModulator, NonFiniteInputsAreHeldNotPropagated) {
-  PspmModulator pspm(pspmParameters());
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pspmParameters());
   pspm.reset(MasterVector::Zero(), MasterVector::Zero(), 0.1);
   const MasterVector first = pspm.update(MasterVector::Constant(0.001), MasterVector::Constant(0.01));
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -259,18 +257,36 @@ TEST(PspmModulator, RejectsBadParametersByName) {
   PspmParameters p = pspmParameters();
   p.E_0 = 1.0;  // above E_max
   try {
-    PspmModulator m(p);
+    PspmModulator m(MasterCouplingParameters{}, kT, p);
     FAIL() << "accepted E_0 > E_max";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("initial_energy_j"), std::string::npos);
   }
-  p = pspmParameters();
-  p.T = 0.0;
-  EXPECT_NE(p.validate().find("T"), std::string::npos);
+  try {
+    PspmModulator m(MasterCouplingParameters{}, 0.0, pspmParameters());
+    FAIL() << "accepted T = 0";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("period"), std::string::npos);
+  }
+}
+
+TEST(PspmModulator, TakesItsSpringDamperAndPeriodFromTheCouplingAndTheLoop) {
+  // GIVEN a coupling whose K_M, B_M are not the defaults, sampled at 4 kHz
+  MasterCouplingParameters mc;
+  mc.K_M << 310.0, 220.0, 130.0, 2.5;
+  mc.B_M << 7.0, 6.0, 3.0, 0.08;
+  const double T = 2.5e-4;
+  const PspmModulator pspm(mc, T, pspmParameters());
+  // THEN the modulator's energy budget uses exactly those
+  EXPECT_EQ(pspm.stiffness(), mc.K_M);
+  EXPECT_EQ(pspm.damping(), mc.B_M);
+  EXPECT_EQ(pspm.period(), T);
+  const MasterVector e = MasterVector::Constant(0.01);
+  EXPECT_DOUBLE_EQ(pspm.springEnergy(e, MasterVector::Zero()), 0.5 * e.dot(mc.K_M.cwiseProduct(e)));
 }
 
 TEST(PspmModulator, UpdateDoesNotAllocate) {
-  PspmModulator pspm(pspmParameters(0.0, 0.5));
+  PspmModulator pspm(MasterCouplingParameters{}, kT, pspmParameters(0.0, 0.5));
   pspm.reset(MasterVector::Zero(), MasterVector::Zero(), 0.0);
   test::NoAllocGuard guard;
   const MasterVector a = pspm.update(MasterVector::Constant(0.01), MasterVector::Constant(0.5));  // modulated

@@ -22,7 +22,7 @@ SimCellParameters cellParameters(bool couplingAtDevice) {
   p.gripperArm = test::viper850();
   p.cameraArm = test::viper850();
   p.couplingAtDevice = couplingAtDevice;
-  p.pspm.T = kT;
+  p.period = kT;
   p.pspm.E_0 = 0.05;
   return p;
 }

@@ -231,7 +231,6 @@ class CouplingAtTheGateway : public ::testing::Test {
 
   static PspmParameters pspmParameters() {
     PspmParameters p;
-    p.T = kT;
     p.E_0 = 0.05;
     p.E_max = 0.5;
     return p;
@@ -270,7 +269,7 @@ TEST_F(CouplingAtTheGateway, WithoutDelayItRendersDeviceCouplingsForceBitForBit)
     return y;
   };
   // The reference: DeviceCoupling fed what the device end has, the same samples and set-points.
-  DeviceCoupling reference(law, pspm);
+  DeviceCoupling reference(law, kT, pspm);
   reference.reset(handle(0));
   std::mt19937_64 rng(4);
   std::uniform_real_distribution<double> jump(-0.08, 0.08);

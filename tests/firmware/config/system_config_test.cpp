@@ -29,8 +29,34 @@ TEST(SystemConfig, TheEmbeddedDefaultLoadsAndBuildsAController) {
   EXPECT_EQ(c.controller.scene.shape_count, 6);
   EXPECT_EQ(CollisionCost(c.controller.scene, c.controller.costs.collision).pairCount(), 12);
   EXPECT_EQ(c.controller.corrector.samplesPerTick, 8);
-  EXPECT_EQ(c.controller.pspm.K_M, c.controller.master.K_M);
   EXPECT_NO_THROW(SharedController{c.controller});
+}
+
+TEST(SystemConfig, PspmRunsOnTheHapticCouplingsSpringDamperAndTheTick) {
+  // GIVEN a file whose [haptics] spring, damper and period_s are not the defaults PSPM's
+  // parameters once had of their own
+  std::string text = shippedSim();
+  const auto edit = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  edit("period_s = 0.001", "period_s = 0.0005");
+  edit("damping = [5.0, 5.0, 5.0, 0.05]", "damping = [7.0, 6.0, 5.5, 0.07]");
+  edit("stiffness = [150.0, 150.0, 150.0, 1.5]", "stiffness = [310.0, 220.0, 130.0, 2.5]");
+  // WHEN the controller is built from it
+  const SystemConfig c = parseSystemConfig(text, "edited.toml", ".");
+  const SharedController controller(c.controller);
+  // THEN its PSPM has no K_M, B_M, T of its own to disagree with: they are the coupling's and the tick
+  EXPECT_EQ(controller.pspm().stiffness(), (MasterVector() << 310.0, 220.0, 130.0, 2.5).finished());
+  EXPECT_EQ(controller.pspm().damping(), (MasterVector() << 7.0, 6.0, 5.5, 0.07).finished());
+  EXPECT_EQ(controller.pspm().period(), 0.0005);
+  // and [pspm] declares no key that could say otherwise
+  for (const char* key : {"stiffness", "damping", "period_s"}) {
+    std::string withKey = text;
+    withKey.replace(withKey.find("[pspm]"), 6, std::string("[pspm]\n") + key + " = 1.0");
+    EXPECT_THROW(parseSystemConfig(withKey, "edited.toml", "."), ConfigError) << key;
+  }
 }
 
 TEST(SystemConfig, TheShippedFileIsTheEmbeddedDefault) {
