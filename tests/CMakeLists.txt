@@ -100,6 +100,7 @@ if(ISC_BUILD_TESTS)
     firmware/config/declared_parameters_test.cpp
     firmware/controller/joint_command_test.cpp
     firmware/controller/joint_history_test.cpp
+    firmware/controller/shared_controller_test.cpp
     firmware/loop/closed_loop_test.cpp
     firmware/loop/mocked_tick_test.cpp
     firmware/loop/no_syscall_test.cpp
