@@ -58,7 +58,8 @@ std::string CorrectorParameters::validate() const {
   return "";
 }
 
-Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, const CorrectorParameters& parameters)
+CorrectorModel::CorrectorModel(const ViperModel& gripperArm, const ConstraintCost& cost,
+                               const CorrectorParameters& parameters)
     : model_(gripperArm),
       relaxed_(relaxedLimits(gripperArm)),
       cost_(cost),
@@ -66,7 +67,7 @@ Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, c
       gripperToFlange_(parameters.flangeToGripper.inverse()),
       tcpIsOffset_(gripperToFlange_.R == Mat3::Identity()) {}
 
-void Corrector::placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept {
+void CorrectorModel::placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept {
   // base · tool (the gripper pose) · gT_f formed in place, not returned by value and copied
   // along (docs/timing.md, "Store forwarding").
   out.gripperPoint.noalias() = base.R * tool.p;
@@ -86,7 +87,7 @@ void Corrector::placeSample(const Pose& base, const Pose& tool, Pose& flange, Sa
   out.excess = projectIntoReach(model_, flange, p_.reachMargin, out.inward);
 }
 
-IkStatus Corrector::solveSample(const Pose& flange, double excess, const JointVector& seed, const JointTrig& seedTrig,
+IkStatus CorrectorModel::solveSample(const Pose& flange, double excess, const JointVector& seed, const JointTrig& seedTrig,
                                 JointVector& q, JointTrig& trig, bool& outside) const noexcept {
   // The solution continued from the previous sample: its branch, unless near a singular
   // set (the arm follows a path on one branch; see solveIkOnBranch).
@@ -102,7 +103,7 @@ IkStatus Corrector::solveSample(const Pose& flange, double excess, const JointVe
   return status;
 }
 
-double Corrector::costAt(const SampleReach& reach, const JointVector& q,
+double CorrectorModel::costAt(const SampleReach& reach, const JointVector& q,
                          const JointTrig& trig, const LinkFrames& cameraFrames, const PlacedObstacles* obstacles,
                          CollisionWarmStart* warm, Vec6& gradient, CostBreakdown* terms) const noexcept {
   LinkFrames frames;
@@ -141,10 +142,8 @@ double Corrector::costAt(const SampleReach& reach, const JointVector& q,
   return H;
 }
 
-double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
-                             Vec6& gradient, CostBreakdown* terms, bool* unreachable,
-                             CollisionWarmStart* warm, const PlacedObstacles* obstacles,
-                             JointTrig* seedTrig) const noexcept {
+double CorrectorModel::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
+                                  Vec6& gradient, SampleWorkspace& ws) const noexcept {
   Pose flange;
   SampleReach reach;
   placeSample(baseToGripper, Pose{}, flange, reach);
@@ -152,74 +151,83 @@ double Corrector::sampleCost(const Pose& baseToGripper, JointVector& seed, const
   JointTrig trig;
   bool outside = false;
   const IkStatus status =
-      solveSample(flange, reach.excess, seed, seedTrig != nullptr ? *seedTrig : jointTrig(model_, seed), q, trig, outside);
-  if (unreachable) *unreachable = outside;
+      solveSample(flange, reach.excess, seed, ws.seedTrigKnown ? ws.seedTrig : jointTrig(model_, seed), q, trig, outside);
+  ws.unreachable = outside;
   if (status != IkStatus::kOk) {
     // Only non-finite or degenerate input gets here: a defined cost, no push.
     gradient.setZero();
-    if (terms) *terms = CostBreakdown{};
+    ws.terms = CostBreakdown{};
     return p_.reachWeight;
   }
   seed = q;
-  if (seedTrig != nullptr) *seedTrig = trig;
-  return costAt(reach, q, trig, cameraFrames, obstacles, warm, gradient, terms);
+  if (ws.seedTrigKnown) ws.seedTrig = trig;
+  return costAt(reach, q, trig, cameraFrames, nullptr, ws.warmStart ? &ws.warm : nullptr, gradient, &ws.terms);
 }
+
+double CorrectorModel::sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
+                                  Vec6& gradient) const noexcept {
+  SampleWorkspace cold;
+  return sampleCost(baseToGripper, seed, cameraFrames, gradient, cold);
+}
+
+Corrector::Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, const CorrectorParameters& parameters)
+    : model_(gripperArm, cost, parameters) {}
 
 void Corrector::beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
                           const JointVector& q) noexcept {
-  snapshot_ = trajectory;
-  baseToObject_ = baseToObject;
-  anchoredSamples(uNow, p_.samples, grid_);
-  if (gridBasisCount_ != trajectory.controlPointCount()) {
+  ws_.snapshot = trajectory;
+  ws_.baseToObject = baseToObject;
+  anchoredSamples(uNow, model_.parameters().samples, ws_.grid);
+  if (ws_.gridBasisCount != trajectory.controlPointCount()) {
     SampleGrid all;
-    anchoredSamples(0.0, p_.samples, all);  // u_now = 0: every grid point, k = s
+    anchoredSamples(0.0, model_.parameters().samples, all);  // u_now = 0: every grid point, k = s
     for (int k = 0; k < all.count; ++k) {
-      gridBasis_[static_cast<std::size_t>(k)] =
+      ws_.gridBasis[static_cast<std::size_t>(k)] =
           basisValues(trajectory.position().knots(), all.u[static_cast<std::size_t>(k)]);
     }
-    gridBasisCount_ = trajectory.controlPointCount();
+    ws_.gridBasisCount = trajectory.controlPointCount();
   }
-  building_ = CorrectionResult{};
-  building_.uStart = grid_.u[0];
-  building_.firstMovable = trajectory.span(uNow) + 1;
-  seed_ = q;
-  seedTrig_ = jointTrig(model_, q);
-  next_ = 0;
-  inPass_ = true;
+  ws_.building = CorrectionResult{};
+  ws_.building.uStart = ws_.grid.u[0];
+  ws_.building.firstMovable = trajectory.span(uNow) + 1;
+  ws_.seed = q;
+  ws_.seedTrig = jointTrig(model_.arm(), q);
+  ws_.next = 0;
+  ws_.inPass = true;
 }
 
 void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
-  const int end = next_ + count < grid_.count ? next_ + count : grid_.count;
+  const int end = ws_.next + count < ws_.grid.count ? ws_.next + count : ws_.grid.count;
   // The camera arm is held fixed for the step: its shapes are placed once, not per sample.
-  cost_.collisionCost().placeObstacles(cameraFrames, obstacles_);
+  model_.cost().collisionCost().placeObstacles(cameraFrames, ws_.obstacles);
   // kIkChainLength samples at a time: their poses first, then their IK as one chain along
   // the path (SIMD lanes, solveIkOnBranchChain), then their costs, in path order.
   constexpr int kBlock = kIkChainLength;
-  for (int s = next_; s < end; s += kBlock) {
+  for (int s = ws_.next; s < end; s += kBlock) {
     const int n = end - s < kBlock ? end - s : kBlock;
     // Members, not locals: their types' initialisers would clear ~2 KiB per block.
-    std::array<TrajectorySample, kBlock>& sample = block_.sample;
-    std::array<SampleReach, kBlock>& reach = block_.reach;
-    std::array<Pose, kBlock>& flange = block_.flange;
+    std::array<TrajectorySample, kBlock>& sample = ws_.block.sample;
+    std::array<SampleReach, kBlock>& reach = ws_.block.reach;
+    std::array<Pose, kBlock>& flange = ws_.block.flange;
     for (int k = 0; k < n; ++k) {
       const auto K = static_cast<std::size_t>(k);
       const auto S = static_cast<std::size_t>(s + k);
-      const int gridPoint = grid_.gridIndex[S];
+      const int gridPoint = ws_.grid.gridIndex[S];
       if (gridPoint >= 0) {
-        snapshot_.sample(grid_.u[S], gridBasis_[static_cast<std::size_t>(gridPoint)], sample[K]);
+        ws_.snapshot.sample(ws_.grid.u[S], ws_.gridBasis[static_cast<std::size_t>(gridPoint)], sample[K]);
       } else {
-        snapshot_.sample(grid_.u[S], sample[K]);
+        ws_.snapshot.sample(ws_.grid.u[S], sample[K]);
       }
-      placeSample(baseToObject_, sample[K].pose, flange[K], reach[K]);
+      model_.placeSample(ws_.baseToObject, sample[K].pose, flange[K], reach[K]);
     }
     solveBlock(n);
     for (int k = 0; k < n; ++k) {
       const auto K = static_cast<std::size_t>(k);
-      accumulate(s + k, sample[K], reach[K], block_.solved[K], block_.outside[K], block_.q[K], block_.trig[K],
+      accumulate(s + k, sample[K], reach[K], ws_.block.solved[K], ws_.block.outside[K], ws_.block.q[K], ws_.block.trig[K],
                  cameraFrames);
     }
   }
-  next_ = end;
+  ws_.next = end;
 }
 
 void Corrector::solveBlock(int n) noexcept {
@@ -229,25 +237,25 @@ void Corrector::solveBlock(int n) noexcept {
     const auto K = static_cast<std::size_t>(k);
     const auto rest = static_cast<std::size_t>(n - k);
     const int chained =
-        solveIkOnBranchChain(model_, std::span<const Pose>(&block_.flange[K], rest), seed_, seedTrig_,
-                             std::span<JointVector>(&block_.q[K], rest), std::span<JointTrig>(&block_.trig[K], rest));
+        solveIkOnBranchChain(model_.arm(), std::span<const Pose>(&ws_.block.flange[K], rest), ws_.seed, ws_.seedTrig,
+                             std::span<JointVector>(&ws_.block.q[K], rest), std::span<JointTrig>(&ws_.block.trig[K], rest));
     for (int c = k; c < k + chained; ++c) {
       const auto C = static_cast<std::size_t>(c);
-      block_.solved[C] = true;
-      block_.outside[C] = block_.reach[C].excess > 0.0;
+      ws_.block.solved[C] = true;
+      ws_.block.outside[C] = ws_.block.reach[C].excess > 0.0;
     }
     k += chained;
     if (chained > 0) {
-      seed_ = block_.q[static_cast<std::size_t>(k - 1)];
-      seedTrig_ = block_.trig[static_cast<std::size_t>(k - 1)];
+      ws_.seed = ws_.block.q[static_cast<std::size_t>(k - 1)];
+      ws_.seedTrig = ws_.block.trig[static_cast<std::size_t>(k - 1)];
     }
     if (k == n) break;
     const auto J = static_cast<std::size_t>(k);
-    block_.solved[J] = solveSample(block_.flange[J], block_.reach[J].excess, seed_, seedTrig_, block_.q[J],
-                                   block_.trig[J], block_.outside[J]) == IkStatus::kOk;
-    if (block_.solved[J]) {
-      seed_ = block_.q[J];
-      seedTrig_ = block_.trig[J];
+    ws_.block.solved[J] = model_.solveSample(ws_.block.flange[J], ws_.block.reach[J].excess, ws_.seed, ws_.seedTrig, ws_.block.q[J],
+                                   ws_.block.trig[J], ws_.block.outside[J]) == IkStatus::kOk;
+    if (ws_.block.solved[J]) {
+      ws_.seed = ws_.block.q[J];
+      ws_.seedTrig = ws_.block.trig[J];
     }
     ++k;  // every round moves on by at least one pose
   }
@@ -258,29 +266,29 @@ void Corrector::accumulate(int s, const TrajectorySample& sample, const SampleRe
                            const LinkFrames& cameraFrames) noexcept {
   Vec6 g;
   CostBreakdown terms;
-  double H = p_.reachWeight;  // an IK failure (non-finite or degenerate input only): defined cost, no push
+  double H = model_.parameters().reachWeight;  // an IK failure (non-finite or degenerate input only): defined cost, no push
   if (solved) {
-    H = costAt(reach, q, trig, cameraFrames, &obstacles_, &warm_, g, &terms);
+    H = model_.costAt(reach, q, trig, cameraFrames, &ws_.obstacles, &ws_.warm, g, &terms);
   } else {
     g.setZero();
   }
-  const double w = grid_.weight[static_cast<std::size_t>(s)];
-  building_.integratedCost += w * H;
-  building_.maxCost = H > building_.maxCost ? H : building_.maxCost;
-  building_.unreachableSamples += outside ? 1 : 0;
-  if (s == 0) building_.atStart = terms;
+  const double w = ws_.grid.weight[static_cast<std::size_t>(s)];
+  ws_.building.integratedCost += w * H;
+  ws_.building.maxCost = H > ws_.building.maxCost ? H : ws_.building.maxCost;
+  ws_.building.unreachableSamples += outside ? 1 : 0;
+  if (s == 0) ws_.building.atStart = terms;
   if (H == 0.0) return;
   // Into the object frame, where the control points live.
-  const Mat3 Rt = baseToObject_.R.transpose();
+  const Mat3 Rt = ws_.baseToObject.R.transpose();
   const Vec3 gp = Rt * g.head<3>();
   std::array<Vec3, kActivePoints> gth;
   sample.orientationSensitivity.transposeTimes(Rt * g.tail<3>(), gth);
   for (int k = 0; k < kActivePoints; ++k) {
     const int i = sample.firstIndex + k;
-    if (i < building_.firstMovable) continue;
-    ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
-    t.linear -= p_.gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * gp;
-    t.angular -= p_.gain * w * gth[static_cast<std::size_t>(k)];
+    if (i < ws_.building.firstMovable) continue;
+    ControlPointTwist& t = ws_.building.twist[static_cast<std::size_t>(i)];
+    t.linear -= model_.parameters().gain * w * sample.positionWeight[static_cast<std::size_t>(k)] * gp;
+    t.angular -= model_.parameters().gain * w * gth[static_cast<std::size_t>(k)];
   }
 }
 
@@ -289,10 +297,10 @@ void Corrector::finishPass() noexcept {
   // at it. Its correction is projected onto its motion directions (the operator's own
   // m1, m2, m3, which keep both), so the corrector moves the goal around the object but
   // never off that sphere or off its aim.
-  const int last = snapshot_.controlPointCount() - 1;
-  if (last >= building_.firstMovable) {
-    const MotionDirectionMatrix Q = motionDirections(snapshot_.position().controlPoint(last));
-    ControlPointTwist& t = building_.twist[static_cast<std::size_t>(last)];
+  const int last = ws_.snapshot.controlPointCount() - 1;
+  if (last >= ws_.building.firstMovable) {
+    const MotionDirectionMatrix Q = motionDirections(ws_.snapshot.position().controlPoint(last));
+    ControlPointTwist& t = ws_.building.twist[static_cast<std::size_t>(last)];
     Vec6 pi;
     pi << t.linear, t.angular;
     const Mat3 QtQ = Q.transpose() * Q + 1e-9 * Mat3::Identity();
@@ -302,22 +310,22 @@ void Corrector::finishPass() noexcept {
   }
   double sum = 0.0;
   int movable = 0;
-  for (int i = building_.firstMovable; i < snapshot_.controlPointCount(); ++i) {
-    const ControlPointTwist& t = building_.twist[static_cast<std::size_t>(i)];
+  for (int i = ws_.building.firstMovable; i < ws_.snapshot.controlPointCount(); ++i) {
+    const ControlPointTwist& t = ws_.building.twist[static_cast<std::size_t>(i)];
     sum += t.linear.squaredNorm() + t.angular.squaredNorm();
     ++movable;
   }
-  building_.magnitude = movable > 0 ? std::sqrt(sum / movable) : 0.0;
-  building_.pass = result_.pass + 1;
-  result_ = building_;
-  inPass_ = false;
+  ws_.building.magnitude = movable > 0 ? std::sqrt(sum / movable) : 0.0;
+  ws_.building.pass = ws_.result.pass + 1;
+  ws_.result = ws_.building;
+  ws_.inPass = false;
 }
 
 bool Corrector::step(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
                      const JointVector& qMeasured, const LinkFrames& cameraFrames) noexcept {
-  if (!inPass_) beginPass(trajectory, uNow, baseToObject, qMeasured);
-  runSamples(p_.samplesPerTick, cameraFrames);
-  if (next_ < grid_.count) return false;
+  if (!ws_.inPass) beginPass(trajectory, uNow, baseToObject, qMeasured);
+  runSamples(model_.parameters().samplesPerTick, cameraFrames);
+  if (ws_.next < ws_.grid.count) return false;
   finishPass();
   return true;
 }
@@ -325,9 +333,9 @@ bool Corrector::step(const Trajectory& trajectory, double uNow, const Pose& base
 const CorrectionResult& Corrector::fullPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
                                             const JointVector& qMeasured, const LinkFrames& cameraFrames) noexcept {
   beginPass(trajectory, uNow, baseToObject, qMeasured);
-  runSamples(grid_.count, cameraFrames);
+  runSamples(ws_.grid.count, cameraFrames);
   finishPass();
-  return result_;
+  return ws_.result;
 }
 
 }  // namespace isc

@@ -67,10 +67,116 @@ struct CorrectionResult {
   double magnitude = 0.0;
 };
 
+/// What a sample's cost needs besides its IK: the gripper point (base frame) and the reach
+/// projection's excess and inward direction.
+struct SampleReach {
+  Vec3 gripperPoint;
+  double excess;
+  Vec3 inward;
+};
+
+/// sampleCost's workspace: what one sample's evaluation carries from call to call, and what
+/// it reports besides H and the gradient. A fresh one starts cold (no warm start, no known
+/// trig) and so gives the definition's result for any sample on its own.
+struct SampleWorkspace {
+  /// in/out, when warmStart: H_C's GJK warm starts, carried from sample to sample (they only
+  /// save GJK iterations).
+  bool warmStart = false;
+  CollisionWarmStart warm{};
+  /// in/out, when seedTrigKnown: jointTrig(seed) on entry, updated with seed (spares the IK
+  /// evaluating it again).
+  bool seedTrigKnown = false;
+  JointTrig seedTrig{};
+  CostBreakdown terms;       ///< out: the terms of H (zero where the IK failed)
+  bool unreachable = false;  ///< out: out of reach, or reachable only beyond the limits
+};
+
+/// The corrector's constant model (Pinocchio's Model): the gripper arm, the same arm with
+/// limits widened to ±3π for the IK of poses beyond the limits, the cost H, the parameters.
+/// Built once from config; every function over it is const, so one model may serve a probe
+/// and a running corrector alike.
+class CorrectorModel {
+ public:
+  /// Throws std::invalid_argument (validate()'s message). Copies the model and cost.
+  CorrectorModel(const ViperModel& gripperArm, const ConstraintCost& cost, const CorrectorParameters& parameters);
+
+  /// The cost of one sample pose (what the integral adds up): H and the gradient w.r.t. the
+  /// gripper pose twist (base frame, rows p then θ). seed is updated to q(u). The camera arm's
+  /// shapes are placed from cameraFrames.
+  double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames, Vec6& gradient,
+                    SampleWorkspace& workspace) const noexcept;
+  /// The same from a cold workspace, for callers that need only H and the gradient.
+  double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames,
+                    Vec6& gradient) const noexcept;
+
+  const ViperModel& arm() const noexcept { return model_; }
+  const ConstraintCost& cost() const noexcept { return cost_; }
+  const CorrectorParameters& parameters() const noexcept { return p_; }
+
+ private:
+  friend class Corrector;  // the pass runs the same steps over its workspace's blocks
+
+  /// The flange target of the gripper pose base · tool (gT_f applied), moved into the reach.
+  void placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept;
+  /// The IK of a sample, on the seed's branch, else that branch beyond the limits (outside
+  /// then true, as when the pose was out of reach: excess > 0).
+  IkStatus solveSample(const Pose& flange, double excess, const JointVector& seed, const JointTrig& seedTrig,
+                       JointVector& q, JointTrig& trig, bool& outside) const noexcept;
+  /// H and its pose gradient at a solved sample: the camera arm's shapes from `obstacles`
+  /// when given (placed once for a step), else placed from cameraFrames; `warm` and `terms`
+  /// when given.
+  double costAt(const SampleReach& reach, const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames,
+                const PlacedObstacles* obstacles, CollisionWarmStart* warm, Vec6& gradient,
+                CostBreakdown* terms) const noexcept;
+
+  ViperModel model_;
+  ViperModel relaxed_;  ///< same geometry, limits ±3π: IK for poses beyond the limits
+  ConstraintCost cost_;
+  CorrectorParameters p_;
+  Pose gripperToFlange_;
+  /// gT_f is a pure offset (the usual TCP): the flange target is then one matrix-vector
+  /// product per sample instead of a pose product, with the same result bit for bit.
+  bool tcpIsOffset_ = false;
+};
+
+/// The corrector's workspace (Pinocchio's Data): the pass in progress, its scratch and the
+/// published result, sized at compile time and allocated with the Corrector that holds it.
+struct CorrectorWorkspace {
+  Trajectory snapshot;  ///< the trajectory as it was when the pass started
+  Pose baseToObject;
+  SampleGrid grid;
+  int next = 0;  ///< the next sample of the pass
+  bool inPass = false;
+  JointVector seed = JointVector::Zero();
+  JointTrig seedTrig{};  ///< jointTrig(seed)
+  CorrectionResult building;
+  CorrectionResult result;
+  CollisionWarmStart warm;  ///< from the previous sample (or pass): only saves GJK iterations
+  /// The basis at every point k/(S-1) of the fixed grid (anchoredSamples), for
+  /// gridBasisCount control points: those u never change, so a pass only evaluates the
+  /// basis at u_now. Refilled when the trajectory's control-point count changes.
+  std::array<SplineBasis, kMaxSamples> gridBasis{};
+  int gridBasisCount = 0;
+  /// The poses of the kIkChainLength samples a step works on at once, and their IK.
+  struct Block {
+    std::array<TrajectorySample, kIkChainLength> sample;
+    std::array<Pose, kIkChainLength> flange;
+    std::array<SampleReach, kIkChainLength> reach;
+    // Their IK (solveBlock): q and trig where solved; outside as sampleCost reports it.
+    std::array<JointVector, kIkChainLength> q;
+    std::array<JointTrig, kIkChainLength> trig;
+    std::array<bool, kIkChainLength> solved;
+    std::array<bool, kIkChainLength> outside;
+  };
+  Block block;
+  PlacedObstacles obstacles{};  ///< the camera arm's shapes for the current step (~20 KiB: not on the stack)
+};
+
+/// A constant model and the workspace it runs in: the pass spread over ticks (step) or run
+/// at once (fullPass).
 class Corrector {
  public:
-  /// Throws std::invalid_argument (validate()'s message). Copies the model and cost; the
-  /// model's limits are widened internally to ±3π for the IK of poses beyond the limits.
+  /// Throws std::invalid_argument (validate()'s message). Copies the model and cost.
   Corrector(const ViperModel& gripperArm, const ConstraintCost& cost, const CorrectorParameters& parameters);
 
   /// Advances the current pass by samplesPerTick samples (starting a new one on the
@@ -85,88 +191,28 @@ class Corrector {
   const CorrectionResult& fullPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject,
                                    const JointVector& qMeasured, const LinkFrames& cameraFrames) noexcept;
 
-  const CorrectionResult& result() const noexcept { return result_; }
-  const CorrectorParameters& parameters() const noexcept { return p_; }
+  const CorrectionResult& result() const noexcept { return ws_.result; }
+  const CorrectorModel& model() const noexcept { return model_; }
+  const CorrectorParameters& parameters() const noexcept { return model_.parameters(); }
   /// Ticks one pass takes.
-  int ticksPerPass() const noexcept { return (p_.samples + p_.samplesPerTick - 1) / p_.samplesPerTick; }
-
-  /// The cost of one sample pose (what the integral adds up), for tests: H and the gradient
-  /// w.r.t. the gripper pose twist (base frame, rows p then θ). seed is updated to q(u).
-  /// warm: H_C's GJK warm starts, carried from sample to sample. obstacles: the camera
-  /// arm's shapes already placed from cameraFrames (used instead of them when given).
-  /// seedTrig (optional): on entry jointTrig(seed), updated with seed — spares the IK
-  /// evaluating it again.
-  double sampleCost(const Pose& baseToGripper, JointVector& seed, const LinkFrames& cameraFrames, Vec6& gradient,
-                    CostBreakdown* terms = nullptr, bool* unreachable = nullptr,
-                    CollisionWarmStart* warm = nullptr, const PlacedObstacles* obstacles = nullptr,
-                    JointTrig* seedTrig = nullptr) const noexcept;
+  int ticksPerPass() const noexcept {
+    const CorrectorParameters& p = model_.parameters();
+    return (p.samples + p.samplesPerTick - 1) / p.samplesPerTick;
+  }
 
  private:
   void beginPass(const Trajectory& trajectory, double uNow, const Pose& baseToObject, const JointVector& q) noexcept;
   void runSamples(int count, const LinkFrames& cameraFrames) noexcept;
   void finishPass() noexcept;
-  /// The IK of the block's first n samples, in path order from seed_ (which it advances).
+  /// The IK of the block's first n samples, in path order from the workspace's seed (which it
+  /// advances).
   void solveBlock(int n) noexcept;
-  /// What a sample's cost needs besides its IK: the gripper point (base frame) and the
-  /// reach projection's excess and inward direction.
-  struct SampleReach {
-    Vec3 gripperPoint;
-    double excess;
-    Vec3 inward;
-  };
   /// Sample s's cost added to the pass being built (its IK already solved, or not: solved).
   void accumulate(int s, const TrajectorySample& sample, const SampleReach& reach, bool solved, bool outside,
                   const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames) noexcept;
 
-  /// The flange target of the gripper pose base · tool (gT_f applied), moved into the reach.
-  void placeSample(const Pose& base, const Pose& tool, Pose& flange, SampleReach& out) const noexcept;
-  /// The IK of a sample, on the seed's branch, else that branch beyond the limits (outside
-  /// then true, as when the pose was out of reach: excess > 0).
-  IkStatus solveSample(const Pose& flange, double excess, const JointVector& seed, const JointTrig& seedTrig,
-                       JointVector& q, JointTrig& trig, bool& outside) const noexcept;
-  /// H and its pose gradient at a solved sample (the rest of sampleCost).
-  double costAt(const SampleReach& reach, const JointVector& q, const JointTrig& trig, const LinkFrames& cameraFrames,
-                const PlacedObstacles* obstacles, CollisionWarmStart* warm, Vec6& gradient,
-                CostBreakdown* terms) const noexcept;
-
-  ViperModel model_;
-  ViperModel relaxed_;  ///< same geometry, limits ±3π: IK for poses beyond the limits
-  ConstraintCost cost_;
-  CorrectorParameters p_;
-  Pose gripperToFlange_;
-  /// gT_f is a pure offset (the usual TCP): the flange target is then one matrix-vector
-  /// product per sample instead of a pose product, with the same result bit for bit.
-  bool tcpIsOffset_ = false;
-
-  // The pass in progress.
-  Trajectory snapshot_;
-  Pose baseToObject_;
-  SampleGrid grid_;
-  int next_ = 0;
-  bool inPass_ = false;
-  JointVector seed_ = JointVector::Zero();
-  JointTrig seedTrig_{};  ///< jointTrig(seed_)
-  CorrectionResult building_;
-  CorrectionResult result_;
-  CollisionWarmStart warm_;  ///< from the previous sample (or pass): only saves GJK iterations
-  /// The basis at every point k/(S-1) of the fixed grid (anchoredSamples), for
-  /// gridBasisCount_ control points: those u never change, so a pass only evaluates the
-  /// basis at u_now. Refilled when the trajectory's control-point count changes.
-  std::array<SplineBasis, kMaxSamples> gridBasis_{};
-  int gridBasisCount_ = 0;
-  /// The poses of the kIkChainLength samples runSamples works on at once.
-  struct Block {
-    std::array<TrajectorySample, kIkChainLength> sample;
-    std::array<Pose, kIkChainLength> flange;
-    std::array<SampleReach, kIkChainLength> reach;
-    // Their IK (solveBlock): q and trig where solved; outside as sampleCost reports it.
-    std::array<JointVector, kIkChainLength> q;
-    std::array<JointTrig, kIkChainLength> trig;
-    std::array<bool, kIkChainLength> solved;
-    std::array<bool, kIkChainLength> outside;
-  };
-  Block block_;
-  PlacedObstacles obstacles_{};  ///< the camera arm's shapes for the current step (a member: ~20 KiB off the stack)
+  const CorrectorModel model_;
+  CorrectorWorkspace ws_;
 };
 
 }  // namespace isc

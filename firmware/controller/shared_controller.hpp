@@ -124,8 +124,7 @@ class SharedController {
   ControllerConfig config_;
   const ViperModel& gripperArm_;
   const ViperModel& cameraArm_;
-  std::unique_ptr<ConstraintCost> cost_;   // allocated once, here
-  std::unique_ptr<Corrector> corrector_;
+  std::unique_ptr<Corrector> corrector_;  ///< its workspace holds ~20 KiB of placed obstacles: on the heap, once
   MasterCoupling coupling_;
   PspmModulator pspm_;
   TrajectoryEditor editor_;

@@ -7,7 +7,7 @@
 
 namespace isc {
 
-PlanCosts planCosts(const Corrector& probe, const ViperModel& arm, const Trajectory& trajectory, double u,
+PlanCosts planCosts(const CorrectorModel& probe, const ViperModel& arm, const Trajectory& trajectory, double u,
                     const Pose& baseToObject, JointVector seed, const LinkFrames& camera) {
   PlanCosts r;
   r.minMargin = std::numeric_limits<double>::infinity();
@@ -18,8 +18,9 @@ PlanCosts planCosts(const Corrector& probe, const ViperModel& arm, const Traject
     const auto k = static_cast<std::size_t>(s);
     trajectory.sample(grid.u[k], sample);
     Vec6 g;
-    CostBreakdown terms;
-    probe.sampleCost(baseToObject * sample.pose, seed, camera, g, &terms);
+    SampleWorkspace ws;
+    probe.sampleCost(baseToObject * sample.pose, seed, camera, g, ws);
+    const CostBreakdown& terms = ws.terms;
     r.jl += grid.weight[k] * terms.H_JL;
     r.s += grid.weight[k] * terms.H_S;
     r.c += grid.weight[k] * terms.H_C;

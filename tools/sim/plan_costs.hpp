@@ -16,7 +16,7 @@ struct PlanCosts {
 };
 
 /// Samples [u, 1] as the corrector does, continuing the IK from `seed` (the measured joints).
-PlanCosts planCosts(const Corrector& probe, const ViperModel& arm, const Trajectory& trajectory, double u,
+PlanCosts planCosts(const CorrectorModel& probe, const ViperModel& arm, const Trajectory& trajectory, double u,
                     const Pose& baseToObject, JointVector seed, const LinkFrames& camera);
 
 }  // namespace isc

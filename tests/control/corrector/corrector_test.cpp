@@ -54,9 +54,9 @@ TEST(Corrector, SampleCostGradientMatchesFiniteDifferencesOfThePoseCost) {
     const Pose T = cell.baseToObject * t.pose(u);
     JointVector seed = cell.q0;
     Vec6 g;
-    bool unreachable = false;
-    const double H = corrector->sampleCost(T, seed, cell.cameraFrames, g, nullptr, &unreachable);
-    if (unreachable || H == 0.0) continue;
+    SampleWorkspace ws;
+    const double H = corrector->model().sampleCost(T, seed, cell.cameraFrames, g, ws);
+    if (ws.unreachable || H == 0.0) continue;
     // Far from singularities the damped inverse is the exact one: compare there.
     const JointVector q = seed;
     if (manipulability(cell.arm, q).w < 2 * cell.correctorParams.dampingBand) continue;
@@ -66,8 +66,8 @@ TEST(Corrector, SampleCostGradientMatchesFiniteDifferencesOfThePoseCost) {
       e[k] = 1.0;
       JointVector sp = q, sm = q;
       Vec6 unused;
-      const double Hp = corrector->sampleCost(perturbed(T, e, h), sp, cell.cameraFrames, unused);
-      const double Hm = corrector->sampleCost(perturbed(T, e, -h), sm, cell.cameraFrames, unused);
+      const double Hp = corrector->model().sampleCost(perturbed(T, e, h), sp, cell.cameraFrames, unused);
+      const double Hm = corrector->model().sampleCost(perturbed(T, e, -h), sm, cell.cameraFrames, unused);
       EXPECT_NEAR((Hp - Hm) / (2 * h), g[k], 1e-5 * (1.0 + std::fabs(g[k]))) << "axis " << k << " H " << H;
     }
     ++checked;
@@ -99,8 +99,8 @@ TEST(Corrector, RotatedAndOffsetToolFramesGiveTheSameCostForTheSameFlangeTarget)
     const Pose gripperRotated = flange * fTgRotated;
     JointVector seedA = offsetCell.q0, seedB = offsetCell.q0;
     Vec6 gA, gB;
-    const double Ha = offset->sampleCost(gripperOffset, seedA, offsetCell.cameraFrames, gA);
-    const double Hb = rotated->sampleCost(gripperRotated, seedB, offsetCell.cameraFrames, gB);
+    const double Ha = offset->model().sampleCost(gripperOffset, seedA, offsetCell.cameraFrames, gA);
+    const double Hb = rotated->model().sampleCost(gripperRotated, seedB, offsetCell.cameraFrames, gB);
     EXPECT_NEAR(Ha, Hb, 1e-9 * (1.0 + Ha)) << "n=" << n;
     EXPECT_LT((seedA - seedB).cwiseAbs().maxCoeff(), 1e-9) << "n=" << n;
     compared += Ha > 0.0 ? 1 : 0;
@@ -226,8 +226,9 @@ ReferencePass referencePass(const Corrector& c, const Trajectory& t, double uNow
     TrajectorySample sample;
     t.sample(grid.u[static_cast<std::size_t>(s)], sample);
     Vec6 g;
-    bool outside = false;
-    const double H = c.sampleCost(cell.baseToObject * sample.pose, seed, cell.cameraFrames, g, nullptr, &outside);
+    SampleWorkspace ws;
+    const double H = c.model().sampleCost(cell.baseToObject * sample.pose, seed, cell.cameraFrames, g, ws);
+    const bool outside = ws.unreachable;
     const double w = grid.weight[static_cast<std::size_t>(s)];
     r.integratedCost += w * H;
     r.maxCost = std::max(r.maxCost, H);
