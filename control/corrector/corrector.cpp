@@ -205,7 +205,7 @@ void Corrector::runSamples(int count, const LinkFrames& cameraFrames) noexcept {
   constexpr int kBlock = kIkChainLength;
   for (int s = ws_.next; s < end; s += kBlock) {
     const int n = end - s < kBlock ? end - s : kBlock;
-    // Members, not locals: their types' initialisers would clear ~2 KiB per block.
+    // Workspace fields, not locals: their types' initialisers would clear ~2 KiB per block.
     std::array<TrajectorySample, kBlock>& sample = ws_.block.sample;
     std::array<SampleReach, kBlock>& reach = ws_.block.reach;
     std::array<Pose, kBlock>& flange = ws_.block.flange;
