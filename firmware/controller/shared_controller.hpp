@@ -109,6 +109,8 @@ class SharedController {
   const Trajectory& trajectory() const noexcept { return trajectory_; }
   ControllerPhase phase() const noexcept { return phase_; }
   const ControllerConfig& config() const noexcept { return config_; }
+  /// The passivity layer: K_M, B_M the coupling's ([haptics]), T the tick (period_s).
+  const PspmModulator& pspm() const noexcept { return pspm_; }
   /// The gripper pose (base frame) the kinematics give for q.
   Pose gripperPose(const JointVector& q) const noexcept;
 
@@ -124,8 +126,7 @@ class SharedController {
   ControllerConfig config_;
   const ViperModel& gripperArm_;
   const ViperModel& cameraArm_;
-  std::unique_ptr<ConstraintCost> cost_;   // allocated once, here
-  std::unique_ptr<Corrector> corrector_;
+  std::unique_ptr<Corrector> corrector_;  ///< its workspace holds ~20 KiB of placed obstacles: on the heap, once
   MasterCoupling coupling_;
   PspmModulator pspm_;
   TrajectoryEditor editor_;
