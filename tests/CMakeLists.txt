@@ -158,19 +158,19 @@ if(ISC_BUILD_TESTS)
   set(sim_check bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/run_and_check.sh $<TARGET_FILE:isc-sim>)
   set(scenarios ${PROJECT_SOURCE_DIR}/config/scenarios)
   if(NOT ISC_SANITIZE)
-    # cue-dir (issue #17 §2): in each push the largest |f_i| is along the commanded direction
-    # (Sect. IV-A), and in experiment 2 along lambda_1 (Sect. IV-B: "particularly evident
-    # along lambda_1, where the haptic feedback is the highest"). The peaks of exp. 1's
-    # lambda_1 push and exp. 2's first push were asked > 3 N before §2; they reached it only
-    # through the spurious f_3 (4.4 and 4.1 N of their 5.1 and 4.7 N): their own
-    # direction's component was 2.1 and 2.2 N, 2.1 and 1.9 N now. Asked > 2 and > 1.5 N.
+    # push:FROM:TO:N:DOFS asks that a cue is felt while the operator pushes: |f| > 1 N in every
+    # push, a thirtieth of the Virtuose 6D's peak force (Sect. IV: about 30 N), stated from the
+    # device, not from the runs (the paper prints no magnitudes; its figures are plots). cue-dir
+    # (issue #17 §2): in each push the largest |f_i| is along the commanded direction (Sect.
+    # IV-A), and in experiment 2 along lambda_1 (Sect. IV-B: "particularly evident along
+    # lambda_1, where the haptic feedback is the highest").
     add_test(NAME IscSim.Experiment1
              COMMAND ${sim_check} ${scenarios}/experiment1.toml
-                     final safety energy device-energy cues-off push:7:34:2:2 push:51:57:2:1 no-jump view:5:0.1:1
+                     final safety energy device-energy cues-off push:7:34:1:2 push:51:57:1:1 no-jump view:5:0.1:1
                      cue-dir:7:34:2 cue-dir:51:57:1)
     add_test(NAME IscSim.Experiment2
              COMMAND ${sim_check} ${scenarios}/experiment2.toml
-                     final safety energy device-energy cues-off push:4:33:1.5:13 push:40:47:2:1 no-jump view:5:0.1:1
+                     final safety energy device-energy cues-off push:4:33:1:13 push:40:47:1:1 no-jump view:5:0.1:1
                      cue-dir:4:33:1 cue-dir:40:47:1)
     # Issue #17 §3: at the goal the wrist holds still (docs/experiments.md, "The wrist at the goal").
     add_test(NAME IscSim.WristAtTheGoal
@@ -185,19 +185,19 @@ if(ISC_BUILD_TESTS)
     set(links ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim)
     add_test(NAME IscSim.Experiment1.Link.delay100_jitter5_loss50
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay100_jitter5_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:2:2 push:51:57:2:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
     add_test(NAME IscSim.Experiment2.Link.delay100_jitter5_loss50
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay100_jitter5_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1.5:13 push:40:47:2:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
     add_test(NAME IscSim.Experiment1.Link.delay124
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay124.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:2:2 push:51:57:2:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
     add_test(NAME IscSim.Experiment2.Link.delay124
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay124.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1.5:13 push:40:47:2:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
     add_test(NAME IscSim.Experiment2.Link.delay110_loss50
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay110_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1.5:13 push:40:47:2:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
     add_test(NAME IscSim.Experiment2.Link.delay140_beyond
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay140_beyond.toml
                      safety device-energy link fault:haptic_delay:20:25)
@@ -214,10 +214,10 @@ if(ISC_BUILD_TESTS)
     if(TARGET isc-visp-tracker)
       add_test(NAME IscSim.Experiment1.Visp
                COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/vision_visp.toml
-                       final safety energy device-energy cues-off push:7:34:2:2 push:51:57:2:1 no-jump view:5:0.1:1)
+                       final safety energy device-energy cues-off push:7:34:1:2 push:51:57:1:1 no-jump view:5:0.1:1)
       add_test(NAME IscSim.Experiment2.Visp
                COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/vision_visp.toml
-                       final safety energy device-energy cues-off push:4:33:1.5:13 push:40:47:2:1 no-jump view:5:0.1:1)
+                       final safety energy device-energy cues-off push:4:33:1:13 push:40:47:1:1 no-jump view:5:0.1:1)
       set_tests_properties(IscSim.Experiment1.Visp IscSim.Experiment2.Visp PROPERTIES LABELS experiment TIMEOUT 900)
       add_test(NAME IscSim.Visp.LockStepTrackingIsReproducible
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_visp_test.sh $<TARGET_FILE:isc-sim>
