@@ -33,6 +33,7 @@ const ControllerConfig& checked(const ControllerConfig& c) {
 
 SharedController::SharedController(const ControllerConfig& config)
     : config_(checked(config)),
+      estimateAlpha_(1.0 - std::exp(-2.0 * config_.period / config_.estimator.timeConstant)),
       gripperArm_(*config_.gripperArm),
       cameraArm_(*config_.cameraArm),
       corrector_(std::make_unique<Corrector>(gripperArm_, ConstraintCost(gripperArm_, config_.scene, config_.costs),
@@ -91,7 +92,7 @@ void SharedController::estimate(const ControllerInputs& in) noexcept {
   // command, which rides the target's velocity under an acceleration limit, would overshoot
   // each change (±9 mrad on q3 at idle with the default noise); after two stages only the
   // acceleration steps.
-  const double alpha = 1.0 - std::exp(-2.0 * config_.period / config_.estimator.timeConstant);
+  const double alpha = estimateAlpha_;
   auto follow = [alpha](Pose& pose, const Pose& towards) {
     pose.p += alpha * (towards.p - pose.p);
     pose.R = Quat(pose.R).slerp(alpha, Quat(towards.R)).normalized().toRotationMatrix();

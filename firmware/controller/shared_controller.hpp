@@ -124,6 +124,8 @@ class SharedController {
   void haptics(const ControllerInputs& in, ControllerOutputs& out) noexcept;
 
   ControllerConfig config_;
+  /// Each of the object estimate's two filter stages' step per tick (time_constant_s / 2 each).
+  double estimateAlpha_;
   const ViperModel& gripperArm_;
   const ViperModel& cameraArm_;
   std::unique_ptr<Corrector> corrector_;  ///< its workspace holds ~20 KiB of placed obstacles: on the heap, once

@@ -46,19 +46,12 @@ import sys
 import tempfile
 import tomllib
 
+from bench_report import fail  # beside this script
+
 src, build, case = sys.argv[1], sys.argv[2], sys.argv[3]
 sys.path.insert(0, os.path.join(src, "tests", "tools", "sim"))
 AT = 6.0
 measured = []  # detection times, printed with the verdict
-
-
-def fail(msg, out):
-    print("FAIL:", msg)
-    for log in ("cell.log", "firmware.log", "record.log"):
-        path = os.path.join(out, log)
-        if os.path.exists(path):
-            print(f"--- {log}\n" + open(path).read()[-3000:])
-    sys.exit(1)
 
 
 def first(events, device, names, after, within):

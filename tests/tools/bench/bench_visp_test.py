@@ -19,17 +19,9 @@ import subprocess
 import sys
 import tempfile
 
+from bench_report import fail  # beside this script
+
 src, build = sys.argv[1], sys.argv[2]
-
-
-def fail(msg, out=None):
-    print("FAIL:", msg)
-    if out:
-        for log in ("cell.log", "vision.log", "firmware.log", "record.log"):
-            path = os.path.join(out, log)
-            if os.path.exists(path):
-                print(f"--- {log}\n" + open(path).read()[-3000:])
-    sys.exit(1)
 
 
 with tempfile.TemporaryDirectory() as out:

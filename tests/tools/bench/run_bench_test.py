@@ -21,22 +21,14 @@ import subprocess
 import sys
 import tempfile
 
+from bench_report import fail  # beside this script
+
 src, build = sys.argv[1], sys.argv[2]
 SIM_KEYS = ["ticks", "u_final", "final_distance_error_m", "final_pointing_error_rad", "max_H", "max_H_traj",
             "min_joint_margin_rad", "initial_tank_J", "min_tank_J", "energy_to_operator_J", "energy_dissipated_J",
             "deadline_misses", "missed_periods", "faults", "faults_dropped", "object_position_m", "approach_distance_m",
             "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad", "isc_version", "git_commit",
             "scenario_sha256", "system_config_sha256", "started_utc"]
-
-
-def fail(msg, out=None):
-    print("FAIL:", msg)
-    if out:
-        for log in ("cell.log", "firmware.log", "record.log"):
-            path = os.path.join(out, log)
-            if os.path.exists(path):
-                print(f"--- {log}\n" + open(path).read()[-3000:])
-    sys.exit(1)
 
 
 with tempfile.TemporaryDirectory() as out:
