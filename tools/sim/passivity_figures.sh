@@ -13,9 +13,9 @@ scenarios="$here/config/scenarios"
 # The coupling in the firmware, its round-trip bound lifted so that the delay is not cut off
 # (allowed in simulation only): issue #20's set-up.
 sed -e 's/^coupling = "device"/coupling = "firmware"/' -e 's/^max_haptic_round_trip_ms = [0-9]*/max_haptic_round_trip_ms = 1000/' \
-  "$scenarios/experiment_system.toml" > "$work/system_firmware.toml"
+  "$here/config/sim.toml" > "$work/system_firmware.toml"
 sed -e 's/^coupling = "device"/coupling = "firmware"/' -e 's/^max_haptic_round_trip_ms = [0-9]*/max_haptic_round_trip_ms = 20/' \
-  "$scenarios/experiment_system.toml" > "$work/system_firmware20.toml"
+  "$here/config/sim.toml" > "$work/system_firmware20.toml"
 
 run() {  # run NAME SYSTEM FAULT_TOML
   local name="$1" system="$2" faults="$3"
@@ -25,7 +25,7 @@ run() {  # run NAME SYSTEM FAULT_TOML
 }
 delay() { printf '\n[[fault]]\nat_s = %s\nduration_s = %s\nkind = "haptic_delay"\n%s\nseed = 5\n' "$1" "$2" "$3"; }
 loss() { printf '\n[[fault]]\nat_s = 2.0\nduration_s = 100.0\nkind = "haptic_loss"\nloss = 0.5\nseed = 5\n'; }
-dev="$scenarios/experiment_system.toml"
+dev="$here/config/sim.toml"
 run none "$dev" ""
 for d in 50 100 124; do run "d$d" "$dev" "$(delay 2.0 100.0 "delay_ms = $d.0")"; done
 run l50 "$dev" "$(loss)"

@@ -7,7 +7,7 @@ the force the device rendered, for several isc-sim runs (docs/haptics.md).
 Each RUN_DIR is an isc-sim output written with --every 1 (device.csv, summary.json); the
 system config is read from the scenario's `system` (summary.json does not name it), so
 pass E(0) and the gains through the environment only if they differ from the experiments'
-(ISC_E0, default 0.05 J; K_M, B_M as config/scenarios/experiment_system.toml). Writes one
+(ISC_E0, default 0.05 J; K_M, B_M as config/sim.toml). Writes one
 figure: a W panel and a |tau| panel per run, side by side, runs in rows.
 """
 import csv

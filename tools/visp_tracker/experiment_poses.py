@@ -5,7 +5,7 @@ isc-visp-sweep --poses (docs/vision.md, "The experiments' views").
     experiment_poses.py ISC_KIN TELEMETRY.csv [--object X Y Z ROLL PITCH YAW] [--every N] > poses.txt
 
 From telemetry.csv's measured joints of both arms (q_*, qc_*) through isc-kin's forward
-kinematics and the cell geometry of config/scenarios/experiment_system.toml (camera arm
+kinematics and the cell geometry of config/sim.toml (camera arm
 base at (0, 0.9, 0), flange to camera 0.05 m and flange to gripper 0.10 m along the
 flange's z). One line per row: t, cTo (x y z qw qx qy qz), cTg (the same)."""
 import argparse

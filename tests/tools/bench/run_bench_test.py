@@ -47,11 +47,11 @@ with tempfile.TemporaryDirectory() as out:
     if missing:
         fail(f"summary.json lacks isc-sim's keys {missing}")
     # The scenario's system config ran, on the bench's devices (run-bench's graft).
-    if summary["bench"]["config_changes"].get("system") != "config/scenarios/experiment_system.toml":
+    if summary["bench"]["config_changes"].get("system") != "config/sim.toml":
         fail(f"the scenario's system config was not used: {summary['bench']['config_changes']}")
     ran = open(os.path.join(out, "cell.toml")).read()
     if not re.search(r'^hal = "hardware"', ran, re.M) or "k_tau = [1500.0" not in ran or "[hardware.haptic]" not in ran:
-        fail("DIR/cell.toml is not experiment_system.toml with the bench's hardware tables")
+        fail("DIR/cell.toml is config/sim.toml with the bench's hardware tables")
     header = open(os.path.join(out, "telemetry.csv")).readline().strip().split(",")
     tail = ["deadline_misses", "missed_periods", "img_g_x", "img_g_y", "img_o_x", "img_o_y", "img_mid_x", "img_mid_y",
             "img_spread", "lambda_A_1", "lambda_A_2", "lambda_A_3", "lambda_A_ang_1", "lambda_A_ang_2", "lambda_A_ang_3"]
