@@ -213,7 +213,10 @@ int main(int argc, char** argv) {
       report["period_us"] = config.controller.period * 1e6;
       report["ticks"] = k;
       report["tick_us"] = json(tickStats);
-      report["wakeup_latency_us"] = {{"median", wakeStats.median}, {"p99", wakeStats.p99}, {"max", wakeStats.max}};
+      // Back to back nothing wakes up: null, not a measured-looking zero.
+      report["wakeup_latency_us"] =
+          realtime ? nlohmann::ordered_json{{"median", wakeStats.median}, {"p99", wakeStats.p99}, {"max", wakeStats.max}}
+                   : nlohmann::ordered_json(nullptr);
       report["deadline_misses"] = misses;
       report["heap_allocations"] = allocations;
       report["page_faults"] = faults;

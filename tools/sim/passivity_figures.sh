@@ -5,6 +5,10 @@
 # Runs isc-sim (--every 1) on config/scenarios/experiment2.toml plus one link condition each,
 # prints the table of W against its bound, and writes docs/img/passivity_*.png (matplotlib).
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  sed -n '2,/^set -euo/{/^set -euo/d;s/^# \{0,1\}//;p}' "$0"
+  exit 0
+fi
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 sim="${1:-$here/build/release/tools/isc-sim}"
 work="${2:-$(mktemp -d)}"

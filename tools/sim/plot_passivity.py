@@ -10,9 +10,15 @@ pass E(0) and the gains through the environment only if they differ from the exp
 (ISC_E0, default 0.05 J; K_M, B_M as config/sim.toml). Writes one
 figure: a W panel and a |tau| panel per run, side by side, runs in rows.
 """
+
+import sys
+
+if __name__ == "__main__" and any(a in ("-h", "--help") for a in sys.argv[1:]):
+    print(__doc__.strip())  # before matplotlib is imported: help works without it
+    sys.exit(0)
+
 import csv
 import os
-import sys
 
 import matplotlib
 

@@ -16,11 +16,17 @@ On every time plot: the scenario's hand windows shaded and labelled with their D
 as red lines, the run's events as grey ones; legends sit above the axes, never on the data.
 Only the tools need matplotlib; the firmware never does.
 """
+
+import sys
+
+if __name__ == "__main__" and any(a in ("-h", "--help") for a in sys.argv[1:]):
+    print(__doc__.strip())  # before matplotlib is imported: help works without it
+    sys.exit(0)
+
 import csv
 import json
 import math
 import os
-import sys
 
 try:
     import tomllib  # Python 3.11: only for shading the scenario's hand windows

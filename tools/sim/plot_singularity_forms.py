@@ -7,10 +7,16 @@ paper's k_S / det J as printed, the same run otherwise (docs/experiments.md).
 Each run is an isc-sim output written with --every 1 (telemetry.csv, plan_costs.csv). Panels:
 H_S at the current pose, the largest H_S along the plan, |f| and the wrist joint q5.
 """
+
+import sys
+
+if __name__ == "__main__" and any(a in ("-h", "--help") for a in sys.argv[1:]):
+    print(__doc__.strip())  # before matplotlib is imported: help works without it
+    sys.exit(0)
+
 import csv
 import math
 import os
-import sys
 
 import matplotlib
 

@@ -48,4 +48,21 @@ for script in "$src"/tools/*; do
   [[ $before == "$(ls -A "$src")" ]] || fail "$name --help created something in the source tree"
   echo "ok   $name (script)"
 done
+# The scripts in tools/'s folders (plotters, figure makers, helpers): --help exits 0 on stdout
+# and does nothing else. Their own interpreter (python3 is a stub above, so it is put back).
+real_python="$(PATH="${PATH#"$work/stubs:"}" command -v python3)"
+while IFS= read -r script; do
+  [[ $(head -c 2 "$script") == "#!" ]] || continue
+  name="${script#"$src"/}"
+  before="$(ls -A "$(dirname "$script")")"
+  rm -f "$work/side-effects"
+  case "$script" in
+    *.py) PATH="$work/stubs:$PATH" "$real_python" "$script" --help >"$work/out" 2>"$work/err" || fail "$name --help exited $?: $(cat "$work/err")" ;;
+    *) PATH="$work/stubs:$PATH" "$script" --help >"$work/out" 2>"$work/err" || fail "$name --help exited $?: $(cat "$work/err")" ;;
+  esac
+  [[ -s $work/out ]] || fail "$name --help printed nothing"
+  [[ ! -e $work/side-effects ]] || fail "$name --help ran: $(cat "$work/side-effects")"
+  [[ $before == "$(ls -A "$(dirname "$script")")" ]] || fail "$name --help created something beside it"
+  echo "ok   $name (script)"
+done < <(find "$src/tools" -mindepth 2 -type f -perm -u+x \( -name '*.py' -o -name '*.sh' \) -not -path '*/node_modules/*' | sort)
 echo "command-line contract: ok"
