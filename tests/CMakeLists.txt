@@ -94,6 +94,15 @@ if(ISC_BUILD_TESTS)
   target_compile_definitions(isc_drivers_tests PRIVATE
     ISC_SCENE_TRUTH_C_CLIENT_PATH="$<TARGET_FILE:isc_scene_truth_c_client>")
 
+  # The VirtuoseAPI backend, compiled and run against a scripted stand-in of Haption's API
+  # (drivers/virtuose/fake_api: the SDK is closed and not here; a deployment links the real one).
+  isc_test_executable(isc_virtuose_api_tests drivers
+    drivers/virtuose/virtuose_api_device_test.cpp
+    drivers/virtuose/fake_api/fake_virtuose.cpp
+    ${PROJECT_SOURCE_DIR}/drivers/virtuose/virtuose_api_device.cpp)
+  target_include_directories(isc_virtuose_api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/drivers/virtuose/fake_api)
+  target_link_libraries(isc_virtuose_api_tests PRIVATE isc::drivers isc::sim isc::control)
+
   isc_test_executable(isc_firmware_tests firmware
     firmware/config/robot_config_test.cpp
     firmware/config/system_config_test.cpp

@@ -61,6 +61,7 @@ hal::HapticState VirtuoseApiDevice::read() noexcept {
       virtGetEmergencyStop(c, &estop) != 0) {
     s.status = hal::HapticLinkStatus::linkLost;
     sampleValid_ = false;  // the coupling renders nothing on a sample it does not have
+    resynchronise_ = true;
     return s;
   }
   virtGetError(c, &error);
@@ -99,8 +100,13 @@ hal::HapticWriteResult VirtuoseApiDevice::write(const hal::HapticCommand& comman
     if (!command.setPoint.allFinite()) return hal::HapticWriteResult::rejected;
     const MasterVector y(sampled_[0], sampled_[1], sampled_[2], sampled_[3]);
     // Same process, same tick: the command is always fresh; the sample must be this tick's.
-    const bool enabled = DeviceCoupling::enabledAtDevice(sampleValid_, command.forcesEnabled, deadman_);
+    // The first sample, and the first after a failed read, only resynchronises the damper's
+    // backward difference (no force for that period): across a gap it would read the handle's
+    // travel over the gap as one period's, a damping kick up to the force limit.
+    const bool enabled =
+        DeviceCoupling::enabledAtDevice(sampleValid_ && !resynchronise_, command.forcesEnabled, deadman_);
     force = deviceCoupling_->step(y, command.setPoint, enabled);
+    if (sampleValid_) resynchronise_ = false;
   } else if (!command.forcesEnabled) {
     force.setZero();
   }

@@ -60,6 +60,7 @@ class VirtuoseApiDevice final : public hal::HapticDevice {
   std::optional<DeviceCoupling> deviceCoupling_;  // couplingAtDevice: built at start-up
   std::array<double, 4> sampled_{};               // y_k of the last successful read() (m, rad)
   bool sampleValid_ = false;
+  bool resynchronise_ = true;  // no sample yet, or the last read failed: the next one restarts the damper
   bool deadman_ = false;
 };
 

@@ -211,6 +211,8 @@ def summarise(args, out, rows, cell_summary, firmware_log, config_text, scenario
     s["u_final"] = number(last, "u")
     s["final_distance_error_m"] = cell_summary.get("final_distance_error_m")
     s["final_pointing_error_rad"] = cell_summary.get("final_pointing_error_rad")
+    for k in ("final_error_to_original_goal_m", "final_error_to_original_goal_rad", "goal_drift_m", "goal_drift_rad"):
+        s[k] = None  # the goal first planned is the controller's state, inside isc-firmware: not on any wire
     hs = [number(r, "H") for r in rows if number(r, "H") is not None]
     hts = [number(r, "H_traj") for r in rows if number(r, "H_traj") is not None]
     tanks = [number(r, "tank") for r in rows if number(r, "tank") is not None]
@@ -222,8 +224,16 @@ def summarise(args, out, rows, cell_summary, firmware_log, config_text, scenario
     s["energy_to_operator_J"] = cell_summary.get("energy_to_operator_J")
     s["energy_dissipated_J"] = cell_summary.get("energy_dissipated_J")
     s["haptic_coupling"] = cell_summary.get("haptic_coupling")
+    s["device_min_tank_J"] = None  # the gateway's reservoir is not reported by its stand-in (device.csv has the work)
+    s["max_haptic_round_trip_ms"] = cell_summary.get("haptic_max_round_trip_ms")  # at the device end
+    s["haptic_commands_dropped"] = cell_summary.get("haptic_commands_lost_on_wire")
+    s["haptic_states_dropped"] = cell_summary.get("haptic_states_lost_on_wire")
+    s["vision_source"] = {"cell": "ideal", "relay": "ideal", "visp": "visp"}[args.vision]
     s["deadline_misses"] = int(m.group(2)) if m else None
     s["missed_periods"] = int(m.group(3)) if m else None
+    s["compute_over_period_ticks"] = None  # isc-sim's lock-step count; in real time a late tick is a deadline miss
+    c = re.search(r"compute mean [0-9.]+ us max ([0-9.]+) us", firmware_log)
+    s["max_tick_compute_us"] = float(c.group(1)) if c else None
     faults, previous = [], 0
     for r in rows:  # each condition once when it appears (at the recorded rows' resolution)
         code = int(number(r, "fault") or 0)
@@ -239,6 +249,8 @@ def summarise(args, out, rows, cell_summary, firmware_log, config_text, scenario
     v = re.search(r"isc (\S+), commit (\S+?)[,)]", version_line)
     s["isc_version"] = v.group(1) if v else "unknown"
     s["git_commit"] = v.group(2) if v else "unknown"
+    level = re.search(r", for ([a-z0-9-]+)\)", version_line)
+    s["cpu_level"] = level.group(1) if level else None
     s["scenario_sha256"] = hashlib.sha256(scenario_text.encode()).hexdigest()
     s["system_config_sha256"] = hashlib.sha256(config_text.encode()).hexdigest()
     s["started_utc"] = started_utc

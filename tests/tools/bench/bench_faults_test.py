@@ -54,6 +54,23 @@ AT = 6.0
 measured = []  # detection times, printed with the verdict
 
 
+def firmware_detections(out, events, codes):
+    """The firmware's fault log times of CODES, moved to isc-cell's clock: the firmware's clock
+    starts later, by the haptic link's first up (its first datagram), a few ms late at most."""
+    log = open(os.path.join(out, "firmware.log")).read()
+    offset = min(e["t"] for e in events if e["device"] == "haptic" and e["event"] == "link_up")
+    return sorted(float(t) + offset for code in codes for t in re.findall(r"\b" + code + r" at ([0-9.]+) s", log))
+
+
+def moving_before(out, t0, span=0.5):
+    """The largest change of a gripper-arm joint (rad, cell.csv's truth) over the SPAN before t0."""
+    import csv
+    rows = [r for r in csv.DictReader(open(os.path.join(out, "cell.csv"))) if t0 - span <= float(r["t"]) <= t0]
+    if len(rows) < 2:
+        return 0.0
+    return max(abs(float(rows[-1][f"gripper_q{j}"]) - float(rows[0][f"gripper_q{j}"])) for j in range(1, 7))
+
+
 def first(events, device, names, after, within):
     for e in events:
         if e["device"] == device and e["event"] in names and after <= e["t"] <= after + within:
@@ -147,6 +164,11 @@ with tempfile.TemporaryDirectory() as out:
     elif case == "sigterm":
         if r.returncode != 0 or exits["isc-firmware"] != 0:
             fail(f"run-bench {r.returncode}, exit codes {exits}", out)
+        # The stop must catch the arm moving (the scenario goes along the trajectory from 1 s).
+        moved = moving_before(out, t0)
+        if moved < 1e-4:
+            fail(f"the gripper arm was not moving when SIGTERM came (max joint change {moved:.2e} rad in 0.5 s)", out)
+        measured.append(f"arm moving ({moved * 1e3:.1f} mrad in the 0.5 s before)")
         for a, j in arms:
             qs = first(events, f"{a}.joint{j}", ("quick_stop_active",), t0, 1.5)
             off = first(events, f"{a}.joint{j}", ("switch_on_disabled",), qs if qs is not None else t0, 1.5)
@@ -164,6 +186,11 @@ with tempfile.TemporaryDirectory() as out:
             off = first(events, d, ("switch_on_disabled",), qs if qs is not None else t0, 2.5)
             if hb is None or qs is None or off is None:
                 fail(f"{d}: consumer timeout {hb}, quick stop {qs}, disabled {off} after kill -9 at {t0:.3f}", out)
+            # The consumer time the firmware configured (400 ms here, --timeouts-ms) is the one
+            # that acted: not before it (0.1 s for the heartbeat period and the clocks).
+            if hb < t0 + 0.3:
+                fail(f"{d}: consumer timeout {hb - t0:.3f} s after kill -9, before the configured 0.4 s", out)
+        measured.append(f"gripper_arm heartbeat consumer timeout +{hb - t0:.3f} s")
         for j in range(1, 7):
             if first(events, f"camera_arm.joint{j}", ("quick_stop_active",), t0, 2.5) is None:
                 fail(f"camera_arm.joint{j}: the bridge's watchdog did not quick-stop it", out)
@@ -277,6 +304,12 @@ with tempfile.TemporaryDirectory() as out:
         kinds = {f["kind"] for f in summary["faults"]}
         if not kinds & {"drive_link_lost", "haptic_link_lost"}:
             fail(f"no link loss among the faults {summary['faults']}", out)
+        # Detected by the links' timeouts (400 ms here, --timeouts-ms) into the cell's 1 s
+        # silence: not before them, and within them plus this host's pauses.
+        lost = [t for t in firmware_detections(out, events, ("drive_link_lost", "haptic_link_lost")) if t >= t0 - 0.05]
+        if not lost or not t0 + 0.3 <= lost[0] <= t0 + 1.4:
+            fail(f"the first link loss at {lost[:1]} s (cell clock), not in [{t0 + 0.3:.3f}, {t0 + 1.4:.3f}]", out)
+        measured.append(f"link loss +{lost[0] - t0:.3f} s")
         for a, j in arms:
             if first(events, f"{a}.joint{j}", ("quick_stop_active", "switch_on_disabled"), t0, 5.0) is None:
                 seen = [e for e in events if e["device"] in (f"{a}.joint{j}", a, "cell")]

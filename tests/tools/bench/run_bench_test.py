@@ -24,11 +24,18 @@ import tempfile
 from bench_report import fail  # beside this script
 
 src, build = sys.argv[1], sys.argv[2]
-SIM_KEYS = ["ticks", "u_final", "final_distance_error_m", "final_pointing_error_rad", "max_H", "max_H_traj",
-            "min_joint_margin_rad", "initial_tank_J", "min_tank_J", "energy_to_operator_J", "energy_dissipated_J",
-            "deadline_misses", "missed_periods", "faults", "faults_dropped", "object_position_m", "approach_distance_m",
-            "max_planned_H_JL", "max_planned_H_S", "min_planned_joint_margin_rad", "isc_version", "git_commit",
-            "scenario_sha256", "system_config_sha256", "started_utc"]
+
+
+def sim_keys():
+    """isc-sim's summary keys, from isc-sim itself on a short scenario: the contract is its."""
+    with tempfile.TemporaryDirectory() as run:
+        subprocess.run([os.path.join(build, "tools", "isc-sim"), "--scenario",
+                        os.path.join(src, "tests", "tools", "sim", "short.toml"), "--out", run, "--every", "100",
+                        "--no-plots"], check=True, capture_output=True, timeout=120)
+        return list(json.load(open(os.path.join(run, "summary.json"))).keys())
+
+
+SIM_KEYS = sim_keys()
 
 
 with tempfile.TemporaryDirectory() as out:
@@ -57,6 +64,13 @@ with tempfile.TemporaryDirectory() as out:
             "img_spread", "lambda_A_1", "lambda_A_2", "lambda_A_3", "lambda_A_ang_1", "lambda_A_ang_2", "lambda_A_ang_3"]
     if header[:6] != ["t", "u", "lambda_1", "lambda_2", "lambda_3", "lambda_u"] or header[-len(tail):] != tail:
         fail(f"telemetry.csv columns are not isc-sim's: {header}")
+    cell_header = open(os.path.join(out, "cell.csv")).readline().strip().split(",")
+    cell_columns = (["t"] + [f"gripper_q{j}" for j in range(1, 7)] + [f"camera_q{j}" for j in range(1, 7)]
+                    + [f"device_y{i}" for i in range(1, 5)] + [f"device_force{i}" for i in range(1, 5)]
+                    + ["deadman", "estop", "haptic_link_up"] + [f"gripper_state{j}" for j in range(1, 7)]
+                    + [f"camera_state{j}" for j in range(1, 7)])
+    if cell_header != cell_columns:
+        fail(f"cell.csv's columns are not docs/bench.md's: {cell_header}")
     rows = open(os.path.join(out, "telemetry.csv")).read().splitlines()[1:]
     u0 = float(rows[0].split(",")[1])
     if not (summary["u_final"] is not None and summary["u_final"] >= u0 + 0.02):
