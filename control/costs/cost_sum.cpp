@@ -21,15 +21,15 @@ const CostParameters& checked(const CostParameters& p) {
 
 }  // namespace
 
-ConstraintCost::ConstraintCost(const ViperModel& model, const CollisionScene& scene, const CostParameters& parameters)
-    : model_(model),
-      joint_limit_(model.limits(), checked(parameters).joint_limits),
+ConstraintCost::ConstraintCost(const JointLimits& limits, const CollisionScene& scene, const CostParameters& parameters)
+    : joint_limit_(limits, checked(parameters).joint_limits),
       singularity_(parameters.singularity),
       collision_(scene, parameters.collision) {}
 
-CostBreakdown ConstraintCost::evaluate(const JointVector& q, const LinkFrames& camera) const noexcept {
+CostBreakdown ConstraintCost::evaluate(const ViperModel& arm, const JointVector& q,
+                                       const LinkFrames& camera) const noexcept {
   LinkFrames frames;
-  linkFrames(model_, q, frames);
+  linkFrames(arm, q, frames);
   return evaluate(frames, q, camera);
 }
 

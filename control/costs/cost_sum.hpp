@@ -31,11 +31,14 @@ struct CostBreakdown {
 
 class ConstraintCost {
  public:
-  /// Throws std::invalid_argument naming the bad parameter or shape.
-  ConstraintCost(const ViperModel& model, const CollisionScene& scene, const CostParameters& parameters);
+  /// The gripper arm's joint limits (for H_JL's bands), the cell's shapes and the weights;
+  /// the arm's geometry stays with its owner (the corrector's model): the frames are passed
+  /// in. Throws std::invalid_argument naming the bad parameter or shape.
+  ConstraintCost(const JointLimits& limits, const CollisionScene& scene, const CostParameters& parameters);
 
-  /// H and dH/dq at q of the gripper arm; `camera` are the camera arm's link frames (own base).
-  CostBreakdown evaluate(const JointVector& q, const LinkFrames& camera) const noexcept;
+  /// H and dH/dq at q of `arm` (the gripper arm); `camera` are the camera arm's link frames
+  /// (own base). One FK of q, for callers that have no frames of their own.
+  CostBreakdown evaluate(const ViperModel& arm, const JointVector& q, const LinkFrames& camera) const noexcept;
   /// The same from frames of q already computed (one FK shared with the caller); `warm`
   /// (optional) carries H_C's GJK warm starts from one call to the next.
   CostBreakdown evaluate(const LinkFrames& gripper, const JointVector& q, const LinkFrames& camera,
@@ -56,7 +59,6 @@ class ConstraintCost {
   /// H_JL and H_S at q added to an H_C already evaluated.
   CostBreakdown sum(const JointVector& q, const WristCentreJacobian& wrist, const CostValue& collision) const noexcept;
 
-  ViperModel model_;
   JointLimitCost joint_limit_;
   SingularityCost singularity_;
   CollisionCost collision_;

@@ -36,7 +36,7 @@ SharedController::SharedController(const ControllerConfig& config)
       estimateAlpha_(1.0 - std::exp(-2.0 * config_.period / config_.estimator.timeConstant)),
       gripperArm_(*config_.gripperArm),
       cameraArm_(*config_.cameraArm),
-      corrector_(std::make_unique<Corrector>(gripperArm_, ConstraintCost(gripperArm_, config_.scene, config_.costs),
+      corrector_(std::make_unique<Corrector>(gripperArm_, ConstraintCost(gripperArm_.limits(), config_.scene, config_.costs),
                                              config_.corrector)),
       coupling_(config_.master),
       pspm_(config_.master, config_.period, config_.pspm),

@@ -14,7 +14,7 @@ namespace {
 
 struct Fixture {
   ViperModel model = test::viper850();
-  ConstraintCost cost{model, test::workCell(), test::workCellParameters()};
+  ConstraintCost cost{model.limits(), test::workCell(), test::workCellParameters()};
   LinkFrames camera;
   Fixture() { linkFrames(model, (JointVector() << 0.2, -1.2, 2.2, 0.0, 0.6, 0.0).finished(), camera); }
 };
@@ -30,10 +30,10 @@ const JointVector kQ = (JointVector() << 0.1, -0.5, 2.4, 0.3, 0.9, 0.2).finished
 void BM_CostsAll(benchmark::State& state) {
   const Fixture& f = fixture();
   for (auto _ : state) {
-    CostBreakdown b = f.cost.evaluate(kQ, f.camera);
+    CostBreakdown b = f.cost.evaluate(f.model, kQ, f.camera);
     benchmark::DoNotOptimize(b);
   }
-  const CostBreakdown b = f.cost.evaluate(kQ, f.camera);
+  const CostBreakdown b = f.cost.evaluate(f.model, kQ, f.camera);
   state.counters["pairs"] = f.cost.collisionCost().pairCount();
   state.counters["H_C"] = b.H_C;
 }
@@ -47,10 +47,10 @@ void BM_CostsAllNearSingularity(benchmark::State& state) {
   q[1] = -0.3;
   q[4] = 0.02;
   for (auto _ : state) {
-    CostBreakdown b = f.cost.evaluate(q, f.camera);
+    CostBreakdown b = f.cost.evaluate(f.model, q, f.camera);
     benchmark::DoNotOptimize(b);
   }
-  const CostBreakdown b = f.cost.evaluate(q, f.camera);
+  const CostBreakdown b = f.cost.evaluate(f.model, q, f.camera);
   state.counters["H_S"] = b.H_S;
   state.counters["H_C"] = b.H_C;
 }
@@ -70,7 +70,7 @@ void BM_CostsAllRandom(benchmark::State& state) {
   }();
   std::size_t i = 0;
   for (auto _ : state) {
-    CostBreakdown b = f.cost.evaluate(qs[i++ & 255u], f.camera);
+    CostBreakdown b = f.cost.evaluate(f.model, qs[i++ & 255u], f.camera);
     benchmark::DoNotOptimize(b);
   }
 }

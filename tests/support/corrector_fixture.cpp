@@ -35,7 +35,7 @@ Pose CorrectorCell::startInObject() const {
 Trajectory CorrectorCell::initial() const { return initialTrajectory(startInObject(), trajectoryParams); }
 
 std::unique_ptr<ConstraintCost> CorrectorCell::cost() const {
-  return std::make_unique<ConstraintCost>(arm, scene, costParams);
+  return std::make_unique<ConstraintCost>(arm.limits(), scene, costParams);
 }
 
 std::unique_ptr<Corrector> CorrectorCell::corrector() const {

@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
     double maxH = 0.0, maxHtraj = 0.0, initialTank = 0.0;
     std::optional<isc::Pose> originalGoal;
     Minimum minMargin, minTank, minPlanMargin;
-    const isc::ConstraintCost probeCost(*cc.gripperArm, cc.scene, cc.costs);
+    const isc::ConstraintCost probeCost(cc.gripperArm->limits(), cc.scene, cc.costs);
     const isc::CorrectorModel probe(*cc.gripperArm, probeCost, cc.corrector);
     costs.write("t,u,H_JL_traj,H_S_traj,H_C_traj,max_H_JL,max_H_S,min_margin_rad,margin_joint\n");
     sceneRows.write(isc::tools::sceneCsvHeader(loop.controller().trajectory().controlPointCount(),

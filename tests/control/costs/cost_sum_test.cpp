@@ -16,7 +16,7 @@ namespace {
 class ConstraintCostTest : public ::testing::Test {
  protected:
   ViperModel model = test::viper850();
-  ConstraintCost cost{model, test::workCell(), test::workCellParameters()};
+  ConstraintCost cost{model.limits(), test::workCell(), test::workCellParameters()};
   LinkFrames camera = [this] {
     LinkFrames f;
     linkFrames(model, (JointVector() << 0.2, -1.2, 2.2, 0.0, 0.6, 0.0).finished(), f);
@@ -54,7 +54,7 @@ TEST_F(ConstraintCostTest, SumOfTheTermsOfEq18PlusCollision) {
   for (int n = 0; n < 2000; ++n) {
     JointVector q;
     for (int i = 0; i < 6; ++i) q[i] = std::uniform_real_distribution<double>(l.lower[i], l.upper[i])(rng);
-    const CostBreakdown b = cost.evaluate(q, camera);
+    const CostBreakdown b = cost.evaluate(model, q, camera);
     LinkFrames f;
     linkFrames(model, q, f);
     const CostValue jl = cost.jointLimitCost().evaluate(q);
@@ -75,7 +75,7 @@ TEST_F(ConstraintCostTest, ParametersAreValidatedByName) {
   EXPECT_EQ(p.validate(), "");
   p.collision.d_safe = 0.0;
   EXPECT_NE(p.validate().find("collision.safe_distance_m"), std::string::npos);
-  EXPECT_THROW(ConstraintCost(model, test::workCell(), p), std::invalid_argument);
+  EXPECT_THROW(ConstraintCost(model.limits(), test::workCell(), p), std::invalid_argument);
   p = test::workCellParameters();
   p.singularity.k_S = std::nan("");
   EXPECT_NE(p.validate().find("singularity.weight"), std::string::npos);
@@ -95,8 +95,8 @@ TEST_F(ConstraintCostTest, EvaluateDoesNotAllocate) {
   CostBreakdown a, b;
   {
     test::NoAllocGuard guard;
-    a = cost.evaluate(in_table, camera);
-    b = cost.evaluate(in_bands, camera);
+    a = cost.evaluate(model, in_table, camera);
+    b = cost.evaluate(model, in_bands, camera);
     allocations = guard.allocations();
   }
   EXPECT_EQ(allocations, 0u);
