@@ -198,6 +198,29 @@ if(ISC_BUILD_TESTS)
     add_test(NAME IscSim.Experiment2.Link.delay110_loss50
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay110_loss50.toml
                      final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+    add_test(NAME IscSim.Experiment1.Link.delay110_loss50
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay110_loss50.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+    # The largest jitter in range (50 ms) with the largest delay it leaves tolerated (74 ms).
+    add_test(NAME IscSim.Experiment1.Link.delay74_jitter50
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay74_jitter50.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+    add_test(NAME IscSim.Experiment2.Link.delay74_jitter50
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay74_jitter50.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+    # Asymmetric: all of the tolerated round trip on one direction, the other direction 0.
+    add_test(NAME IscSim.Experiment1.Link.up248_down0
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_up248_down0.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+    add_test(NAME IscSim.Experiment2.Link.up248_down0
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_up248_down0.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+    add_test(NAME IscSim.Experiment1.Link.up0_down248
+             COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_up0_down248.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+    add_test(NAME IscSim.Experiment2.Link.up0_down248
+             COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_up0_down248.toml
+                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
     add_test(NAME IscSim.Experiment2.Link.delay140_beyond
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay140_beyond.toml
                      safety device-energy link fault:haptic_delay:20:25)
@@ -207,6 +230,10 @@ if(ISC_BUILD_TESTS)
     set_tests_properties(IscSim.Experiment1.Link.delay140_beyond IscSim.Experiment1.Link.delay100_jitter5_loss50 IscSim.Experiment2.Link.delay100_jitter5_loss50
                          IscSim.Experiment1.Link.delay124 IscSim.Experiment2.Link.delay124
                          IscSim.Experiment2.Link.delay110_loss50 IscSim.Experiment2.Link.delay140_beyond
+                         IscSim.Experiment1.Link.delay110_loss50
+                         IscSim.Experiment1.Link.delay74_jitter50 IscSim.Experiment2.Link.delay74_jitter50
+                         IscSim.Experiment1.Link.up248_down0 IscSim.Experiment2.Link.up248_down0
+                         IscSim.Experiment1.Link.up0_down248 IscSim.Experiment2.Link.up0_down248
                          PROPERTIES LABELS experiment TIMEOUT 400)
     # Issue #18: both experiments with the ViSP tracker measuring every capture, lock-step
     # (about 3.5 and 2.5 min of CPU: 3300 and 2400 frames rendered and tracked), every check
