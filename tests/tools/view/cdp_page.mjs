@@ -1,8 +1,11 @@
-// Drives headless Chromium over the DevTools protocol with Node's own WebSocket (no test
-// framework, no browser download): opens URL, waits in real time until the page's title says
-// its test is done, writes the page's test report (<pre id="isc-test-report">) and, if asked,
-// a screenshot. Real time, because --virtual-time-budget does not wait for a page's fetches.
-//   node --experimental-websocket cdp_page.mjs CHROMIUM URL REPORT.json [SCREENSHOT.png]
+// Drives headless Chromium over the DevTools protocol (no test framework, no browser download):
+// opens URL, waits in real time until the page's title says its test is done, writes the page's
+// test report (<pre id="isc-test-report">) and, if asked, a screenshot. Real time, because
+// --virtual-time-budget does not wait for a page's fetches.
+// The protocol goes over --remote-debugging-pipe: Chromium reads commands from its fd 3 and
+// writes answers to its fd 4, each JSON message ended by a NUL byte. No WebSocket, no port, so
+// any Node >= 18 does (Debian 12's nodejs 18 has no global WebSocket).
+//   node cdp_page.mjs CHROMIUM URL REPORT.json [SCREENSHOT.png]
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,7 +16,8 @@ const profile = mkdtempSync(join(tmpdir(), 'isc-view-chromium-'));
 const browser = spawn(chromium, ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
   '--disable-background-networking', '--disable-component-update', '--disable-sync', `--user-data-dir=${profile}`,
   '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--window-size=1600,1000', '--hide-scrollbars',
-  '--remote-debugging-port=0', 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe'] });
+  '--remote-debugging-pipe', 'about:blank'], { stdio: ['ignore', 'ignore', 'pipe', 'pipe', 'pipe'] });
+const [toBrowser, fromBrowser] = [browser.stdio[3], browser.stdio[4]];
 const deadline = setTimeout(() => finish(`timed out: the page at ${url} did not finish its test in 90 s`), 90_000);
 
 let finishing = false;
@@ -31,32 +35,40 @@ async function finish(error) {
   process.exit(error ? 1 : 0);
 }
 
-const endpoint = await new Promise((resolve) => {
-  let text = '';
-  browser.stderr.on('data', (chunk) => {
-    text += chunk;
-    const m = text.match(/DevTools listening on (ws:\/\/\S+)/);
-    if (m) resolve(m[1]);
-  });
-  browser.once('exit', (code) => { if (!finishing) finish(`chromium exited (${code}) before it listened`); });
+let stderrText = '';
+browser.stderr.on('data', (chunk) => { stderrText = (stderrText + chunk).slice(-4000); });
+browser.once('exit', (code, signal) => {
+  if (!finishing) finish(`chromium exited (${code ?? signal}) before the test was done; its last words:\n${stderrText}`);
 });
+toBrowser.on('error', (e) => finish(`writing to chromium's pipe: ${e.message}`));
+fromBrowser.on('error', (e) => finish(`reading chromium's pipe: ${e.message}`));
 
-const ws = new WebSocket(endpoint);
-await new Promise((resolve, reject) => { ws.onopen = resolve; ws.onerror = reject; });
 let nextId = 0;
 const waiting = new Map();
-ws.onmessage = (m) => {
-  const msg = JSON.parse(m.data);
+function onMessage(text) {
+  const msg = JSON.parse(text);
   if (msg.id !== undefined && waiting.has(msg.id)) {
     const { resolve, reject } = waiting.get(msg.id);
     waiting.delete(msg.id);
     if (msg.error) reject(new Error(JSON.stringify(msg.error))); else resolve(msg.result);
   }
-};
+}
+// Messages are NUL-terminated; a chunk may hold several, or part of one (a screenshot is MBs).
+let pending = [];
+fromBrowser.on('data', (chunk) => {
+  let start = 0;
+  for (let nul = chunk.indexOf(0); nul !== -1; nul = chunk.indexOf(0, start)) {
+    pending.push(chunk.subarray(start, nul));
+    onMessage(Buffer.concat(pending).toString('utf8'));
+    pending = [];
+    start = nul + 1;
+  }
+  if (start < chunk.length) pending.push(chunk.subarray(start));
+});
 const send = (method, params = {}, sessionId = undefined) => new Promise((resolve, reject) => {
   const id = ++nextId;
   waiting.set(id, { resolve, reject });
-  ws.send(JSON.stringify({ id, method, params, sessionId }));
+  toBrowser.write(JSON.stringify({ id, method, params, sessionId }) + '\0');
 });
 
 try {

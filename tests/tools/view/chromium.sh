@@ -9,11 +9,10 @@ find_chromium() {
   fi
 }
 # open_page URL REPORT [SCREENSHOT]: the page in Chromium, driven over the DevTools protocol in
-# real time until its test is done (cdp_page.mjs); its report JSON into REPORT.
+# real time until its test is done (cdp_page.mjs, over --remote-debugging-pipe: any Node >= 18);
+# its report JSON into REPORT.
 open_page() {
-  local node_ws=(node --experimental-websocket)
-  "${node_ws[@]}" -e 'WebSocket' 2>/dev/null || node_ws=(node)
-  "${node_ws[@]}" "$(dirname "${BASH_SOURCE[0]}")/cdp_page.mjs" "$chromium_bin" "$@"
+  "${ISC_NODE:-node}" "$(dirname "${BASH_SOURCE[0]}")/cdp_page.mjs" "$chromium_bin" "$@"
 }
 # A screenshot that shows something: many colours, and the 3D view (left half) not one flat colour.
 check_screenshot() {
