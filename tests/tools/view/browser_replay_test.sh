@@ -57,7 +57,11 @@ moving = {tuple(s["q_shown"]) for s in report["steps"]}
 assert len(moving) >= 3, "the gripper arm did not move between the steps: the test would not tell rows apart"
 kinds = [e["kind"] for e in events]
 assert report["events"] == len(events) and "vision_stale" in kinds, kinds
-print(f"page: {report['plots']} plots, events {kinds}")
+# Every joint of both arms is plotted (against its limits), with data.
+joints = [f"q{i}" for i in range(1, 7)] + [f"qc{i}" for i in range(1, 7)]
+missing = [j for j in joints if j not in report["plot_ids"]]
+assert not missing, f"joint plots without data: {missing} (plots with data: {report['plot_ids']})"
+print(f"page: {report['plots']} plots (both arms' 12 joints with data), events {kinds}")
 PY
 open_page "$view_url/?t=2.5&test=steps&steps=2.5" "$work/shot.json" "$artifacts/replay.png" || fail "no screenshot"
 check_screenshot "$artifacts/replay.png"

@@ -3,7 +3,7 @@
 // Live: server-sent events with the newest row; drawing happens once per animation frame
 // with whatever arrived last, so a slow browser drops frames and nothing else.
 import { ImagePlane } from './image_plane.js';
-import { jointBands } from './plot_math.js';
+import { jointPlotSpecs, withDegrees } from './plot_math.js';
 import { TimePlot } from './plots.js';
 import { eventLabel, LatestOnly, nextEvent, Playback, previousEvent } from './timeline.js';
 
@@ -21,7 +21,8 @@ async function getJson(path) {
 }
 
 const PLOT_COLUMNS = ['lambda_1', 'lambda_2', 'lambda_3', 'lambda_u', 'f_1', 'f_2', 'f_3', 'tau_1', 'tau_2', 'tau_3', 'tau_4',
-  'H', 'H_JL', 'H_S', 'H_C', 'H_traj', 'tank', 'q_1', 'q_2', 'q_3', 'q_4', 'q_5', 'q_6', 'u', 'fault'];
+  'H', 'H_JL', 'H_S', 'H_C', 'H_traj', 'tank', 'q_1', 'q_2', 'q_3', 'q_4', 'q_5', 'q_6',
+  'qc_1', 'qc_2', 'qc_3', 'qc_4', 'qc_5', 'qc_6', 'u', 'fault'];
 
 function plotSpecs(scene) {
   const specs = [
@@ -35,24 +36,9 @@ function plotSpecs(scene) {
       right: [{ key: 'H_traj', label: '∫H du', color: '#000', dash: [1, 2] }] },
     { id: 'tank', title: 'PSPM reservoir (J)', left: [{ key: 'tank', label: 'tank', color: '#8c564b' }] },
   ];
-  const limits = scene.joint_limits?.gripper_arm;
-  for (let i = 0; i < 6; i++) {
-    const spec = { id: `q${i + 1}`, title: `q${i + 1} (deg) and its limits`, left: [{ key: `qdeg_${i + 1}`, label: `q${i + 1}`, color: '#2f6fdf' }], small: true };
-    if (limits) {
-      const b = jointBands(limits, i);
-      spec.bands = [
-        { from: b.lowerBand[0] * DEG, to: b.lowerBand[1] * DEG, color: 'rgba(255,165,0,0.25)' },
-        { from: b.upperBand[0] * DEG, to: b.upperBand[1] * DEG, color: 'rgba(255,165,0,0.25)' }];
-      spec.lines = [{ value: b.lower * DEG, color: '#d62728' }, { value: b.upper * DEG, color: '#d62728' }];
-    }
-    specs.push(spec);
-  }
+  // Every joint of both arms against its limit band (plot_math.js jointPlotSpecs).
+  for (const arm of ['gripper_arm', 'camera_arm']) specs.push(...jointPlotSpecs(arm, scene.joint_limits?.[arm]));
   return specs;
-}
-
-function withDegrees(series) {
-  for (let i = 1; i <= 6; i++) if (series[`q_${i}`]) series[`qdeg_${i}`] = series[`q_${i}`].map((v) => (v === null ? null : v * DEG));
-  return series;
 }
 
 const FAULTS = ['none', 'vision_stale', 'vision_lost', 'haptic_link_lost', 'deadman_released', 'drive_fault', 'drive_link_lost',
@@ -75,7 +61,8 @@ class Page {
       $('view3d').textContent = `The 3D view needs WebGL: ${e.message}`;
     }
     this.image = new ImagePlane($('image'), $('image-note'));
-    this.plots = plotSpecs(this.scene).map((spec) => new TimePlot(spec.small ? $('joint-plots') : $('plots'), spec, (t) => this.seek(t)));
+    const box = { gripper_arm: $('joint-plots'), camera_arm: $('camera-joint-plots') };
+    this.plots = plotSpecs(this.scene).map((spec) => new TimePlot(spec.small ? box[spec.arm] : $('plots'), spec, (t) => this.seek(t)));
     this.fetcher = new LatestOnly((t) => this.load(t));
     $('next').onclick = () => this.jump(nextEvent(this.events, this.t));
     $('prev').onclick = () => this.jump(previousEvent(this.events, this.t));
@@ -273,6 +260,8 @@ async function runTest(page) {
     }
     report.events = page.events.length;
     report.plots = page.plots.length;
+    // Which plots have data (a joint plot whose column is missing would be empty).
+    report.plot_ids = page.plots.filter((p) => p.spec.left.some((d) => p.series[d.key]?.length)).map((p) => p.spec.id);
   } else if (mode === 'live') {
     await page.liveDone;
     const times = page.liveTimes;

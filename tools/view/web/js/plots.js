@@ -8,7 +8,7 @@ const COLORS = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'
 export class TimePlot {
   /**
    * spec: {title, left: [{key, label, color?, dash?}], right?: [...], rightLabel?, leftLabel?,
-   *        bands?: [{from, to, color}], lines?: [{value, color}], fixedRange?: [lo, hi]}
+   *        bands?: [{from, to, color}], lines?: [{value, color, dash?}], fixedRange?: [lo, hi]}
    */
   constructor(container, spec, onSeek) {
     this.spec = spec;
@@ -94,7 +94,7 @@ export class TimePlot {
     }
     for (const l of this.spec.lines ?? []) {
       g.strokeStyle = l.color;
-      g.setLineDash([]);
+      g.setLineDash(l.dash ?? []);
       g.beginPath();
       g.moveTo(L.x0, yl(l.value));
       g.lineTo(L.x1, yl(l.value));
