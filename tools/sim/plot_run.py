@@ -5,7 +5,8 @@
 
 Reads OUT_DIR/telemetry.csv, plan_costs.csv, summary.json, scene.json and scene.csv; writes
   commands_cues_costs.png  λ, λ_u; cues f; H_JL and H_S along the plan and ∫H du over time
-  joints.png               every gripper-arm joint against its limits and cost bands
+  joints.png               every joint of both arms against its limits: the gripper arm's cost
+                           bands, the camera arm's soft limits and its servo's pull band
   haptics.png              the PSPM reservoir, the cue f and the rendered force τ
   image_plane.png          gripper, object and the servo's features (mid-point, spread) in the
                            camera image against the field of view and the servo's goal (img_*
@@ -128,30 +129,51 @@ def commands_cues_costs(out, title, d, plan, marks):
     plt.close(fig)
 
 
-def joints(out, title, d, scene, marks):
-    limits = scene.get("joint_limits", {}).get("gripper_arm")
+def joints(out, title, d, scene, marks, system):
+    """Every joint of both arms against its limits (docs/simulation.md): left the gripper arm
+    (measured, commanded, the joint-limit cost's band q_th inside each limit), right the camera
+    arm (measured; its soft limits, limit -/+ margin, where the camera servo's velocity damper
+    stops it, and inside them the servo's pull band `[camera_servo] joint_limit_band_rad`)."""
+    arms = scene.get("joint_limits", {})
+    servo_band = system.get("camera_servo", {}).get("joint_limit_band_rad")
     t = d["t"]
-    fig, ax = plt.subplots(3, 2, figsize=(10, 8), sharex=True, constrained_layout=True)
-    for i, a in enumerate(ax.flat):
-        mark_run([a], *marks, label_windows=False)
-        deg = [math.degrees(v) for v in d[f"q_{i + 1}"]]
-        a.plot(t, deg, color="tab:blue", label=f"q{i + 1} measured")
-        a.plot(t, [math.degrees(v) for v in d[f"qcmd_{i + 1}"]], color="k", ls="--", lw=0.7, label="commanded")
-        if limits:
-            lo, hi = math.degrees(limits["lower"][i]), math.degrees(limits["upper"][i])
-            band = math.degrees(limits["band"][i])
-            a.axhspan(lo, lo + band, color="orange", alpha=0.25, lw=0, label="cost band q_th")
-            a.axhspan(hi - band, hi, color="orange", alpha=0.25, lw=0)
-            a.axhline(lo, color="tab:red", lw=1.0, label="limit")
-            a.axhline(hi, color="tab:red", lw=1.0)
-            # The data decide the zoom, the limits stay in view when they are near.
-            span = max(deg) - min(deg)
-            a.set_ylim(max(lo - 5, min(deg) - max(20, span)), min(hi + 5, max(deg) + max(20, span)))
-        a.set_ylabel(f"q{i + 1} (deg)")
-        legend_above(a, ncol=4)
+    fig, ax = plt.subplots(6, 2, figsize=(12, 13), sharex=True, constrained_layout=True)
+    for col, (arm, column) in enumerate((("gripper_arm", "q"), ("camera_arm", "qc"))):
+        limits = arms.get(arm)
+        for i in range(6):
+            a = ax[i][col]
+            mark_run([a], *marks, label_windows=False)
+            deg = [math.degrees(v) for v in d[f"{column}_{i + 1}"]]
+            a.plot(t, deg, color="tab:blue" if col == 0 else "tab:purple", label=f"{column}{i + 1} measured")
+            if col == 0:
+                a.plot(t, [math.degrees(v) for v in d[f"qcmd_{i + 1}"]], color="k", ls="--", lw=0.7, label="commanded")
+            if limits:
+                lo, hi = math.degrees(limits["lower"][i]), math.degrees(limits["upper"][i])
+                if col == 0:
+                    band = math.degrees(limits["band"][i])
+                    a.axhspan(lo, lo + band, color="orange", alpha=0.25, lw=0, label="cost band q_th")
+                    a.axhspan(hi - band, hi, color="orange", alpha=0.25, lw=0)
+                else:
+                    margin = math.degrees(limits.get("margin", [0.0] * 6)[i])
+                    soft_lo, soft_hi = lo + margin, hi - margin
+                    a.axhline(soft_lo, color="tab:red", ls="--", lw=0.8, label="soft limit")
+                    a.axhline(soft_hi, color="tab:red", ls="--", lw=0.8)
+                    if servo_band:
+                        b = math.degrees(servo_band)
+                        a.axhspan(soft_lo, soft_lo + b, color="tab:purple", alpha=0.15, lw=0, label="servo's pull band")
+                        a.axhspan(soft_hi - b, soft_hi, color="tab:purple", alpha=0.15, lw=0)
+                a.axhline(lo, color="tab:red", lw=1.0, label="limit")
+                a.axhline(hi, color="tab:red", lw=1.0)
+                # The data decide the zoom, the limits stay in view when they are near.
+                span = max(deg) - min(deg)
+                a.set_ylim(max(lo - 5, min(deg) - max(20, span)), min(hi + 5, max(deg) + max(20, span)))
+            a.set_ylabel(f"{column}{i + 1} (deg)")
+            legend_above(a, ncol=4)
+        ax[0][col].set_title("gripper arm" if col == 0 else "camera arm", fontsize=9, pad=22)
     for a in ax[-1]:
         a.set_xlabel("t (s)")
-    fig.suptitle(f"{title}: gripper-arm joints against their limits (orange: the joint-limit cost's band)", fontsize=9)
+    fig.suptitle(f"{title}: every joint against its limits (left the gripper arm, orange: the joint-limit cost's band; "
+                 "right the camera arm, dashed: its soft limits, purple: the camera servo's pull band)", fontsize=9)
     fig.savefig(os.path.join(out, "joints.png"), dpi=100)
     plt.close(fig)
 
@@ -386,9 +408,10 @@ def main(argv):
     plan = read_csv(os.path.join(out, "plan_costs.csv"))
     rows = read_rows(os.path.join(out, "scene.csv"))
     commands_cues_costs(out, title, d, plan, marks)
-    joints(out, title, d, scene, marks)
+    system = load_system(args[1]) if len(args) > 1 else {}
+    joints(out, title, d, scene, marks, system)
     haptics(out, title, d, summary, marks)
-    image_plane(out, title, d, rows, scene, marks, load_system(args[1]) if len(args) > 1 else {})
+    image_plane(out, title, d, rows, scene, marks, system)
     if rows and "control_points" in scene:
         scene_figure(out, title, scene, rows)
         if animated:
