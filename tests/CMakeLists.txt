@@ -150,6 +150,10 @@ if(ISC_BUILD_TESTS)
   add_test(NAME IscSim.InstalledUsesItsInstalledPlotScript
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/installed_plot_script_test.sh ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/short.toml)
+  # The pictures' choices: the scene figure's instants (first constraint and end always), both
+  # arms' joints in joints.png. With the Python isc-sim plots with (matplotlib).
+  add_test(NAME IscSim.PlotRun.SceneInstantsAndJoints
+           COMMAND ${ISC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/plot_run_test.py)
 
   # The paper's experiments, whole, at full telemetry rate (docs/experiments.md, "Tests").
   # About 10 s each in Release; the sanitizer tree (-O1, ASan) would take minutes, so there

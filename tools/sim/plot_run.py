@@ -278,16 +278,20 @@ def image_plane(out, title, d, rows, scene, marks, system):
     plt.close(fig)
 
 
-def scene_instants(scene, rows):
-    """The run's events worth a picture: the first constraint, the cue peaks, the end
+def scene_instants(scene, rows, limit=5):
+    """The run's events worth a picture, at most `limit`, in time order: the first constraint
+    and the end always, then the first fault and the cue peaks, largest first, as room allows
     (the old fixed instants when the run had none of them)."""
-    chosen = [e for e in scene.get("events", [])
-              if (e["kind"] == "constraint" and e["value"] == 1) or e["kind"] in ("cue_peak", "end")]
-    chosen += [e for e in scene.get("events", []) if e["category"] == "fault"][:1]
+    events = scene.get("events", [])
+    must = [e for e in events if e["kind"] == "constraint" and e["value"] == 1][:1]
+    must += [e for e in events if e["kind"] == "end"][-1:]
+    extra = [e for e in events if e["category"] == "fault"][:1]
+    extra += sorted((e for e in events if e["kind"] == "cue_peak"), key=lambda e: -e.get("value", 0))
+    chosen = must + extra[:max(0, limit - len(must))]
     chosen.sort(key=lambda e: e["t"])
     if len(chosen) < 2:
-        chosen = [{"t": s["t"], "kind": "snapshot"} for s in scene.get("snapshots", [])]
-    return chosen[:5]
+        chosen = [{"t": s["t"], "kind": "snapshot"} for s in scene.get("snapshots", [])][:limit]
+    return chosen
 
 
 def nearest_row(rows, t):

@@ -98,7 +98,8 @@ def draw_cell(ax, scene, row, control_points):
     ax.set_xlim(-0.3, 1.0)
     ax.set_ylim(-0.5, 1.0)
     ax.set_zlim(-0.1, 1.1)
-    ax.set_box_aspect((1.3, 1.5, 1.2))
+    # Zoomed out a little: the z label stays inside the panel (at 1 it was cut to "7 (m)").
+    ax.set_box_aspect((1.3, 1.5, 1.2), zoom=0.86)
     ax.set_xlabel("x (m)", fontsize=8)
     ax.set_ylabel("y (m)", fontsize=8)
     ax.set_zlabel("z (m)", fontsize=8)
