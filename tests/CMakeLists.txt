@@ -359,7 +359,13 @@ if(ISC_BUILD_TESTS)
     add_test(NAME IscView.Browser.Live
              COMMAND bash ${view_tests}/browser_live_test.sh $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-view>
                      ${PROJECT_SOURCE_DIR}/config/sim.toml ${view_artifacts} ${ISC_PYTHON})
-    set_tests_properties(IscView.Browser.Replay IscView.Browser.Live
+    # Beside IscView.Browser.Live: one /api/live client that never reads and one that does, on
+    # isc-firmware --duration: the normal one still gets >= 30 frames/s, the follower loses no
+    # record, the firmware exits 0 (behaviour, not timing: docs/view.md).
+    add_test(NAME IscView.Live.AStalledClientDropsFramesNeverTheRing
+             COMMAND ${ISC_PYTHON} ${view_tests}/live_slow_client_test.py $<TARGET_FILE:isc-firmware>
+                     $<TARGET_FILE:isc-view> ${PROJECT_SOURCE_DIR}/config/sim.toml)
+    set_tests_properties(IscView.Browser.Replay IscView.Browser.Live IscView.Live.AStalledClientDropsFramesNeverTheRing
                          PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
   endif()
 endif()
