@@ -159,6 +159,10 @@ if(ISC_BUILD_TESTS)
   add_test(NAME IscSim.InstalledUsesItsInstalledPlotScript
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/installed_plot_script_test.sh ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/short.toml)
+  # The pictures' choices: the scene figure's instants (first constraint and end always), both
+  # arms' joints in joints.png. With the Python isc-sim plots with (matplotlib).
+  add_test(NAME IscSim.PlotRun.SceneInstantsAndJoints
+           COMMAND ${ISC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/plot_run_test.py)
 
   # The paper's experiments, whole, at full telemetry rate (docs/experiments.md, "Tests").
   # About 10 s each in Release; the sanitizer tree (-O1, ASan) would take minutes, so there
@@ -391,7 +395,13 @@ if(ISC_BUILD_TESTS)
     add_test(NAME IscView.Browser.Live
              COMMAND bash ${view_tests}/browser_live_test.sh $<TARGET_FILE:isc-firmware> $<TARGET_FILE:isc-view>
                      ${PROJECT_SOURCE_DIR}/config/sim.toml ${view_artifacts} ${ISC_PYTHON})
-    set_tests_properties(IscView.Browser.Replay IscView.Browser.Live
+    # Beside IscView.Browser.Live: one /api/live client that never reads and one that does, on
+    # isc-firmware --duration: the normal one still gets >= 30 frames/s, the follower loses no
+    # record, the firmware exits 0 (behaviour, not timing: docs/view.md).
+    add_test(NAME IscView.Live.AStalledClientDropsFramesNeverTheRing
+             COMMAND ${ISC_PYTHON} ${view_tests}/live_slow_client_test.py $<TARGET_FILE:isc-firmware>
+                     $<TARGET_FILE:isc-view> ${PROJECT_SOURCE_DIR}/config/sim.toml)
+    set_tests_properties(IscView.Browser.Replay IscView.Browser.Live IscView.Live.AStalledClientDropsFramesNeverTheRing
                          PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
   endif()
 endif()
