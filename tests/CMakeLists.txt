@@ -177,14 +177,17 @@ if(ISC_BUILD_TESTS)
     # (issue #17 §2): in each push the largest |f_i| is along the commanded direction (Sect.
     # IV-A), and in experiment 2 along lambda_1 (Sect. IV-B: "particularly evident along
     # lambda_1, where the haptic feedback is the highest").
+    # Every variant of an experiment (ideal, link, ViSP) is held to the same cues: experiment 1's
+    # three phases (lambda_2, lambda_1, then lambda_3 whose cue is "mainly projected along m_1",
+    # Sect. IV-A), experiment 2's push along lambda_1 and its second try.
+    set(exp1_cues ${exp1_cues} push:68:88:1:3 cue-dir:7:34:2 cue-dir:51:57:1 cue-dir:68:88:1)
+    set(exp2_cues ${exp2_cues} cue-dir:4:33:1 cue-dir:40:47:1)
     add_test(NAME IscSim.Experiment1
              COMMAND ${sim_check} ${scenarios}/experiment1.toml
-                     final safety energy device-energy cues-off push:7:34:1:2 push:51:57:1:1 no-jump view:5:0.1:1
-                     cue-dir:7:34:2 cue-dir:51:57:1)
+                     final safety energy device-energy cues-off ${exp1_cues} no-jump view:5:0.1:1)
     add_test(NAME IscSim.Experiment2
              COMMAND ${sim_check} ${scenarios}/experiment2.toml
-                     final safety energy device-energy cues-off push:4:33:1:13 push:40:47:1:1 no-jump view:5:0.1:1
-                     cue-dir:4:33:1 cue-dir:40:47:1)
+                     final safety energy device-energy cues-off ${exp2_cues} no-jump view:5:0.1:1)
     # Issue #17 §3: at the goal the wrist holds still (docs/experiments.md, "The wrist at the goal").
     add_test(NAME IscSim.WristAtTheGoal
              COMMAND ${sim_check} ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/wrist_at_goal.toml
@@ -198,42 +201,42 @@ if(ISC_BUILD_TESTS)
     set(links ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim)
     add_test(NAME IscSim.Experiment1.Link.delay100_jitter5_loss50
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay100_jitter5_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp1_cues})
     add_test(NAME IscSim.Experiment2.Link.delay100_jitter5_loss50
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay100_jitter5_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp2_cues})
     add_test(NAME IscSim.Experiment1.Link.delay124
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay124.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp1_cues})
     add_test(NAME IscSim.Experiment2.Link.delay124
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay124.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp2_cues})
     add_test(NAME IscSim.Experiment2.Link.delay110_loss50
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay110_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp2_cues})
     add_test(NAME IscSim.Experiment1.Link.delay110_loss50
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay110_loss50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp1_cues})
     # The largest jitter in range (50 ms) with the largest delay it leaves tolerated (74 ms).
     add_test(NAME IscSim.Experiment1.Link.delay74_jitter50
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_delay74_jitter50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp1_cues})
     add_test(NAME IscSim.Experiment2.Link.delay74_jitter50
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay74_jitter50.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp2_cues})
     # Asymmetric: all of the tolerated round trip on one direction, the other direction 0.
     add_test(NAME IscSim.Experiment1.Link.up248_down0
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_up248_down0.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp1_cues})
     add_test(NAME IscSim.Experiment2.Link.up248_down0
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_up248_down0.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp2_cues})
     add_test(NAME IscSim.Experiment1.Link.up0_down248
              COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/link_up0_down248.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:7:34:1:2 push:51:57:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp1_cues})
     add_test(NAME IscSim.Experiment2.Link.up0_down248
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_up0_down248.toml
-                     final safety device-energy link no-fault:haptic_delay cues-off push:4:33:1:13 push:40:47:1:1)
+                     final safety device-energy link no-fault:haptic_delay cues-off ${exp2_cues})
     add_test(NAME IscSim.Experiment2.Link.delay140_beyond
              COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/link_delay140_beyond.toml
                      safety device-energy link fault:haptic_delay:20:25)
@@ -254,10 +257,10 @@ if(ISC_BUILD_TESTS)
     if(TARGET isc-visp-tracker)
       add_test(NAME IscSim.Experiment1.Visp
                COMMAND ${sim_link} ${scenarios}/experiment1.toml ${links}/vision_visp.toml
-                       final safety energy device-energy cues-off push:7:34:1:2 push:51:57:1:1 no-jump view:5:0.1:1)
+                       final safety energy device-energy cues-off ${exp1_cues} no-jump view:5:0.1:1)
       add_test(NAME IscSim.Experiment2.Visp
                COMMAND ${sim_link} ${scenarios}/experiment2.toml ${links}/vision_visp.toml
-                       final safety energy device-energy cues-off push:4:33:1:13 push:40:47:1:1 no-jump view:5:0.1:1)
+                       final safety energy device-energy cues-off ${exp2_cues} no-jump view:5:0.1:1)
       set_tests_properties(IscSim.Experiment1.Visp IscSim.Experiment2.Visp PROPERTIES LABELS experiment TIMEOUT 900)
       add_test(NAME IscSim.Visp.LockStepTrackingIsReproducible
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/sim/isc_sim_visp_test.sh $<TARGET_FILE:isc-sim>
