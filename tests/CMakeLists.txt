@@ -249,6 +249,20 @@ if(ISC_BUILD_TESTS)
                        ${PROJECT_SOURCE_DIR}/config/systemd/${unit}.service)
     endforeach()
   endif()
+  # ...and their system-call filters let through every call the programs make (strace of a
+  # short run, checked against the unit's SystemCallFilter= lines as systemd expands them);
+  # skipped (77) without strace or systemd-analyze.
+  add_test(NAME Systemd.isc-firmware.SystemCallsAllowedByTheUnit
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/systemd/syscall_filter_test.py
+                   ${PROJECT_SOURCE_DIR}/config/systemd/isc-firmware.service firmware
+                   $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml
+                   ${PROJECT_SOURCE_DIR}/config/bench/cell.toml $<TARGET_FILE:isc-vision-sim>)
+  add_test(NAME Systemd.isc-record.SystemCallsAllowedByTheUnit
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/systemd/syscall_filter_test.py
+                   ${PROJECT_SOURCE_DIR}/config/systemd/isc-record.service record
+                   $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml $<TARGET_FILE:isc-record>)
+  set_tests_properties(Systemd.isc-firmware.SystemCallsAllowedByTheUnit Systemd.isc-record.SystemCallsAllowedByTheUnit
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 endif()
 
 # The CPU level (docs/timing.md, "CPU level"), on an emulated older CPU when QEMU's user
