@@ -263,6 +263,12 @@ if(ISC_BUILD_TESTS)
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml $<TARGET_FILE:isc-record>)
   set_tests_properties(Systemd.isc-firmware.SystemCallsAllowedByTheUnit Systemd.isc-record.SystemCallsAllowedByTheUnit
                        PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  # RemoveIPC stays off in both: it would delete shared memory still in use (docs/deploy.md).
+  foreach(unit isc-firmware isc-record)
+    add_test(NAME Systemd.${unit}.KeepsRemoveIpcOff
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/systemd/remove_ipc_off_test.sh
+                     ${PROJECT_SOURCE_DIR}/config/systemd/${unit}.service)
+  endforeach()
 endif()
 
 # The CPU level (docs/timing.md, "CPU level"), on an emulated older CPU when QEMU's user
