@@ -218,5 +218,57 @@ TEST_F(MockedTick, GivenAShutdownThenBothArmsAreAskedToQuickStopThenToDisableAnd
   EXPECT_TRUE(loop.shutdownComplete());
 }
 
+/// Issue #14: the tick's stages run the output guard after the hold. GIVEN arms that stand
+/// away from their last targets by far more than one tick's step (0.05 rad against 1 mrad)
+/// WHEN a drive fault latches a stop and the loop holds both arms where they stand THEN the
+/// held targets (the measured joints) are written as they are, and the fault log holds the
+/// stop's cause and no output_rejected, through the quick stop and the hold that follows.
+TEST_F(MockedTick, GivenALatchedStopWhenTheArmsAreHeldWhereTheyStandThenTheFaultLogHasNoOutputRejected) {
+  FirmwareLoop loop(config, devices(), nullptr);
+  loop.start();
+  ticks(loop, 50);
+  ASSERT_EQ(loop.safety().state(), SafetyState::kNormal);
+  ASSERT_EQ(loop.safety().faultCount(), 0);
+  JointVector offset = JointVector::Zero();
+  offset[0] = 0.05;
+  offset[3] = -0.05;
+  hal::JointDriveState gripperFaulted = enabledAt(config.sim.gripperQ0 + offset);
+  gripperFaulted.status[2] = hal::DriveStatus::fault;
+  hal::JointDriveState cameraAway = enabledAt(config.sim.cameraQ0 - offset);
+  ON_CALL(gripper, read()).WillByDefault(Return(gripperFaulted));
+  ON_CALL(camera, read()).WillByDefault(Return(cameraAway));
+  JointVector lastGripper = JointVector::Constant(1e9);
+  JointVector lastCamera = JointVector::Constant(1e9);
+  ON_CALL(gripper, writePositionTargets(_)).WillByDefault([&](const JointVector& q) {
+    lastGripper = q;
+    return hal::DriveResult::ok;
+  });
+  ON_CALL(camera, writePositionTargets(_)).WillByDefault([&](const JointVector& q) {
+    lastCamera = q;
+    return hal::DriveResult::ok;
+  });
+  ticks(loop, 1);
+  ASSERT_EQ(loop.safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(loop.safety().latchedCause(), FaultCode::kDriveFault);
+  EXPECT_EQ(lastGripper, config.sim.gripperQ0 + offset) << "held where it stands, not stepped towards it";
+  EXPECT_EQ(lastCamera, config.sim.cameraQ0 - offset);
+  // The drives acknowledge the quick stop and hold; the loop goes on holding.
+  hal::JointDriveState gripperHeld = gripperFaulted;
+  gripperHeld.status.fill(hal::DriveStatus::quickStop);
+  gripperHeld.status[2] = hal::DriveStatus::fault;
+  hal::JointDriveState cameraHeld = cameraAway;
+  cameraHeld.status.fill(hal::DriveStatus::quickStop);
+  ON_CALL(gripper, read()).WillByDefault(Return(gripperHeld));
+  ON_CALL(camera, read()).WillByDefault(Return(cameraHeld));
+  ticks(loop, 200);
+  EXPECT_EQ(loop.safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(lastGripper, config.sim.gripperQ0 + offset);
+  EXPECT_TRUE(loop.safety().everRaised(FaultCode::kDriveFault));
+  EXPECT_FALSE(loop.safety().everRaised(FaultCode::kOutputRejected));
+  for (int i = 0; i < loop.safety().faultCount(); ++i) {
+    EXPECT_NE(loop.safety().fault(i).code, FaultCode::kOutputRejected) << "log entry " << i;
+  }
+}
+
 }  // namespace
 }  // namespace isc
