@@ -23,6 +23,9 @@ struct JointDriveState {
   double timestamp = 0.0;                      ///< host Clock time the oldest of the drives' latest states arrived (s)
   JointVector position = JointVector::Zero();  ///< measured joint positions (rad)
   JointVector velocity = JointVector::Zero();  ///< measured joint velocities (rad/s)
+  /// s: the bus's round trip where it measures one (joint UDP: the worst of its recent echoes);
+  /// < 0 while unknown or on a bus without one (CAN).
+  double roundTripDelay = -1.0;
   std::array<DriveStatus, kJointsPerArm> status{DriveStatus::linkLost, DriveStatus::linkLost, DriveStatus::linkLost,
                                                 DriveStatus::linkLost, DriveStatus::linkLost, DriveStatus::linkLost};
 

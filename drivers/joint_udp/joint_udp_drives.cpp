@@ -29,6 +29,7 @@ hal::JointDriveState JointUdpDrives::read() noexcept {
       s.status[j] = static_cast<hal::DriveStatus>(p.status[j]);  // same numbering, validated by decodeState
     }
   }
+  s.roundTripDelay = link_.roundTrip();
   if (!link_.linkUp()) s.status.fill(hal::DriveStatus::linkLost);
   return s;
 }

@@ -99,6 +99,7 @@ SafetyDecision FirmwareLoop::checkInputs(const Readings& in, const TickTiming& t
   si.hapticRoundTrip = in.haptic.roundTripDelay;
   si.drives.gripper = in.gripper.status;
   si.drives.camera = in.camera.status;
+  si.driveRoundTrip = std::max(in.gripper.roundTripDelay, in.camera.roundTripDelay);
   si.qGripper = in.gripper.position;
   si.qCamera = in.camera.position;
   si.qGripperCommanded = lastGripperCommand_;

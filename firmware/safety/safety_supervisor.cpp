@@ -11,7 +11,8 @@ static_assert(kFaultCodeCount <= 32, "the condition masks are 32 bits wide");
 /// Most severe first: what the telemetry's single `fault` column shows.
 constexpr FaultCode kSeverity[] = {
     FaultCode::kEStop,          FaultCode::kLoopStall,       FaultCode::kDeadlineMisses,
-    FaultCode::kDriveFault,     FaultCode::kDriveLinkLost,   FaultCode::kWriteFailed,
+    FaultCode::kDriveFault,     FaultCode::kDriveLinkLost,   FaultCode::kDriveDelay,
+    FaultCode::kWriteFailed,
     FaultCode::kVisionLost,     FaultCode::kHapticLinkLost,  FaultCode::kNonFiniteInput,
     FaultCode::kHapticDelay,    FaultCode::kVisionUntrusted, FaultCode::kVisionBadTimestamp,
     FaultCode::kDeadmanReleased, FaultCode::kVisionStale,    FaultCode::kOutputRejected,
@@ -21,7 +22,8 @@ constexpr FaultCode kSeverity[] = {
 /// only when they last (SafetyParameters), see evaluate().
 constexpr std::uint32_t kAlwaysLatching = bit(FaultCode::kEStop) | bit(FaultCode::kLoopStall) |
                                           bit(FaultCode::kDeadlineMisses) | bit(FaultCode::kDriveFault) |
-                                          bit(FaultCode::kDriveLinkLost) | bit(FaultCode::kVisionLost);
+                                          bit(FaultCode::kDriveLinkLost) | bit(FaultCode::kDriveDelay) |
+                                          bit(FaultCode::kVisionLost);
 /// Causes the stop sequence itself clears (fault reset of the drives, bringing them up again).
 constexpr std::uint32_t kDriveBits = bit(FaultCode::kDriveFault) | bit(FaultCode::kDriveLinkLost);
 
@@ -74,6 +76,8 @@ ParameterList<SafetyParameters> SafetyParameters::parameters() {
        "a haptic link loss this long latches a stop (an e-stop may have gone unseen)"},
       {"max_haptic_round_trip_ms", &P::maxHapticRoundTrip, "ms", Interval::closed(0.1, 1000.0), kMs,
        "a longer round trip of the haptic link zeroes the force and holds the arm"},
+      {"max_drive_round_trip_ms", &P::maxDriveRoundTrip, "ms", Interval::closed(0.1, 1000.0), kMs,
+       "a longer round trip of a joint-UDP drive link is a safe stop (latched): its drives follow late"},
       {"write_failure_limit", &P::writeFailureLimit, "", Interval::closed(1, 1000), 1.0,
        "ticks in a row with a failed HAL write that stop the arms (latched)"},
   };
@@ -142,6 +146,10 @@ std::uint32_t SafetySupervisor::conditions(const SafetyInputs& in) noexcept {
   if (!inputsValid_) mask |= bit(FaultCode::kNonFiniteInput);
   if (!in.hapticLinkOk) mask |= bit(FaultCode::kHapticLinkLost);
   if (in.hapticLinkOk && in.hapticRoundTrip > p_.maxHapticRoundTrip) mask |= bit(FaultCode::kHapticDelay);
+  // A drive link's round trip (joint UDP; CAN has none, < 0): targets that reach the drives
+  // late are followed late, whatever the following-error bound says. Only while the link is
+  // up: a lost one is drive_link_lost, and its last estimate is stale.
+  if (!linkLost && in.driveRoundTrip > p_.maxDriveRoundTrip) mask |= bit(FaultCode::kDriveDelay);
   if (!in.deadman) mask |= bit(FaultCode::kDeadmanReleased);
   if (in.telemetryLost) mask |= bit(FaultCode::kTelemetryLost);
   return mask;

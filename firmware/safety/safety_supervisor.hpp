@@ -36,6 +36,9 @@ struct SafetyParameters {
   /// (docs/haptics.md: 250 ms in the simulated cell's configs); with the coupling in the
   /// firmware it is passivity's, at most kMaxFirmwareCouplingRoundTrip.
   double maxHapticRoundTrip = 0.02;
+  /// s: a longer round trip of a drive link that measures one (joint UDP: from the bridge's
+  /// echo of the firmware's send times) is the fault drive_delay, a protective stop (latched).
+  double maxDriveRoundTrip = 0.01;
   int writeFailureLimit = 3;         ///< consecutive ticks with a failed HAL write: safe stop (latched)
   StopTimeouts stop;                 ///< bounded waits of the stop sequence
 
@@ -55,6 +58,7 @@ struct SafetyInputs {
   MasterVector y = MasterVector::Zero();
   double hapticRoundTrip = -1.0;  ///< s, < 0 while unknown
   DriveStatuses drives{};         ///< every drive of both arms
+  double driveRoundTrip = -1.0;   ///< s, the longer of both arms' drive links' round trips; < 0 unknown or none (CAN)
   JointVector qGripper = JointVector::Zero();
   JointVector qCamera = JointVector::Zero();
   JointVector qGripperCommanded = JointVector::Zero();  ///< last written targets (following error)

@@ -23,6 +23,7 @@ const char* faultName(FaultCode c) noexcept {
     case FaultCode::kWriteFailed: return "write_failed";
     case FaultCode::kVisionUntrusted: return "vision_untrusted";
     case FaultCode::kTelemetryLost: return "telemetry_lost";
+    case FaultCode::kDriveDelay: return "drive_delay";
   }
   return "unknown";
 }

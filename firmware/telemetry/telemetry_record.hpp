@@ -27,8 +27,9 @@ enum class FaultCode : std::uint16_t {
   kWriteFailed = 14,       ///< a HAL write or state request failed; persistent: safe stop
   kVisionUntrusted = 15,   ///< the vision segment is not the configured writer's, or was truncated
   kTelemetryLost = 16,     ///< the telemetry ring became unusable (truncated under the firmware)
+  kDriveDelay = 17,        ///< a joint-UDP drive link's round trip beyond its bound: safe stop
 };
-inline constexpr int kFaultCodeCount = 17;
+inline constexpr int kFaultCodeCount = 18;
 
 /// The fault's name in docs/telemetry.md and summary.json ("vision_stale", …).
 const char* faultName(FaultCode code) noexcept;

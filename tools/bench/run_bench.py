@@ -19,7 +19,7 @@ PSPM, safety and [sim] as they are) — with only what a bench run must change: 
 writer and telemetry group are the running user's, the shared-memory names and (with
 --port-offset) the ports are this run's own, --can socketcan puts the gripper arm's CAN on
 vcan0, and --stall-limit-ms / --deadline-miss-limit / --timeouts-ms (every link, heartbeat and
-drive-watchdog timeout) raise the time supervision's bounds for a loaded, non-real-time host. summary.json lists each change ("bench.config_changes").
+drive-watchdog timeout, and the joint-UDP link's round-trip bound) raise the time supervision's bounds for a loaded, non-real-time host. summary.json lists each change ("bench.config_changes").
 A [[fault]] kind = "loop_stall" is applied by stopping isc-firmware (SIGSTOP, then SIGCONT).
 --candump records the gripper arm's bus in candump's format to DIR/can0.log (the firmware's
 candump_file). --signal-firmware TERM:T / KILL:T signals isc-firmware at T s, --stop-cell T:S stops isc-cell (all
@@ -51,7 +51,8 @@ from datetime import datetime, timezone
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 FAULT_NAMES = ["none", "vision_stale", "vision_lost", "haptic_link_lost", "deadman_released", "drive_fault",
                "drive_link_lost", "non_finite_input", "output_rejected", "deadline_misses", "estop", "loop_stall",
-               "vision_bad_timestamp", "haptic_delay", "write_failed", "vision_untrusted", "telemetry_lost"]
+               "vision_bad_timestamp", "haptic_delay", "write_failed", "vision_untrusted", "telemetry_lost",
+               "drive_delay"]
 
 
 class Failure(Exception):
@@ -145,6 +146,8 @@ def bench_config(args, tag, scenario_text):
         change("hardware.haptic", {"link_timeout_ms": t})
         change("hardware.camera_arm.udp", {"link_timeout_ms": t})
         change("hardware.gripper_arm", {"heartbeat_timeout_ms": t, "consumer_heartbeat_ms": t})
+        # The joint-UDP link's round trip takes the same CPU-quota pauses as its timeout.
+        change("safety", {"max_drive_round_trip_ms": t})
     if args.port_offset:
         for table in ("hardware.haptic", "hardware.gripper_arm.can", "hardware.camera_arm.udp"):
             ports = {}

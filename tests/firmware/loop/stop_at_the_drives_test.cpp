@@ -188,5 +188,40 @@ TEST(StopAtTheDrives, GivenADriveFaultThenEveryDriveQuickStopsAndHoldsUntilTheRe
   EXPECT_TRUE(b.everyDriveEnabled());
 }
 
+/// Issue #14: the joint-UDP drive link's delay is supervised, as the haptic link's is. GIVEN
+/// the bench running, the camera arm's bridge answering within a tick (no drive_delay) WHEN
+/// its state datagrams are then held on the wire for 15 ms (within the 50 ms link timeout:
+/// the link stays up) THEN the round trip measured from the bridge's echo of the firmware's
+/// send times crosses max_drive_round_trip_ms (10) and the arms stop (drive_delay, latched):
+/// every drive quick-stops within the stated time.
+TEST(StopAtTheDrives, GivenTheJointUdpLinksRoundTripBeyondItsBoundThenTheArmsStopWithDriveDelay) {
+  Bench b;
+  ASSERT_DOUBLE_EQ(b.config.safety.maxDriveRoundTrip, 0.01);
+  for (int k = 0; k < 400 && !b.everyDriveEnabled(); ++k) b.tick();
+  ASSERT_TRUE(b.everyDriveEnabled());
+  for (int k = 0; k < 100; ++k) b.tick();
+  ASSERT_EQ(b.loop->safety().state(), SafetyState::kNormal) << faultName(b.loop->safety().latchedCause());
+  ASSERT_FALSE(b.loop->safety().everRaised(FaultCode::kDriveDelay));
+  using A = test::UdpProxy::Action;
+  b.proxy.script({A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold,
+                  A::hold, A::hold, A::hold, A::hold, A::hold});
+  for (int k = 0; k < 15; ++k) b.tick();
+  EXPECT_EQ(b.loop->safety().state(), SafetyState::kNormal) << "15 ms of silence is not a link loss";
+  b.proxy.releaseHeld();  // the late states arrive, the oldest echoing a send time 15 ms old
+  const int late = b.ticks;
+  b.tick();
+  EXPECT_EQ(b.loop->safety().state(), SafetyState::kSafeStop);
+  EXPECT_EQ(b.loop->safety().latchedCause(), FaultCode::kDriveDelay);
+  EXPECT_FALSE(b.loop->safety().everRaised(FaultCode::kDriveLinkLost));
+  for (int k = 0; k < kStatedTicks; ++k) b.tick();
+  for (std::size_t j = 0; j < 6; ++j) {
+    EXPECT_EQ(b.cameraSim->drives().read().status[j], hal::DriveStatus::quickStop) << "UDP drive " << j + 1;
+    EXPECT_EQ(b.transport.node(j).state(), State::quickStopActive) << "node " << j + 1;
+    const auto udp = Bench::since(b.udpStates[j], late + 1);
+    ASSERT_FALSE(udp.empty());
+    EXPECT_LE(udp[0].second - late, kStatedTicks);
+  }
+}
+
 }  // namespace
 }  // namespace isc

@@ -188,6 +188,32 @@ TEST_F(Supervisor, ALongRoundTripZeroesTheForceAndHoldsTheSlave) {
   EXPECT_EQ(s.state(), SafetyState::kNormal);
 }
 
+/// A drive link's round trip (joint UDP) beyond max_drive_round_trip_ms is its own fault and a
+/// latched protective stop; an unknown one (< 0, CAN) and one at the bound are not.
+TEST_F(Supervisor, ADriveLinksLongRoundTripIsASafeStopWithItsOwnCode) {
+  SafetyInputs in = healthy(0.0);
+  in.driveRoundTrip = -1.0;
+  s.evaluate(in);
+  in.t = 0.001;
+  in.driveRoundTrip = parameters.maxDriveRoundTrip;
+  s.evaluate(in);
+  EXPECT_EQ(s.state(), SafetyState::kNormal);
+  EXPECT_FALSE(s.everRaised(FaultCode::kDriveDelay));
+  in.t = 0.002;
+  in.driveRoundTrip = parameters.maxDriveRoundTrip * 1.5;
+  const SafetyDecision d = s.evaluate(in);
+  EXPECT_EQ(s.state(), SafetyState::kSafeStop);
+  EXPECT_EQ(s.latchedCause(), FaultCode::kDriveDelay);
+  EXPECT_EQ(d.drives, DriveRequest::kQuickStop);
+  EXPECT_FALSE(d.forcesEnabled || d.allow.moveArms);
+  EXPECT_STREQ(faultName(FaultCode::kDriveDelay), "drive_delay");
+  // It latches: the delay gone, the stop holds until the reset gesture.
+  in.t = 0.003;
+  in.driveRoundTrip = 0.001;
+  s.evaluate(in);
+  EXPECT_EQ(s.state(), SafetyState::kSafeStop);
+}
+
 TEST_F(Supervisor, AFailedWriteIsAFaultAndAPersistentOneASafeStop) {
   SafetyInputs in = healthy(0.0);
   in.consecutiveWriteFailures = 1;

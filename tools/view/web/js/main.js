@@ -57,7 +57,7 @@ function withDegrees(series) {
 
 const FAULTS = ['none', 'vision_stale', 'vision_lost', 'haptic_link_lost', 'deadman_released', 'drive_fault', 'drive_link_lost',
   'non_finite_input', 'output_rejected', 'deadline_misses', 'estop', 'loop_stall', 'vision_bad_timestamp', 'haptic_delay',
-  'write_failed', 'vision_untrusted', 'telemetry_lost'];
+  'write_failed', 'vision_untrusted', 'telemetry_lost', 'drive_delay'];
 
 class Page {
   async start() {
