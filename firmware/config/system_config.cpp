@@ -282,7 +282,14 @@ void section(TomlReader& r, const char* key, F&& read) {
 
 void readSystemConfig(TomlReader& r, const std::string& dir, SystemConfig& c) {
   ControllerConfig& cc = c.controller;
-  if (r.has("hal")) c.hal = r.choice("hal", {"sim", "hardware"});
+  if (r.has("hal")) {
+    c.hal = r.choice("hal", {"sim", "hardware"});
+  } else if (r.has("hardware")) {
+    // A cell's file that lost its hal line would otherwise run the simulator (the code
+    // default) and exit 0: device tables say the file is meant for devices; say which.
+    r.fail("hal", "missing required key: a file with a [hardware] table must say hal = \"hardware\" (or "
+                  "\"sim\") itself");
+  }
   cc.period = r.numberOr("period_s", cc.period, {1e-4, 0.01});
   // On the cell nothing safety-related comes from code defaults: every key of these
   // tables is written in the file, and a missing table is an error naming it.

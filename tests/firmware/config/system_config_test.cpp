@@ -314,6 +314,29 @@ TEST(CellConfig, ARemovedSafetyTableIsNamed) {
   }
 }
 
+/// GIVEN a cell's file (with [hardware] tables) that lost its hal line THEN it is an error
+/// naming hal, not the simulator run quietly from the code default (hal = "sim") with exit 0.
+/// A file without [hardware] and without hal is still the simulated cell.
+TEST(CellConfig, HardwareTablesWithoutAHalLineAreAnErrorNamingHal) {
+  std::string text = cellConfig();
+  const std::size_t at = text.find("\nhal = \"hardware\"");
+  ASSERT_NE(at, std::string::npos);
+  text.erase(at, text.find('\n', at + 1) - at);
+  ASSERT_EQ(text.find("\nhal ="), std::string::npos);
+  try {
+    parseSystemConfig(text, "cell.toml", ".");
+    ADD_FAILURE() << "accepted [hardware] tables without a hal line";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "hal") << e.what();
+    EXPECT_NE(std::string(e.what()).find("[hardware]"), std::string::npos) << e.what();
+  }
+  std::string sim = shippedSim();
+  const std::size_t line = sim.find("\nhal = \"sim\"");
+  ASSERT_NE(line, std::string::npos);
+  sim.erase(line, sim.find('\n', line + 1) - line);
+  EXPECT_EQ(parseSystemConfig(sim, "sim.toml", ".").hal, "sim");
+}
+
 /// GIVEN a misspelt key where a required one is expected THEN the error names the key that
 /// is in the file (and suggests the right one), not the one that is missing.
 TEST(CellConfig, AMisspeltKeyIsNamedRatherThanTheMissingOne) {
