@@ -83,10 +83,15 @@ int main(int argc, char** argv) {
       try {
         segment = isc::drivers::SharedMemorySegment::create(config.telemetry.shmName, bytes, config.telemetry.shmMode,
                                                             group);
-      } catch (const std::exception& e) {
+      } catch (const isc::drivers::SharedMemoryNoSpace& e) {
+        // Only a ring that does not fit is the black box's size problem.
         throw std::runtime_error(config.file + ": telemetry.black_box_s = " +
                                  std::to_string(config.telemetry.blackBoxSeconds) + " needs a " +
                                  std::to_string(bytes >> 20) + " MiB ring: " + e.what());
+      } catch (const std::exception& e) {
+        // Anything else (the group refused, the name, the mapping) as it is, with its errno.
+        throw std::runtime_error(config.file + ": the telemetry ring (telemetry.shm_name, shm_mode, shm_group): " +
+                                 e.what());
       }
       telemetry.emplace(segment.data(), capacity, segment.truncatedFlag());
     }

@@ -16,8 +16,14 @@
 namespace isc::drivers {
 namespace {
 
+/// "EPERM: Operation not permitted": the errno's name, which a reader can look up, and its text.
+std::string describe(int err) {
+  const char* symbol = strerrorname_np(err);
+  return std::string(symbol != nullptr ? symbol : ("errno " + std::to_string(err)).c_str()) + ": " + std::strerror(err);
+}
+
 [[noreturn]] void fail(const std::string& name, const std::string& what, int err) {
-  throw std::runtime_error("shared memory " + name + ": " + what + " (" + std::strerror(err) + ")");
+  throw std::runtime_error("shared memory " + name + ": " + what + " (" + describe(err) + ")");
 }
 
 }  // namespace
@@ -43,6 +49,12 @@ SharedMemorySegment SharedMemorySegment::create(const std::string& name, std::si
     shm_unlink(name.c_str());
     fail(name, what, err);
   };
+  auto closeAndFailNoSpace = [&](const std::string& what) {
+    const int err = errno;
+    ::close(fd);
+    shm_unlink(name.c_str());
+    throw SharedMemoryNoSpace("shared memory " + name + ": " + what + " (" + describe(err) + ")");
+  };
   // umask must not widen or narrow what config asked for.
   if (fchmod(fd, static_cast<mode_t>(mode)) != 0) closeAndFail("fchmod failed");
   if (group != static_cast<gid_t>(-1) && fchown(fd, static_cast<uid_t>(-1), group) != 0) {
@@ -52,8 +64,10 @@ SharedMemorySegment SharedMemorySegment::create(const std::string& name, std::si
   // Reserve every page now: a tmpfs that runs full later would SIGBUS the loop on a write.
   if (const int rc = posix_fallocate(fd, 0, static_cast<off_t>(bytes)); rc != 0) {
     errno = rc;
-    closeAndFail("cannot reserve " + std::to_string(bytes) + " bytes in /dev/shm (" +
-                 std::to_string(sharedMemoryAvailable()) + " bytes free)");
+    const std::string what = "cannot reserve " + std::to_string(bytes) + " bytes in /dev/shm (" +
+                             std::to_string(sharedMemoryAvailable()) + " bytes free)";
+    if (rc == ENOSPC || rc == EFBIG) closeAndFailNoSpace(what);
+    closeAndFail(what);
   }
   void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
   if (p == MAP_FAILED) closeAndFail("mmap failed");

@@ -6,9 +6,18 @@
 
 #include <atomic>
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 
 namespace isc::drivers {
+
+/// SharedMemorySegment::create's error when the segment does not fit in /dev/shm (ENOSPC,
+/// EFBIG while reserving it): a size problem, which the caller may name by its setting. Every
+/// other failure is a plain std::runtime_error naming the step and the errno.
+class SharedMemoryNoSpace : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Who may own a segment: the checks a reader makes before it trusts what is inside.
 struct SegmentOwner {
@@ -22,7 +31,8 @@ class SharedMemorySegment {
   /// 0640; world-writable modes are refused) and, when `group` is not -1, that group (the
   /// readers' group, e.g. isc-record's). The space is reserved in the file system first
   /// (posix_fallocate), so a full /dev/shm is a clear error here, not a SIGBUS later.
-  /// Throws std::runtime_error naming the segment and the reason.
+  /// Throws SharedMemoryNoSpace when it does not fit, else std::runtime_error naming the
+  /// segment, the step that failed and its errno (e.g. "cannot give it group 0 ... (EPERM: ...)").
   static SharedMemorySegment create(const std::string& name, std::size_t bytes, unsigned mode,
                                     gid_t group = static_cast<gid_t>(-1));
   /// Opens an existing segment read-only, checking it is a regular, non-world-writable

@@ -3,6 +3,7 @@
 #include "drivers/common/shared_memory.hpp"
 
 #include <fcntl.h>
+#include <grp.h>
 #include <gtest/gtest.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -65,10 +66,52 @@ TEST(SharedMemory, MoreThanTheFileSystemHoldsIsAClearErrorNotASigbusLater) {
   try {
     SharedMemorySegment::create(name, static_cast<std::size_t>(free) + (64ull << 20), 0600);
     ADD_FAILURE() << "reserved more than /dev/shm has";
-  } catch (const std::runtime_error& e) {
+  } catch (const SharedMemoryNoSpace& e) {  // the size problem, which the firmware names by black_box_s
     EXPECT_NE(std::string(e.what()).find("cannot reserve"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ENOSPC"), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not reported as out of space: " << e.what();
   }
   EXPECT_EQ(shm_open(name.c_str(), O_RDONLY, 0), -1) << "the failed segment was left behind";
+}
+
+/// GIVEN a readers' group this user is not a member of WHEN the segment is created THEN the
+/// error names the step (the group) and the errno (EPERM), and it is not the out-of-space
+/// error: a refused fchown (a unit's seccomp filter, a missing membership) must not read as
+/// a black box too large. Run in a child that drops to nobody when it is root (root may
+/// give any group).
+TEST(SharedMemory, ARefusedGroupIsItsOwnErrorWithItsErrnoNotASizeProblem) {
+  const std::string name = uniqueName("group");
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (geteuid() == 0 && (setgroups(0, nullptr) != 0 || setgid(65534) != 0 || setuid(65534) != 0)) _exit(10);
+    gid_t groups[256];
+    const int member = getgroups(256, groups);
+    for (int k = 0; k < member; ++k) {
+      if (groups[k] == 0) _exit(77);  // a member of group 0: nothing to refuse
+    }
+    if (getgid() == 0) _exit(77);
+    try {
+      SharedMemorySegment::create(name, 4096, 0640, 0);
+      _exit(11);  // accepted
+    } catch (const SharedMemoryNoSpace&) {
+      _exit(12);  // reported as a size problem
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      if (what.find("group 0") == std::string::npos) _exit(13);
+      if (what.find("EPERM") == std::string::npos) _exit(14);
+      if (shm_open(name.c_str(), O_RDONLY, 0) != -1) _exit(15);  // left behind
+      _exit(0);
+    }
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  if (WEXITSTATUS(status) == 77) GTEST_SKIP() << "this user is in group 0";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10 could not drop to nobody, 11 accepted, 12 reported as out of space, "
+                                       "13 the group not named, 14 no EPERM, 15 left behind";
+  shm_unlink(name.c_str());
 }
 
 /// GIVEN a segment mapped by a reader and by a writer WHEN another process truncates it

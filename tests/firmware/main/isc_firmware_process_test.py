@@ -12,6 +12,8 @@ and shared memory do to it.
   reported, clean exit.
 - As root, in a private mount namespace with a 16 MiB /dev/shm: a black box that does not
   fit is a start-up error naming telemetry.black_box_s (no SIGBUS while prefaulting).
+- As root, dropped to nobody: a ring group it is not in (shm_group = "root") is a start-up
+  error naming the group and EPERM, not the black box's size.
 Tolerances: this machine is shared and not real-time; no assertion depends on a delay being
 met exactly (the stall is 300 ms against a 50 ms bound; pings are counted with margins).
 """
@@ -153,6 +155,21 @@ try:
               f"the error names the key and the space: {r.stderr.strip()[-300:]}")
     else:
         print("  skip the /dev/shm size check (needs root and unshare)")
+
+    # A ring group refused (fchown: not a member; a unit's seccomp filter does the same): a
+    # start-up error naming the errno, not a black box too large.
+    if os.geteuid() == 0 and shutil.which("setpriv"):
+        name = f"/isc-test-group-{os.getpid()}"
+        cfg = config(name, [(r"^(shm_mode = .*)$", '\\1\nshm_group = "root"')])
+        os.chmod(work, 0o755)
+        os.chmod(cfg, 0o644)
+        r = subprocess.run(["setpriv", "--reuid=65534", "--regid=65534", "--clear-groups", firmware, "--config", cfg,
+                            "--duration", "1"], capture_output=True, text=True, timeout=60)
+        check(r.returncode == 1, f"shm_group refused: exit {r.returncode} (1: start-up failed)")
+        check("EPERM" in r.stderr and "group 0" in r.stderr and "black_box_s" not in r.stderr,
+              f"the error names the group and EPERM, not the black box's size: {r.stderr.strip()[-300:]}")
+    else:
+        print("  skip the refused-group check (needs root and setpriv)")
 finally:
     shutil.rmtree(work, ignore_errors=True)
     for f in os.listdir("/dev/shm"):
