@@ -3,10 +3,12 @@
 // file whenever the firmware flags a safety stop. Exits when the firmware stops.
 // Every write is checked: a failure names the file and the reason and makes the exit
 // code non-zero (docs/telemetry.md).
+#include <pwd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -28,8 +30,10 @@ void onSignal(int) { g_stop = 1; }
 const char* const kFooter =
     "An existing --out with the same columns is appended to; one with other columns (another version) is\n"
     "moved aside to FILE.<UTC time> first, as --rotate always does. Nothing recorded is truncated.\n"
+    "The ring is read only from a segment owned by --owner (the firmware's user; default this user),\n"
+    "not world-writable: a ring pre-created by anyone else is refused.\n"
     "Exit codes: 0 the firmware stopped (or --duration elapsed) and everything was written; 1 the ring\n"
-    "could not be attached or went away under the recorder, the black-box directory is not a writable\n"
+    "could not be attached (missing, another owner) or went away under the recorder, the black-box directory is not a writable\n"
     "directory, or a write failed (telemetry CSV or black box: the file and the reason on stderr;\n"
     "draining stops at a telemetry write error); 2 bad arguments.";
 
@@ -115,9 +119,28 @@ int main(int argc, char** argv) {
   app.add_option("--blackbox", blackbox, "Directory for black-box dumps on safety stops (default: next to --out)");
   app.add_option("--duration", duration, "Stop after S seconds even if the firmware still runs")
       ->check(isc::cli::positive());
+  std::string ownerName;
+  app.add_option("--owner", ownerName,
+                 "The user (name or uid) that must own the ring: the firmware's (default: this user)");
   bool rotate = false;
   app.add_flag("--rotate", rotate, "Move an existing --out aside (FILE.<UTC time>) instead of appending to it");
   if (const auto code = isc::cli::parse(app, argc, argv)) return *code;
+  // Whose ring this is: checked with fstat on the descriptor that is mapped (openReadOnly),
+  // as the firmware checks the vision segment's writer.
+  isc::drivers::SegmentOwner owner;
+  owner.uid = getuid();
+  if (!ownerName.empty()) {
+    char* end = nullptr;
+    const unsigned long id = std::strtoul(ownerName.c_str(), &end, 10);
+    if (end != ownerName.c_str() && *end == '\0') {
+      owner.uid = static_cast<uid_t>(id);
+    } else if (const passwd* pw = getpwnam(ownerName.c_str()); pw != nullptr) {
+      owner.uid = pw->pw_uid;
+    } else {
+      std::fprintf(stderr, "isc-record: --owner %s: no such user\n", ownerName.c_str());
+      return isc::cli::kExitUsage;
+    }
+  }
   if (blackbox.empty()) {
     const auto slash = out.find_last_of('/');
     blackbox = slash == std::string::npos ? "." : out.substr(0, slash);
@@ -141,7 +164,7 @@ int main(int argc, char** argv) {
   std::string problem;
   for (int attempt = 0; attempt < 200; ++attempt) {
     try {
-      segment = isc::drivers::SharedMemorySegment::openReadOnly(name);
+      segment = isc::drivers::SharedMemorySegment::openReadOnly(name, owner);
       const char* why = nullptr;
       if (reader.attach(segment.data(), segment.size(), &why)) {
         problem.clear();

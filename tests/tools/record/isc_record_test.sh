@@ -22,7 +22,7 @@ wait_for_ring() {
 "$firmware" --config "$dir/cell.toml" --duration 2 > "$dir/firmware.log" 2>&1 &
 fw=$!
 wait_for_ring
-"$record" --name "$name" --out "$dir/telemetry.csv" --every 10
+"$record" --name "$name" --out "$dir/telemetry.csv" --every 10 --owner "$(id -un)"
 wait "$fw"
 lines=$(wc -l < "$dir/telemetry.csv")
 head -1 "$dir/telemetry.csv" | grep -q '^t,u,lambda_1,' || fail "no header"
@@ -30,6 +30,25 @@ head -1 "$dir/telemetry.csv" | grep -q '^t,u,lambda_1,' || fail "no header"
 (( lines > 100 && lines <= 202 )) || { cat "$dir/firmware.log"; fail "$lines lines"; }
 grep -Eq "20[0-9][0-9] ticks" "$dir/firmware.log" || { cat "$dir/firmware.log"; fail "firmware statistics line missing"; }
 echo "isc-record drained $((lines - 1)) rows"
+
+# A ring owned by another user than the one it must be (--owner: the firmware's) is refused
+# (fstat of the mapped descriptor): a ring pre-created by anyone else is never recorded.
+other=65534; [[ $(id -u) -eq $other ]] && other=0
+"$firmware" --config "$dir/cell.toml" --duration 3 > "$dir/firmware.log" 2>&1 &
+fw=$!
+wait_for_ring
+set +e
+"$record" --name "$name" --out "$dir/other.csv" --owner "$other" 2> "$dir/record.err"
+rc=$?
+"$record" --name "$name" --out "$dir/other.csv" --owner no-such-user-isc 2> "$dir/usage.err"
+rc_usage=$?
+set -e
+wait "$fw" || true
+[[ $rc -eq 1 ]] || fail "a ring of another owner: exit $rc, $(cat "$dir/record.err")"
+grep -q "owned by uid $(id -u), not the expected $other" "$dir/record.err" || fail "$(cat "$dir/record.err")"
+[[ ! -s "$dir/other.csv" ]] || fail "a ring of another owner was recorded"
+[[ $rc_usage -eq 2 ]] && grep -q "no such user" "$dir/usage.err" || fail "--owner of no user: exit $rc_usage, $(cat "$dir/usage.err")"
+echo "ok   a ring of another owner is refused: $(tail -1 "$dir/record.err")"
 
 # A full disk under the CSV: named, exit 1 (it was 1 without a word before).
 "$firmware" --config "$dir/cell.toml" --duration 1 > "$dir/firmware.log" 2>&1 &
