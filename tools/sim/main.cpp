@@ -326,10 +326,12 @@ int main(int argc, char** argv) {
       summary["vision_gripper_lost_frames"] = visp->gripperLost();
     }
 #endif
-    // Lock-step has no deadline: the loop's own count (late ticks, as telemetry shows it) is
-    // 0 by construction; stalls injected by the scenario show in missed_periods. What the
-    // host took per tick is measured (and is the one thing here that differs between runs).
-    summary["deadline_misses"] = loop.deadlineMisses();
+    // Lock-step has no deadline: late ticks are not measured here, so the key (a contract,
+    // kept) is null rather than a 0 that would read as "none happened". What can be counted
+    // is: stalls injected by the scenario (missed_periods) and ticks whose compute took longer
+    // than the period on this host (compute_over_period_ticks, the one thing here, with
+    // max_tick_compute_us, that differs between runs).
+    summary["deadline_misses"] = Json(nullptr);
     summary["missed_periods"] = loop.missedPeriods();
     summary["compute_over_period_ticks"] = overPeriod;
     summary["max_tick_compute_us"] = maxComputeUs;

@@ -69,6 +69,10 @@ for key in ("ticks", "u_final", "final_distance_error_m", "final_pointing_error_
             "device_min_tank_J", "max_haptic_round_trip_ms", "haptic_commands_dropped", "haptic_states_dropped",
             "final_error_to_original_goal_m", "final_error_to_original_goal_rad", "goal_drift_m", "goal_drift_rad"):
     assert key in s, "missing key " + key
+# Lock-step measures no deadline: the contract's key is there, null, never a literal 0; what
+# lock-step can count is the compute time over the period.
+assert s["deadline_misses"] is None, f"deadline_misses = {s['deadline_misses']!r}: not measured in lock-step, null"
+assert isinstance(s["compute_over_period_ticks"], int) and s["compute_over_period_ticks"] >= 0, s["compute_over_period_ticks"]
 for key, v in s.items():
     assert not (isinstance(v, float) and abs(v) >= 1e8), f"{key} = {v}: a sentinel reached the output"
 print("summary: provenance and keys ok")
