@@ -146,8 +146,9 @@ def bench_config(args, tag, scenario_text):
         change("hardware.haptic", {"link_timeout_ms": t})
         change("hardware.camera_arm.udp", {"link_timeout_ms": t})
         change("hardware.gripper_arm", {"heartbeat_timeout_ms": t, "consumer_heartbeat_ms": t})
-        # The joint-UDP link's round trip takes the same CPU-quota pauses as its timeout.
-        change("safety", {"max_drive_round_trip_ms": t})
+        # The joint-UDP link's round trip takes the same CPU-quota pauses as its timeout (the
+        # key's range ends at 1000 ms).
+        change("safety", {"max_drive_round_trip_ms": repr(min(args.timeouts_ms, 1000.0))})
     if args.port_offset:
         for table in ("hardware.haptic", "hardware.gripper_arm.can", "hardware.camera_arm.udp"):
             ports = {}
