@@ -128,7 +128,7 @@ struct ArmBus {
         wire = recording.get();
       }
       cia402 = std::make_unique<drivers::Cia402Bus>(c, *wire, clock);
-      if (cia402->start() != hal::DriveResult::ok) {
+      if (cia402->start() != hal::DriveResult::kOk) {
         throw std::runtime_error(where + ": the NMT start of the drives could not be sent");
       }
     } else {

@@ -20,9 +20,9 @@ inline constexpr int kHapticDofs = 4;
 using HapticVector = Eigen::Matrix<double, kHapticDofs, 1>;
 
 enum class HapticLinkStatus : std::uint8_t {
-  ok,        ///< fresh state received within the link timeout
-  linkLost,  ///< no valid state for longer than the link timeout (or never)
-  fault,     ///< the device reports a fault (amplifiers off, calibration lost, …)
+  kOk,        ///< fresh state received within the link timeout
+  kLinkLost,  ///< no valid state for longer than the link timeout (or never)
+  kFault,     ///< the device reports a fault (amplifiers off, calibration lost, …)
 };
 
 struct HapticButtons {
@@ -35,7 +35,7 @@ struct HapticState {
   HapticVector velocity = HapticVector::Zero();  ///< dy/dt: m/s, m/s, m/s, rad/s
   double timestamp = 0.0;                        ///< host Clock time the state was received (s)
   std::uint64_t sequence = 0;                    ///< sequence number of the accepted device datagram
-  HapticLinkStatus status = HapticLinkStatus::linkLost;
+  HapticLinkStatus status = HapticLinkStatus::kLinkLost;
   HapticButtons buttons{};
   /// Round-trip delay of the link (s): from a command leaving the PC to the device state
   /// that answers it arriving, measured on the host clock; negative while unknown (no
@@ -54,9 +54,9 @@ struct HapticCommand {
 };
 
 enum class [[nodiscard]] HapticWriteResult : std::uint8_t {
-  ok,
-  rejected,  ///< a non-finite force: nothing was sent
-  ioError,   ///< the transport refused the command (e.g. socket buffer full)
+  kOk,
+  kRejected,  ///< a non-finite force: nothing was sent
+  kIoError,   ///< the transport refused the command (e.g. socket buffer full)
 };
 
 /// One device. read() and write() are non-blocking, allocation-free and called once

@@ -12,11 +12,11 @@ namespace isc::hal {
 inline constexpr std::size_t kJointsPerArm = 6;
 
 enum class DriveStatus : std::uint8_t {
-  disabled,   ///< powered down or not yet enabled: targets are ignored
-  enabled,    ///< operation enabled: the drive follows the position target
-  fault,      ///< the drive reports a fault (or an emergency message): needs faultReset()
-  quickStop,  ///< quick stop active: the drive decelerated and holds
-  linkLost,   ///< no heartbeat / state from the drive within the link timeout
+  kDisabled,   ///< powered down or not yet enabled: targets are ignored
+  kEnabled,    ///< operation enabled: the drive follows the position target
+  kFault,      ///< the drive reports a fault (or an emergency message): needs faultReset()
+  kQuickStop,  ///< quick stop active: the drive decelerated and holds
+  kLinkLost,   ///< no heartbeat / state from the drive within the link timeout
 };
 
 struct JointDriveState {
@@ -26,21 +26,21 @@ struct JointDriveState {
   /// s: the bus's round trip where it measures one (joint UDP: the worst of its recent echoes);
   /// < 0 while unknown or on a bus without one (CAN).
   double roundTripDelay = -1.0;
-  std::array<DriveStatus, kJointsPerArm> status{DriveStatus::linkLost, DriveStatus::linkLost, DriveStatus::linkLost,
-                                                DriveStatus::linkLost, DriveStatus::linkLost, DriveStatus::linkLost};
+  std::array<DriveStatus, kJointsPerArm> status{DriveStatus::kLinkLost, DriveStatus::kLinkLost, DriveStatus::kLinkLost,
+                                                DriveStatus::kLinkLost, DriveStatus::kLinkLost, DriveStatus::kLinkLost};
 
   bool allEnabled() const noexcept {
     for (const DriveStatus s : status) {
-      if (s != DriveStatus::enabled) return false;
+      if (s != DriveStatus::kEnabled) return false;
     }
     return true;
   }
 };
 
 enum class [[nodiscard]] DriveResult : std::uint8_t {
-  ok,
-  rejected,  ///< invalid argument (non-finite target, out of the drive's count range): nothing sent
-  ioError,   ///< the transport refused a frame/datagram (bus or socket buffer full)
+  kOk,
+  kRejected,  ///< invalid argument (non-finite target, out of the drive's count range): nothing sent
+  kIoError,   ///< the transport refused a frame/datagram (bus or socket buffer full)
 };
 
 /// One bus (one arm). Every call is non-blocking and allocation-free. The state

@@ -8,9 +8,9 @@
 namespace isc::hal {
 
 enum class PoseQuality : std::uint8_t {
-  ok,        ///< tracked
-  degraded,  ///< tracked with low confidence (partial occlusion, few features)
-  lost,      ///< not tracked: the pose is the last estimate and must not be used
+  kOk,        ///< tracked
+  kDegraded,  ///< tracked with low confidence (partial occlusion, few features)
+  kLost,      ///< not tracked: the pose is the last estimate and must not be used
 };
 
 struct VisionSample {
@@ -18,21 +18,21 @@ struct VisionSample {
   Pose cTg{};                  ///< gripper pose in the camera frame (m)
   double captureTime = 0.0;    ///< image capture time on the host Clock (s)
   std::uint64_t sequence = 0;  ///< writer's sample counter, strictly increasing per writer session
-  PoseQuality cToQuality = PoseQuality::lost;
-  PoseQuality cTgQuality = PoseQuality::lost;
+  PoseQuality cToQuality = PoseQuality::kLost;
+  PoseQuality cTgQuality = PoseQuality::kLost;
 };
 
 enum class VisionReadStatus : std::uint8_t {
-  newSample,     ///< sample is new since the previous call and passed validation
-  noNewSample,   ///< the writer has published nothing new; sample is the previous one
-  inconsistent,  ///< the writer kept the record busy (or torn) for every bounded retry
-  invalid,       ///< a consistent record failed validation (magic, version, checksum, finite, unit quaternion)
-  noSample,      ///< nothing valid was ever read
-  untrusted,     ///< the segment is not the configured writer's (owner, group, mode) or was truncated: nothing read
+  kNewSample,     ///< sample is new since the previous call and passed validation
+  kNoNewSample,   ///< the writer has published nothing new; sample is the previous one
+  kInconsistent,  ///< the writer kept the record busy (or torn) for every bounded retry
+  kInvalid,       ///< a consistent record failed validation (magic, version, checksum, finite, unit quaternion)
+  kNoSample,      ///< nothing valid was ever read
+  kUntrusted,     ///< the segment is not the configured writer's (owner, group, mode) or was truncated: nothing read
 };
 
 struct VisionReading {
-  VisionReadStatus status = VisionReadStatus::noSample;
+  VisionReadStatus status = VisionReadStatus::kNoSample;
   VisionSample sample{};  ///< the last sample that passed validation (meaningful unless noSample)
 };
 

@@ -9,11 +9,11 @@
 namespace isc::drivers {
 
 enum class CanIo : std::uint8_t {
-  ok,          ///< frame sent / frame received
-  wouldBlock,  ///< send: the transmit queue is full; receive: no frame pending
-  error,       ///< the interface failed (interface down, …)
-  ignored,     ///< receive: a frame that is not a data frame (remote request, error frame): counted, read on
-  busOff,      ///< the controller is bus-off (error frame, or a send refused for it): nothing reaches the drives
+  kOk,          ///< frame sent / frame received
+  kWouldBlock,  ///< send: the transmit queue is full; receive: no frame pending
+  kError,       ///< the interface failed (interface down, …)
+  kIgnored,     ///< receive: a frame that is not a data frame (remote request, error frame): counted, read on
+  kBusOff,      ///< the controller is bus-off (error frame, or a send refused for it): nothing reaches the drives
 };
 
 class CanTransport {

@@ -44,12 +44,12 @@ class RecordingCanTransport final : public CanTransport {
       : inner_(inner), recorder_(recorder), clock_(clock) {}
   CanIo send(const CanFrame& frame) noexcept override {
     const CanIo r = inner_.send(frame);
-    if (r == CanIo::ok) recorder_.record(clock_.now(), frame);
+    if (r == CanIo::kOk) recorder_.record(clock_.now(), frame);
     return r;
   }
   CanIo receive(CanFrame& frame) noexcept override {
     const CanIo r = inner_.receive(frame);
-    if (r == CanIo::ok) recorder_.record(clock_.now(), frame);
+    if (r == CanIo::kOk) recorder_.record(clock_.now(), frame);
     return r;
   }
 

@@ -21,49 +21,49 @@ void putBe32(std::uint8_t* p, std::uint32_t v) noexcept {
 
 const char* toString(DecodeError e) noexcept {
   switch (e) {
-    case DecodeError::none: return "none";
-    case DecodeError::tooShort: return "too short";
-    case DecodeError::tooLong: return "too long";
-    case DecodeError::badVersion: return "bad version";
-    case DecodeError::badOpCode: return "bad op code";
-    case DecodeError::tooManyFrames: return "too many frames";
-    case DecodeError::canFd: return "CAN FD frame";
-    case DecodeError::badLength: return "bad frame length";
-    case DecodeError::truncated: return "truncated";
-    case DecodeError::trailingBytes: return "trailing bytes";
+    case DecodeError::kNone: return "none";
+    case DecodeError::kTooShort: return "too short";
+    case DecodeError::kTooLong: return "too long";
+    case DecodeError::kBadVersion: return "bad version";
+    case DecodeError::kBadOpCode: return "bad op code";
+    case DecodeError::kTooManyFrames: return "too many frames";
+    case DecodeError::kCanFd: return "CAN FD frame";
+    case DecodeError::kBadLength: return "bad frame length";
+    case DecodeError::kTruncated: return "truncated";
+    case DecodeError::kTrailingBytes: return "trailing bytes";
   }
   return "?";
 }
 
 DecodeError decode(std::span<const std::uint8_t> d, Header& h, std::span<WireFrame> frames) noexcept {
-  if (d.size() < kHeaderSize) return DecodeError::tooShort;
-  if (d.size() > kMaxDatagram) return DecodeError::tooLong;
+  if (d.size() < kHeaderSize) return DecodeError::kTooShort;
+  if (d.size() > kMaxDatagram) return DecodeError::kTooLong;
   Header in;
   in.version = d[0];
   in.opCode = d[1];
   in.sequence = d[2];
   in.count = static_cast<std::uint16_t>((d[3] << 8) | d[4]);
-  if (in.version != kVersion) return DecodeError::badVersion;
-  if (in.opCode != kOpData) return DecodeError::badOpCode;
-  if (in.count > kMaxFrames || in.count > frames.size()) return DecodeError::tooManyFrames;
+  if (in.version != kVersion) return DecodeError::kBadVersion;
+  if (in.opCode != kOpData) return DecodeError::kBadOpCode;
+  if (in.count > kMaxFrames || in.count > frames.size()) return DecodeError::kTooManyFrames;
   std::size_t at = kHeaderSize;
   for (std::size_t i = 0; i < in.count; ++i) {
-    if (d.size() - at < kFrameHeaderSize) return DecodeError::truncated;
+    if (d.size() - at < kFrameHeaderSize) return DecodeError::kTruncated;
     WireFrame& f = frames[i];
     f.canId = be32(&d[at]);
     const std::uint8_t len = d[at + 4];
     at += kFrameHeaderSize;
-    if ((len & kCanFdFlag) != 0) return DecodeError::canFd;
-    if (len > 8) return DecodeError::badLength;
-    if (d.size() - at < len) return DecodeError::truncated;
+    if ((len & kCanFdFlag) != 0) return DecodeError::kCanFd;
+    if (len > 8) return DecodeError::kBadLength;
+    if (d.size() - at < len) return DecodeError::kTruncated;
     f.len = len;
     f.data.fill(0);
     std::copy_n(&d[at], len, f.data.begin());
     at += len;
   }
-  if (at != d.size()) return DecodeError::trailingBytes;
+  if (at != d.size()) return DecodeError::kTrailingBytes;
   h = in;
-  return DecodeError::none;
+  return DecodeError::kNone;
 }
 
 std::size_t encode(std::uint8_t sequence, std::span<const WireFrame> frames, std::span<std::uint8_t> out) noexcept {
@@ -91,8 +91,8 @@ std::size_t encode(std::uint8_t sequence, std::span<const WireFrame> frames, std
 }
 
 CanIo toCanFrame(const WireFrame& w, CanFrame& out) noexcept {
-  if ((w.canId & kErrFlag) != 0) return (w.canId & kErrBusOff) != 0 ? CanIo::busOff : CanIo::ignored;
-  if ((w.canId & kRtrFlag) != 0) return CanIo::ignored;
+  if ((w.canId & kErrFlag) != 0) return (w.canId & kErrBusOff) != 0 ? CanIo::kBusOff : CanIo::kIgnored;
+  if ((w.canId & kRtrFlag) != 0) return CanIo::kIgnored;
   CanFrame f;
   f.extended = (w.canId & kEffFlag) != 0;
   f.id = f.extended ? (w.canId & kEffMask) : (w.canId & kSffMask);
@@ -100,7 +100,7 @@ CanIo toCanFrame(const WireFrame& w, CanFrame& out) noexcept {
   f.data.fill(0);
   std::copy_n(w.data.begin(), f.dlc, f.data.begin());
   out = f;
-  return CanIo::ok;
+  return CanIo::kOk;
 }
 
 WireFrame fromCanFrame(const CanFrame& frame) noexcept {

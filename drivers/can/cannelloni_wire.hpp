@@ -43,16 +43,16 @@ struct WireFrame {
 };
 
 enum class DecodeError : std::uint8_t {
-  none,
-  tooShort,       ///< shorter than the header
-  tooLong,        ///< longer than kMaxDatagram
-  badVersion,     ///< not format version 2
-  badOpCode,      ///< not DATA (ACK/NACK belong to cannelloni's SCTP mode)
-  tooManyFrames,  ///< count beyond kMaxFrames
-  canFd,          ///< a CAN FD frame (len bit 7): this bus is classic CAN
-  badLength,      ///< a classic frame's len beyond 8
-  truncated,      ///< fewer bytes than count frames need
-  trailingBytes,  ///< bytes left after count frames
+  kNone,
+  kTooShort,       ///< shorter than the header
+  kTooLong,        ///< longer than kMaxDatagram
+  kBadVersion,     ///< not format version 2
+  kBadOpCode,      ///< not DATA (ACK/NACK belong to cannelloni's SCTP mode)
+  kTooManyFrames,  ///< count beyond kMaxFrames
+  kCanFd,          ///< a CAN FD frame (len bit 7): this bus is classic CAN
+  kBadLength,      ///< a classic frame's len beyond 8
+  kTruncated,      ///< fewer bytes than count frames need
+  kTrailingBytes,  ///< bytes left after count frames
 };
 const char* toString(DecodeError e) noexcept;
 
@@ -64,7 +64,7 @@ struct Header {
 };
 
 /// Decodes a whole datagram into `frames` (which must hold kMaxFrames); on anything but
-/// DecodeError::none nothing of it may be used. `count` is header.count on success.
+/// DecodeError::kNone nothing of it may be used. `count` is header.count on success.
 DecodeError decode(std::span<const std::uint8_t> datagram, Header& header, std::span<WireFrame> frames) noexcept;
 /// Encodes a DATA datagram; returns its size, or 0 when `out` is too small or a frame's
 /// len is beyond 8 (nothing usable written).

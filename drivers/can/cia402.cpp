@@ -6,27 +6,27 @@ namespace isc::drivers::cia402 {
 
 State decodeStatusword(std::uint16_t sw) noexcept {
   // CiA 402 table 30: x = don't care.
-  if ((sw & 0x004F) == 0x0000) return State::notReadyToSwitchOn;
-  if ((sw & 0x004F) == 0x0040) return State::switchOnDisabled;
-  if ((sw & 0x006F) == 0x0021) return State::readyToSwitchOn;
-  if ((sw & 0x006F) == 0x0023) return State::switchedOn;
-  if ((sw & 0x006F) == 0x0027) return State::operationEnabled;
-  if ((sw & 0x006F) == 0x0007) return State::quickStopActive;
-  if ((sw & 0x004F) == 0x000F) return State::faultReactionActive;
-  if ((sw & 0x004F) == 0x0008) return State::fault;
-  return State::notReadyToSwitchOn;  // reserved combinations: treat as not ready
+  if ((sw & 0x004F) == 0x0000) return State::kNotReadyToSwitchOn;
+  if ((sw & 0x004F) == 0x0040) return State::kSwitchOnDisabled;
+  if ((sw & 0x006F) == 0x0021) return State::kReadyToSwitchOn;
+  if ((sw & 0x006F) == 0x0023) return State::kSwitchedOn;
+  if ((sw & 0x006F) == 0x0027) return State::kOperationEnabled;
+  if ((sw & 0x006F) == 0x0007) return State::kQuickStopActive;
+  if ((sw & 0x004F) == 0x000F) return State::kFaultReactionActive;
+  if ((sw & 0x004F) == 0x0008) return State::kFault;
+  return State::kNotReadyToSwitchOn;  // reserved combinations: treat as not ready
 }
 
 std::uint16_t statuswordOf(State state) noexcept {
   switch (state) {
-    case State::notReadyToSwitchOn: return 0x0000;
-    case State::switchOnDisabled: return 0x0040;
-    case State::readyToSwitchOn: return 0x0031;
-    case State::switchedOn: return 0x0033;
-    case State::operationEnabled: return 0x0037;
-    case State::quickStopActive: return 0x0017;
-    case State::faultReactionActive: return 0x001F;
-    case State::fault: return 0x0018;
+    case State::kNotReadyToSwitchOn: return 0x0000;
+    case State::kSwitchOnDisabled: return 0x0040;
+    case State::kReadyToSwitchOn: return 0x0031;
+    case State::kSwitchedOn: return 0x0033;
+    case State::kOperationEnabled: return 0x0037;
+    case State::kQuickStopActive: return 0x0017;
+    case State::kFaultReactionActive: return 0x001F;
+    case State::kFault: return 0x0018;
   }
   return 0x0000;
 }

@@ -38,14 +38,14 @@ enum NmtState : std::uint8_t {
 
 /// The CiA 402 power drive state machine.
 enum class State : std::uint8_t {
-  notReadyToSwitchOn,
-  switchOnDisabled,
-  readyToSwitchOn,
-  switchedOn,
-  operationEnabled,
-  quickStopActive,
-  faultReactionActive,
-  fault,
+  kNotReadyToSwitchOn,
+  kSwitchOnDisabled,
+  kReadyToSwitchOn,
+  kSwitchedOn,
+  kOperationEnabled,
+  kQuickStopActive,
+  kFaultReactionActive,
+  kFault,
 };
 
 State decodeStatusword(std::uint16_t statusword) noexcept;

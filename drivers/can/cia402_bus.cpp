@@ -61,9 +61,9 @@ bool Cia402Bus::toCounts(std::size_t j, double q, std::int32_t& counts) const no
 
 bool Cia402Bus::sendFrame(const CanFrame& frame) noexcept {
   const CanIo r = transport_.send(frame);
-  if (r != CanIo::ok) {
+  if (r != CanIo::kOk) {
     ++counters_.sendErrors;
-    if (r == CanIo::busOff && !busOff_) {
+    if (r == CanIo::kBusOff && !busOff_) {
       busOff_ = true;
       ++counters_.busOffEvents;
     }
@@ -87,7 +87,7 @@ hal::DriveResult Cia402Bus::start() noexcept {
     ok = sendFrame(cia402::makeNmt(cia402::kNmtStart, config_.nodeIds[j])) && ok;
     ++counters_.nmtStartsSent;
   }
-  return ok ? hal::DriveResult::ok : hal::DriveResult::ioError;
+  return ok ? hal::DriveResult::kOk : hal::DriveResult::kIoError;
 }
 
 int Cia402Bus::indexOf(std::uint32_t cobId, std::uint32_t base) const noexcept {
@@ -170,18 +170,18 @@ hal::JointDriveState Cia402Bus::read() noexcept {
   for (int i = 0; i < config_.maxFramesPerTick; ++i) {
     CanFrame f;
     const CanIo r = transport_.receive(f);
-    if (r == CanIo::ok) {
+    if (r == CanIo::kOk) {
       busOff_ = false;  // frames arrive again: the controller is back on the bus
       ++counters_.framesReceived;
       handle(f, now);
-    } else if (r == CanIo::ignored) {
+    } else if (r == CanIo::kIgnored) {
       ++counters_.ignoredFrames;  // a remote request or an error frame: read on, it hides no data frame
-    } else if (r == CanIo::busOff) {
+    } else if (r == CanIo::kBusOff) {
       if (!busOff_) ++counters_.busOffEvents;
       busOff_ = true;
       break;
     } else {
-      if (r == CanIo::error) ++counters_.receiveErrors;
+      if (r == CanIo::kError) ++counters_.receiveErrors;
       break;
     }
   }
@@ -199,22 +199,22 @@ hal::JointDriveState Cia402Bus::read() noexcept {
     s.position[i] = toRad(j, n.actualCounts);
     s.velocity[i] = n.velocity;
     if (!up) {
-      s.status[j] = hal::DriveStatus::linkLost;
-    } else if (n.emcyFault || n.consumerRefused || n.state == State::fault || n.state == State::faultReactionActive) {
-      s.status[j] = hal::DriveStatus::fault;
-    } else if (n.state == State::operationEnabled) {
-      s.status[j] = hal::DriveStatus::enabled;
-    } else if (n.state == State::quickStopActive) {
-      s.status[j] = hal::DriveStatus::quickStop;
+      s.status[j] = hal::DriveStatus::kLinkLost;
+    } else if (n.emcyFault || n.consumerRefused || n.state == State::kFault || n.state == State::kFaultReactionActive) {
+      s.status[j] = hal::DriveStatus::kFault;
+    } else if (n.state == State::kOperationEnabled) {
+      s.status[j] = hal::DriveStatus::kEnabled;
+    } else if (n.state == State::kQuickStopActive) {
+      s.status[j] = hal::DriveStatus::kQuickStop;
     } else {
-      s.status[j] = hal::DriveStatus::disabled;
+      s.status[j] = hal::DriveStatus::kDisabled;
     }
   }
   return s;
 }
 
 std::uint16_t Cia402Bus::controlwordFor(Node& n) noexcept {
-  const bool inFault = n.state == State::fault || n.state == State::faultReactionActive;
+  const bool inFault = n.state == State::kFault || n.state == State::kFaultReactionActive;
   if (n.faultResetPending) {
     if (inFault) return (n.lastControlword & cw::kFaultReset) != 0 ? cw::kDisableVoltage : cw::kFaultReset;
     n.faultResetPending = false;
@@ -223,17 +223,17 @@ std::uint16_t Cia402Bus::controlwordFor(Node& n) noexcept {
   }
   if (inFault || n.emcyFault) return cw::kDisableVoltage;
   switch (mode_) {
-    case Mode::enable:
+    case Mode::kEnable:
       switch (n.state) {
-        case State::switchOnDisabled: return cw::kShutdown;
-        case State::readyToSwitchOn: return cw::kSwitchOn;
-        case State::switchedOn:
-        case State::operationEnabled: return cw::kEnableOperation;
+        case State::kSwitchOnDisabled: return cw::kShutdown;
+        case State::kReadyToSwitchOn: return cw::kSwitchOn;
+        case State::kSwitchedOn:
+        case State::kOperationEnabled: return cw::kEnableOperation;
         default: return cw::kDisableVoltage;  // quick stop active, not ready: pass through switch-on disabled
       }
-    case Mode::quickStop: return cw::kQuickStop;
+    case Mode::kQuickStop: return cw::kQuickStop;
     // Disable is power off (switch-on disabled), from any state: a category 1 stop ends there.
-    case Mode::disable: return cw::kDisableVoltage;
+    case Mode::kDisable: return cw::kDisableVoltage;
   }
   return cw::kDisableVoltage;
 }
@@ -241,14 +241,14 @@ std::uint16_t Cia402Bus::controlwordFor(Node& n) noexcept {
 hal::DriveResult Cia402Bus::writePositionTargets(const JointVector& target) noexcept {
   std::array<std::int32_t, hal::kJointsPerArm> counts{};
   for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
-    if (!toCounts(j, target[static_cast<Eigen::Index>(j)], counts[j])) return hal::DriveResult::rejected;
+    if (!toCounts(j, target[static_cast<Eigen::Index>(j)], counts[j])) return hal::DriveResult::kRejected;
   }
   bool ok = true;
   for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
     Node& n = nodes_[j];
     const std::uint16_t c = controlwordFor(n);
     // Until the drive follows, command where it is, so enabling never jumps.
-    const std::int32_t t = n.state == State::operationEnabled ? counts[j] : n.actualCounts;
+    const std::int32_t t = n.state == State::kOperationEnabled ? counts[j] : n.actualCounts;
     ok = sendFrame(cia402::makeRpdo1(config_.nodeIds[j], {c, t})) && ok;
     n.lastControlword = c;
   }
@@ -262,30 +262,30 @@ hal::DriveResult Cia402Bus::writePositionTargets(const JointVector& target) noex
       lastHostHeartbeat_ = now;
     }
   }
-  return ok ? hal::DriveResult::ok : hal::DriveResult::ioError;
+  return ok ? hal::DriveResult::kOk : hal::DriveResult::kIoError;
 }
 
 hal::DriveResult Cia402Bus::enable() noexcept {
-  mode_ = Mode::enable;
-  return hal::DriveResult::ok;
+  mode_ = Mode::kEnable;
+  return hal::DriveResult::kOk;
 }
 
 hal::DriveResult Cia402Bus::disable() noexcept {
-  mode_ = Mode::disable;
-  return hal::DriveResult::ok;
+  mode_ = Mode::kDisable;
+  return hal::DriveResult::kOk;
 }
 
 hal::DriveResult Cia402Bus::quickStop() noexcept {
-  mode_ = Mode::quickStop;
-  return hal::DriveResult::ok;
+  mode_ = Mode::kQuickStop;
+  return hal::DriveResult::kOk;
 }
 
 hal::DriveResult Cia402Bus::faultReset() noexcept {
-  mode_ = Mode::disable;
+  mode_ = Mode::kDisable;
   for (Node& n : nodes_) {
-    if (n.emcyFault || n.state == State::fault || n.state == State::faultReactionActive) n.faultResetPending = true;
+    if (n.emcyFault || n.state == State::kFault || n.state == State::kFaultReactionActive) n.faultResetPending = true;
   }
-  return hal::DriveResult::ok;
+  return hal::DriveResult::kOk;
 }
 
 }  // namespace isc::drivers

@@ -83,9 +83,9 @@ class Cia402Bus final : public hal::JointDrives {
   bool toCounts(std::size_t joint, double q, std::int32_t& counts) const noexcept;
 
  private:
-  enum class Mode : std::uint8_t { disable, enable, quickStop };
+  enum class Mode : std::uint8_t { kDisable, kEnable, kQuickStop };
   struct Node {
-    cia402::State state = cia402::State::notReadyToSwitchOn;
+    cia402::State state = cia402::State::kNotReadyToSwitchOn;
     bool haveTpdo = false;
     bool heartbeatSeen = false;
     bool operational = false;
@@ -112,7 +112,7 @@ class Cia402Bus final : public hal::JointDrives {
   CanTransport& transport_;
   const hal::Clock& clock_;
   std::array<Node, hal::kJointsPerArm> nodes_{};
-  Mode mode_ = Mode::disable;
+  Mode mode_ = Mode::kDisable;
   bool busOff_ = false;
   double lastHostHeartbeat_ = -1e9;
   Cia402BusCounters counters_{};

@@ -17,14 +17,14 @@
 namespace isc::drivers {
 
 CanIo fromKernelFrame(const can_frame& k, std::size_t bytesRead, CanFrame& out) noexcept {
-  if (bytesRead != sizeof(can_frame)) return CanIo::ignored;
-  if ((k.can_id & CAN_ERR_FLAG) != 0) return (k.can_id & CAN_ERR_BUSOFF) != 0 ? CanIo::busOff : CanIo::ignored;
-  if ((k.can_id & CAN_RTR_FLAG) != 0) return CanIo::ignored;
+  if (bytesRead != sizeof(can_frame)) return CanIo::kIgnored;
+  if ((k.can_id & CAN_ERR_FLAG) != 0) return (k.can_id & CAN_ERR_BUSOFF) != 0 ? CanIo::kBusOff : CanIo::kIgnored;
+  if ((k.can_id & CAN_RTR_FLAG) != 0) return CanIo::kIgnored;
   out.extended = (k.can_id & CAN_EFF_FLAG) != 0;
   out.id = out.extended ? (k.can_id & CAN_EFF_MASK) : (k.can_id & CAN_SFF_MASK);
   out.dlc = k.can_dlc > 8 ? 8 : k.can_dlc;
   std::memcpy(out.data.data(), k.data, 8);
-  return CanIo::ok;
+  return CanIo::kOk;
 }
 
 can_frame toKernelFrame(const CanFrame& frame) noexcept {
@@ -88,17 +88,17 @@ SocketCanTransport::~SocketCanTransport() {
 CanIo SocketCanTransport::send(const CanFrame& frame) noexcept {
   const can_frame k = toKernelFrame(frame);
   const ssize_t n = ::write(fd_, &k, sizeof(k));
-  if (n == static_cast<ssize_t>(sizeof(k))) return CanIo::ok;
-  if (n < 0 && (errno == EAGAIN || errno == ENOBUFS)) return CanIo::wouldBlock;
-  return n < 0 && errno == ENETDOWN ? CanIo::busOff : CanIo::error;  // a bus-off controller takes the link down
+  if (n == static_cast<ssize_t>(sizeof(k))) return CanIo::kOk;
+  if (n < 0 && (errno == EAGAIN || errno == ENOBUFS)) return CanIo::kWouldBlock;
+  return n < 0 && errno == ENETDOWN ? CanIo::kBusOff : CanIo::kError;  // a bus-off controller takes the link down
 }
 
 CanIo SocketCanTransport::receive(CanFrame& frame) noexcept {
   can_frame k{};
   const ssize_t n = ::read(fd_, &k, sizeof(k));
   if (n < 0) {
-    if (errno == EAGAIN || errno == EWOULDBLOCK) return CanIo::wouldBlock;
-    return errno == ENETDOWN ? CanIo::busOff : CanIo::error;
+    if (errno == EAGAIN || errno == EWOULDBLOCK) return CanIo::kWouldBlock;
+    return errno == ENETDOWN ? CanIo::kBusOff : CanIo::kError;
   }
   return fromKernelFrame(k, static_cast<std::size_t>(n), frame);
 }

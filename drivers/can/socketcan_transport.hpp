@@ -2,8 +2,8 @@
 // CanTransport over a Linux SocketCAN raw socket (PF_CAN, CAN_RAW), non-blocking. The
 // kernel filters what reaches us (CAN_RAW_FILTER: the EMCY, TPDO1 and heartbeat COB-IDs
 // of the bus's nodes) and reports controller problems as error frames
-// (CAN_RAW_ERR_FILTER): bus-off becomes CanIo::busOff, every other error frame and any
-// remote request CanIo::ignored, so neither ends a tick's reading.
+// (CAN_RAW_ERR_FILTER): bus-off becomes CanIo::kBusOff, every other error frame and any
+// remote request CanIo::kIgnored, so neither ends a tick's reading.
 #include <linux/can.h>
 
 #include <cstdint>

@@ -28,22 +28,22 @@ CanIo UdpCanTransport::send(const CanFrame& frame) noexcept {
   const std::size_t n = cannelloni::encode(sendSequence_, std::span(&wire, 1), out);
   if (n == 0) {
     ++counters_.sendErrors;
-    return CanIo::error;
+    return CanIo::kError;
   }
   if (!socket_.sendTo(peer_, out.data(), n)) {
     const int err = errno;
     ++counters_.sendErrors;
-    return (err == EAGAIN || err == EWOULDBLOCK || err == ENOBUFS) ? CanIo::wouldBlock : CanIo::error;
+    return (err == EAGAIN || err == EWOULDBLOCK || err == ENOBUFS) ? CanIo::kWouldBlock : CanIo::kError;
   }
   ++sendSequence_;
   ++counters_.datagramsSent;
-  return CanIo::ok;
+  return CanIo::kOk;
 }
 
 CanIo UdpCanTransport::hand(CanFrame& frame) noexcept {
   const CanIo r = cannelloni::toCanFrame(frames_[next_++], frame);
   ++counters_.framesReceived;
-  if (r == CanIo::ignored) ++counters_.ignoredFrames;
+  if (r == CanIo::kIgnored) ++counters_.ignoredFrames;
   return r;
 }
 
@@ -52,24 +52,24 @@ CanIo UdpCanTransport::receive(CanFrame& frame) noexcept {
   std::size_t size = 0;
   sockaddr_in from{};
   const UdpSocket::Receive r = socket_.receive(buffer_.data(), buffer_.size(), size, from);
-  if (r == UdpSocket::Receive::empty) return CanIo::wouldBlock;
-  if (r == UdpSocket::Receive::error) {
+  if (r == UdpSocket::Receive::kEmpty) return CanIo::kWouldBlock;
+  if (r == UdpSocket::Receive::kError) {
     ++counters_.receiveErrors;
-    return CanIo::error;
+    return CanIo::kError;
   }
   ++counters_.datagramsReceived;
   if (!sameEndpoint(from, peer_)) {
     ++counters_.wrongPeer;
-    return CanIo::ignored;
+    return CanIo::kIgnored;
   }
   cannelloni::Header h;
   const cannelloni::DecodeError e =
-      size > cannelloni::kMaxDatagram ? cannelloni::DecodeError::tooLong
+      size > cannelloni::kMaxDatagram ? cannelloni::DecodeError::kTooLong
                                       : cannelloni::decode(std::span(buffer_.data(), size), h, frames_);
-  if (e != cannelloni::DecodeError::none) {
+  if (e != cannelloni::DecodeError::kNone) {
     ++counters_.malformed;
     counters_.lastError = e;
-    return CanIo::ignored;
+    return CanIo::kIgnored;
   }
   const double now = clock_.now();
   if (haveSequence_) {
@@ -77,7 +77,7 @@ CanIo UdpCanTransport::receive(CanFrame& frame) noexcept {
       const auto ahead = static_cast<std::uint8_t>(h.sequence - lastSequence_);
       if (ahead == 0 || ahead > config_.sequenceWindow) {
         ++counters_.stale;
-        return CanIo::ignored;
+        return CanIo::kIgnored;
       }
       counters_.missing += ahead - 1u;
     } else {
@@ -90,7 +90,7 @@ CanIo UdpCanTransport::receive(CanFrame& frame) noexcept {
   ++counters_.datagramsAccepted;
   count_ = h.count;
   next_ = 0;
-  if (count_ == 0) return CanIo::ignored;
+  if (count_ == 0) return CanIo::kIgnored;
   return hand(frame);
 }
 

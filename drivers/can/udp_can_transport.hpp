@@ -11,7 +11,7 @@
 // replays and reordered datagrams are dropped — and after `resyncAfter` without an accepted
 // datagram any sequence is taken (a restarted gateway counts from anywhere). The format
 // carries no timestamp: timeliness is the CiA 402 bus's (heartbeat and TPDO timeouts).
-// Remote requests and error frames are reported as CanIo::ignored (bus-off: busOff),
+// Remote requests and error frames are reported as CanIo::kIgnored (bus-off: busOff),
 // as SocketCAN's are.
 #include <array>
 #include <cstdint>
@@ -46,7 +46,7 @@ struct UdpCanCounters {
   std::uint64_t ignoredFrames = 0;      ///< remote requests and error frames
   std::uint64_t sendErrors = 0;
   std::uint64_t receiveErrors = 0;
-  cannelloni::DecodeError lastError = cannelloni::DecodeError::none;
+  cannelloni::DecodeError lastError = cannelloni::DecodeError::kNone;
 };
 
 class UdpCanTransport final : public CanTransport {
@@ -57,7 +57,7 @@ class UdpCanTransport final : public CanTransport {
   /// One datagram per frame, sent at once (the SYNC after the RPDOs keeps its order).
   CanIo send(const CanFrame& frame) noexcept override;
   /// The next frame of the last accepted datagram, or reads one datagram: an invalid or
-  /// empty one is CanIo::ignored (read on), nothing pending CanIo::wouldBlock.
+  /// empty one is CanIo::kIgnored (read on), nothing pending CanIo::kWouldBlock.
   CanIo receive(CanFrame& frame) noexcept override;
 
   const UdpCanCounters& counters() const noexcept { return counters_; }

@@ -42,21 +42,21 @@ void encodeFrame(const FrameSpec& spec, const Header& h, const std::uint8_t* pay
 
 FrameError decodeFrame(const FrameSpec& spec, const std::uint8_t* data, std::size_t size, Header& header,
                        const Key* key) noexcept {
-  if (size != spec.datagramSize(key != nullptr)) return FrameError::badSize;
+  if (size != spec.datagramSize(key != nullptr)) return FrameError::kBadSize;
   le::Reader r(data);
   header.magic = r.u32();
-  if (header.magic != spec.magic) return FrameError::badMagic;
+  if (header.magic != spec.magic) return FrameError::kBadMagic;
   const std::size_t covered = kHeaderSize + spec.payloadSize;
   if (key != nullptr) {
     std::uint8_t expected[kMacSize];
     mac(*key, data, covered, expected);
-    if (sodium_memcmp(expected, data + covered, kMacSize) != 0) return FrameError::badAuth;
+    if (sodium_memcmp(expected, data + covered, kMacSize) != 0) return FrameError::kBadAuth;
   } else {
     le::Reader t(data + covered);
-    if (t.u32() != crc32(data, covered)) return FrameError::badChecksum;
+    if (t.u32() != crc32(data, covered)) return FrameError::kBadChecksum;
   }
   header.version = r.u16();
-  if (header.version != kVersion) return FrameError::badVersion;
+  if (header.version != kVersion) return FrameError::kBadVersion;
   header.type = r.u16();
   header.sequence = r.u64();
   header.timestampNs = r.u64();
@@ -65,9 +65,9 @@ FrameError decodeFrame(const FrameSpec& spec, const std::uint8_t* data, std::siz
   header.session = r.u32();
   header.payloadSize = r.u16();
   header.flags = r.u16();
-  if (header.type != spec.type || header.payloadSize != spec.payloadSize) return FrameError::badType;
-  if (((header.flags & kFlagAuthenticated) != 0) != (key != nullptr)) return FrameError::badAuth;
-  return FrameError::none;
+  if (header.type != spec.type || header.payloadSize != spec.payloadSize) return FrameError::kBadType;
+  if (((header.flags & kFlagAuthenticated) != 0) != (key != nullptr)) return FrameError::kBadAuth;
+  return FrameError::kNone;
 }
 
 }  // namespace isc::drivers::datagram

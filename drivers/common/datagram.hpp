@@ -58,7 +58,7 @@ struct Header {
   std::uint16_t flags = 0;
 };
 
-enum class FrameError : std::uint8_t { none, badSize, badMagic, badChecksum, badVersion, badType, badAuth };
+enum class FrameError : std::uint8_t { kNone, kBadSize, kBadMagic, kBadChecksum, kBadVersion, kBadType, kBadAuth };
 
 /// Writes header (h's sequence, timestamps, session; magic, version, type, size and flags
 /// from spec and key), payload (copied) and trailer into out (spec.datagramSize(key) bytes).

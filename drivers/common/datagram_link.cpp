@@ -13,24 +13,24 @@ namespace isc::drivers {
 
 void countFrameError(datagram::FrameError e, LinkCounters& c) noexcept {
   switch (e) {
-    case datagram::FrameError::badSize: ++c.badSize; break;
-    case datagram::FrameError::badMagic: ++c.badMagic; break;
-    case datagram::FrameError::badChecksum: ++c.badChecksum; break;
-    case datagram::FrameError::badVersion: ++c.badVersion; break;
-    case datagram::FrameError::badType: ++c.badType; break;
-    case datagram::FrameError::badAuth: ++c.badAuth; break;
-    case datagram::FrameError::none: break;
+    case datagram::FrameError::kBadSize: ++c.badSize; break;
+    case datagram::FrameError::kBadMagic: ++c.badMagic; break;
+    case datagram::FrameError::kBadChecksum: ++c.badChecksum; break;
+    case datagram::FrameError::kBadVersion: ++c.badVersion; break;
+    case datagram::FrameError::kBadType: ++c.badType; break;
+    case datagram::FrameError::kBadAuth: ++c.badAuth; break;
+    case datagram::FrameError::kNone: break;
   }
 }
 
 void countVerdict(LinkAcceptor::Verdict v, LinkCounters& c) noexcept {
   switch (v) {
-    case LinkAcceptor::Verdict::accept:
-    case LinkAcceptor::Verdict::acceptFirst: break;
-    case LinkAcceptor::Verdict::acceptResync: ++c.restarts; break;
-    case LinkAcceptor::Verdict::stale: ++c.stale; break;
-    case LinkAcceptor::Verdict::tooFarAhead: ++c.tooFarAhead; break;
-    case LinkAcceptor::Verdict::otherSession: ++c.otherSession; break;
+    case LinkAcceptor::Verdict::kAccept:
+    case LinkAcceptor::Verdict::kAcceptFirst: break;
+    case LinkAcceptor::Verdict::kAcceptResync: ++c.restarts; break;
+    case LinkAcceptor::Verdict::kStale: ++c.stale; break;
+    case LinkAcceptor::Verdict::kTooFarAhead: ++c.tooFarAhead; break;
+    case LinkAcceptor::Verdict::kOtherSession: ++c.otherSession; break;
   }
 }
 

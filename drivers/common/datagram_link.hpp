@@ -110,7 +110,7 @@ class DatagramLink {
       std::size_t size = 0;
       bool fromPeer = false;
       const auto r = take(buffer_.data(), size, fromPeer);
-      if (r != UdpSocket::Receive::datagram) break;
+      if (r != UdpSocket::Receive::kDatagram) break;
       if (offer(buffer_.data(), size, fromPeer, now)) ++fresh;
     }
     settle(fresh, taken >= config_.maxDatagramsPerTick, now);
@@ -125,8 +125,8 @@ class DatagramLink {
   UdpSocket::Receive take(std::uint8_t* out, std::size_t& size, bool& fromPeer) noexcept {
     sockaddr_in from{};
     const auto r = socket_.receive(out, datagram::kMaxDatagramSize, size, from);
-    if (r == UdpSocket::Receive::error) ++counters_.receiveErrors;
-    fromPeer = r == UdpSocket::Receive::datagram && sameEndpoint(from, peer_);
+    if (r == UdpSocket::Receive::kError) ++counters_.receiveErrors;
+    fromPeer = r == UdpSocket::Receive::kDatagram && sameEndpoint(from, peer_);
     return r;
   }
   void settle(int fresh, bool flooded, double now) noexcept {
@@ -153,7 +153,7 @@ class DatagramLink {
     const datagram::Key* key = config_.key ? &*config_.key : nullptr;
     datagram::Header h;
     const datagram::FrameError e = datagram::decodeFrame(rx_, data, size, h, key);
-    if (e != datagram::FrameError::none) {
+    if (e != datagram::FrameError::kNone) {
       countFrameError(e, counters_);
       return false;
     }
@@ -171,7 +171,7 @@ class DatagramLink {
     const LinkAcceptor::Verdict v = acceptor_.offer(h.session, h.sequence, now);
     countVerdict(v, counters_);
     if (!LinkAcceptor::accepted(v)) return false;
-    if (v == LinkAcceptor::Verdict::accept) counters_.missing += h.sequence - previous - 1;  // at most maxJump − 1
+    if (v == LinkAcceptor::Verdict::kAccept) counters_.missing += h.sequence - previous - 1;  // at most maxJump − 1
     latest_ = p;
     peerTimestampNs_ = h.timestampNs;
     peerReceivedAt_ = now;

@@ -18,12 +18,12 @@ namespace isc::drivers {
 class LinkAcceptor {
  public:
   enum class Verdict : std::uint8_t {
-    accept,          ///< next in the current session
-    acceptFirst,     ///< the first datagram ever
-    acceptResync,    ///< after a silence: a new session (restart) or a jump in the same one
-    stale,           ///< same session, not newer than the last accepted
-    tooFarAhead,     ///< same session, more than maxJump ahead
-    otherSession,    ///< another session while the current one is alive
+    kAccept,          ///< next in the current session
+    kAcceptFirst,     ///< the first datagram ever
+    kAcceptResync,    ///< after a silence: a new session (restart) or a jump in the same one
+    kStale,           ///< same session, not newer than the last accepted
+    kTooFarAhead,     ///< same session, more than maxJump ahead
+    kOtherSession,    ///< another session while the current one is alive
   };
 
   LinkAcceptor(double linkTimeout, std::uint64_t maxJump) noexcept : timeout_(linkTimeout), maxJump_(maxJump) {}
@@ -32,7 +32,7 @@ class LinkAcceptor {
   /// it as the newest accepted when it is one of the accept verdicts.
   Verdict offer(std::uint32_t session, std::uint64_t sequence, double now) noexcept {
     const Verdict v = judge(session, sequence, now);
-    if (v == Verdict::accept || v == Verdict::acceptFirst || v == Verdict::acceptResync) {
+    if (v == Verdict::kAccept || v == Verdict::kAcceptFirst || v == Verdict::kAcceptResync) {
       session_ = session;
       last_ = sequence;
       lastAccept_ = now;
@@ -42,7 +42,7 @@ class LinkAcceptor {
   }
 
   static bool accepted(Verdict v) noexcept {
-    return v == Verdict::accept || v == Verdict::acceptFirst || v == Verdict::acceptResync;
+    return v == Verdict::kAccept || v == Verdict::kAcceptFirst || v == Verdict::kAcceptResync;
   }
 
   bool any() const noexcept { return any_; }
@@ -54,12 +54,12 @@ class LinkAcceptor {
 
  private:
   Verdict judge(std::uint32_t session, std::uint64_t sequence, double now) const noexcept {
-    if (!any_) return Verdict::acceptFirst;
-    if (now - lastAccept_ > timeout_) return Verdict::acceptResync;
-    if (session != session_) return Verdict::otherSession;
-    if (sequence <= last_) return Verdict::stale;
-    if (sequence - last_ > maxJump_) return Verdict::tooFarAhead;
-    return Verdict::accept;
+    if (!any_) return Verdict::kAcceptFirst;
+    if (now - lastAccept_ > timeout_) return Verdict::kAcceptResync;
+    if (session != session_) return Verdict::kOtherSession;
+    if (sequence <= last_) return Verdict::kStale;
+    if (sequence - last_ > maxJump_) return Verdict::kTooFarAhead;
+    return Verdict::kAccept;
   }
 
   double timeout_;

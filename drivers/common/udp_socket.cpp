@@ -59,9 +59,9 @@ UdpSocket::Receive UdpSocket::receive(std::uint8_t* buffer, std::size_t capacity
   socklen_t len = sizeof(from);
   const ssize_t n =
       ::recvfrom(fd_, buffer, capacity, MSG_TRUNC | MSG_DONTWAIT, reinterpret_cast<sockaddr*>(&from), &len);
-  if (n < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? Receive::empty : Receive::error;
+  if (n < 0) return (errno == EAGAIN || errno == EWOULDBLOCK) ? Receive::kEmpty : Receive::kError;
   size = static_cast<std::size_t>(n);
-  return Receive::datagram;
+  return Receive::kDatagram;
 }
 
 bool UdpSocket::sendTo(const sockaddr_in& to, const std::uint8_t* data, std::size_t size) noexcept {

@@ -24,7 +24,7 @@ class UdpSocket {
 
   std::uint16_t localPort() const noexcept { return port_; }
 
-  enum class Receive : std::uint8_t { datagram, empty, error };
+  enum class Receive : std::uint8_t { kDatagram, kEmpty, kError };
   /// One recvfrom(MSG_TRUNC): size is the datagram's real length, even when larger
   /// than capacity (then only capacity bytes are in buffer).
   Receive receive(std::uint8_t* buffer, std::size_t capacity, std::size_t& size, sockaddr_in& from) noexcept;

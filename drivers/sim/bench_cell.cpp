@@ -19,14 +19,14 @@ using drivers::cia402::State;
 
 const char* stateName(State s) noexcept {
   switch (s) {
-    case State::notReadyToSwitchOn: return "not_ready_to_switch_on";
-    case State::switchOnDisabled: return "switch_on_disabled";
-    case State::readyToSwitchOn: return "ready_to_switch_on";
-    case State::switchedOn: return "switched_on";
-    case State::operationEnabled: return "operation_enabled";
-    case State::quickStopActive: return "quick_stop_active";
-    case State::faultReactionActive: return "fault_reaction_active";
-    case State::fault: return "fault";
+    case State::kNotReadyToSwitchOn: return "not_ready_to_switch_on";
+    case State::kSwitchOnDisabled: return "switch_on_disabled";
+    case State::kReadyToSwitchOn: return "ready_to_switch_on";
+    case State::kSwitchedOn: return "switched_on";
+    case State::kOperationEnabled: return "operation_enabled";
+    case State::kQuickStopActive: return "quick_stop_active";
+    case State::kFaultReactionActive: return "fault_reaction_active";
+    case State::kFault: return "fault";
   }
   return "unknown";
 }
@@ -34,11 +34,11 @@ const char* stateName(State s) noexcept {
 /// The joint UDP bridge's four states in CiA 402's words, so both buses read alike.
 const char* statusName(hal::DriveStatus s) noexcept {
   switch (s) {
-    case hal::DriveStatus::disabled: return "switch_on_disabled";
-    case hal::DriveStatus::enabled: return "operation_enabled";
-    case hal::DriveStatus::quickStop: return "quick_stop_active";
-    case hal::DriveStatus::fault: return "fault";
-    case hal::DriveStatus::linkLost: return "link_lost";
+    case hal::DriveStatus::kDisabled: return "switch_on_disabled";
+    case hal::DriveStatus::kEnabled: return "operation_enabled";
+    case hal::DriveStatus::kQuickStop: return "quick_stop_active";
+    case hal::DriveStatus::kFault: return "fault";
+    case hal::DriveStatus::kLinkLost: return "link_lost";
   }
   return "unknown";
 }
@@ -60,9 +60,9 @@ void toArray(const Pose& pose, isc_vision_pose& out) {
 
 int quality(hal::PoseQuality q) {
   switch (q) {
-    case hal::PoseQuality::ok: return ISC_VISION_OK;
-    case hal::PoseQuality::degraded: return ISC_VISION_DEGRADED;
-    case hal::PoseQuality::lost: return ISC_VISION_LOST;
+    case hal::PoseQuality::kOk: return ISC_VISION_OK;
+    case hal::PoseQuality::kDegraded: return ISC_VISION_DEGRADED;
+    case hal::PoseQuality::kLost: return ISC_VISION_LOST;
   }
   return ISC_VISION_LOST;
 }
@@ -71,15 +71,15 @@ int quality(hal::PoseQuality q) {
 
 const char* toString(BenchFaultKind kind) noexcept {
   switch (kind) {
-    case BenchFaultKind::hapticLinkLoss: return "haptic_link_loss";
-    case BenchFaultKind::driveFault: return "drive_fault";
-    case BenchFaultKind::visionDropout: return "vision_dropout";
-    case BenchFaultKind::heartbeatLoss: return "heartbeat_loss";
-    case BenchFaultKind::estop: return "estop";
-    case BenchFaultKind::visionFutureTimestamp: return "vision_future_timestamp";
-    case BenchFaultKind::datagramLoss: return "datagram_loss";
-    case BenchFaultKind::hapticDelay: return "haptic_delay";
-    case BenchFaultKind::hapticLoss: return "haptic_loss";
+    case BenchFaultKind::kHapticLinkLoss: return "haptic_link_loss";
+    case BenchFaultKind::kDriveFault: return "drive_fault";
+    case BenchFaultKind::kVisionDropout: return "vision_dropout";
+    case BenchFaultKind::kHeartbeatLoss: return "heartbeat_loss";
+    case BenchFaultKind::kEstop: return "estop";
+    case BenchFaultKind::kVisionFutureTimestamp: return "vision_future_timestamp";
+    case BenchFaultKind::kDatagramLoss: return "datagram_loss";
+    case BenchFaultKind::kHapticDelay: return "haptic_delay";
+    case BenchFaultKind::kHapticLoss: return "haptic_loss";
   }
   return "unknown";
 }
@@ -98,7 +98,7 @@ struct BenchCell::CanSide final : CanFrameSink {
       if (udp != nullptr) udp->skipSequence();  // lost on the wire: the host sees the gap
       return;
     }
-    if (transport.send(frame) != drivers::CanIo::ok) ++sendFailures;
+    if (transport.send(frame) != drivers::CanIo::kOk) ++sendFailures;
     ++sent;
   }
   std::unique_ptr<drivers::CanTransport> owned;
@@ -126,7 +126,7 @@ SimCellParameters forcesFromTheGateway(SimCellParameters p) {
 
 std::uint64_t wireSeed(const BenchCellConfig& c) {
   for (const BenchFault& f : c.faults) {
-    if (f.kind == BenchFaultKind::hapticDelay || f.kind == BenchFaultKind::hapticLoss) return f.seed;
+    if (f.kind == BenchFaultKind::kHapticDelay || f.kind == BenchFaultKind::kHapticLoss) return f.seed;
   }
   return c.seed;
 }
@@ -142,8 +142,8 @@ BenchCell::BenchCell(const BenchCellConfig& config, const hal::Clock& clock, dou
       haptic_(config.haptic, clock, config.cell.period, wireSeed(config)),
       rng_(config.seed),
       faultActive_(config.faults.size(), false) {
-  openArm(gripper_, config.gripperArm, SimCell::Arm::gripper, "gripper_arm");
-  openArm(camera_, config.cameraArm, SimCell::Arm::camera, "camera_arm");
+  openArm(gripper_, config.gripperArm, SimCell::Arm::kGripper, "gripper_arm");
+  openArm(camera_, config.cameraArm, SimCell::Arm::kCamera, "camera_arm");
   char err[256] = {};
   const char* group = config.visionGroup.empty() ? nullptr : config.visionGroup.c_str();
   if (!config.sceneTruthShm.empty()) {
@@ -189,7 +189,7 @@ void BenchCell::openArm(ArmEnd& end, const BenchArmConfig& c, SimCell::Arm arm, 
   end.arm = arm;
   end.name = name;
   end.lastState.fill(-1);
-  if (c.bus == BenchArmConfig::Bus::jointUdp) {
+  if (c.bus == BenchArmConfig::Bus::kJointUdp) {
     end.bridge = std::make_unique<JointUdpDriveSimulator>(c.jointUdp, clock_, cell_.drives(arm));
     return;
   }
@@ -240,7 +240,7 @@ bool BenchCell::active(BenchFaultKind kind, double t) const noexcept {
 double BenchCell::lossFraction(double t) const noexcept {
   double loss = 0.0;
   for (const BenchFault& f : config_.faults) {
-    if (f.kind == BenchFaultKind::datagramLoss && t >= f.at && t < f.at + f.duration) loss = std::max(loss, f.loss);
+    if (f.kind == BenchFaultKind::kDatagramLoss && t >= f.at && t < f.at + f.duration) loss = std::max(loss, f.loss);
   }
   return loss;
 }
@@ -249,10 +249,10 @@ void BenchCell::wireCondition(double t, WireCondition& down, WireCondition& up) 
   down = WireCondition{};
   for (const BenchFault& f : config_.faults) {
     if (!(t >= f.at && t < f.at + f.duration)) continue;
-    if (f.kind == BenchFaultKind::hapticDelay) {
+    if (f.kind == BenchFaultKind::kHapticDelay) {
       down.delay = std::max(down.delay, f.delayDown);
       up.delay = std::max(up.delay, f.delayUp);
-    } else if (f.kind == BenchFaultKind::hapticLoss) {
+    } else if (f.kind == BenchFaultKind::kHapticLoss) {
       down.loss = std::max(down.loss, f.loss);
     } else {
       continue;
@@ -283,8 +283,8 @@ bool BenchCell::tick(double t, int steps) {
       faultActive_[i] = on;
     }
   }
-  const bool linkLoss = active(BenchFaultKind::hapticLinkLoss, t);
-  const bool estop = active(BenchFaultKind::estop, t);
+  const bool linkLoss = active(BenchFaultKind::kHapticLinkLoss, t);
+  const bool estop = active(BenchFaultKind::kEstop, t);
   const double loss = lossFraction(t);
   auto lost = [&] { return loss > 0.0 && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < loss; };
 
@@ -303,8 +303,8 @@ bool BenchCell::tick(double t, int steps) {
       for (int i = 0; i < 256; ++i) {  // bounded: a flood is read over several wake-ups
         drivers::CanFrame f;
         const drivers::CanIo r = end->can->transport.receive(f);
-        if (r == drivers::CanIo::wouldBlock || r == drivers::CanIo::error) break;
-        if (r != drivers::CanIo::ok) continue;
+        if (r == drivers::CanIo::kWouldBlock || r == drivers::CanIo::kError) break;
+        if (r != drivers::CanIo::kOk) continue;
         ++end->can->received;
         for (Cia402SimNode& n : end->can->nodes) n.onFrame(f, *end->can);
         // After every frame, stamped when it was read (not at the wake-up's start, which can be
@@ -314,22 +314,22 @@ bool BenchCell::tick(double t, int steps) {
       }
     }
   }
-  if (active(BenchFaultKind::driveFault, t)) {
+  if (active(BenchFaultKind::kDriveFault, t)) {
     if (gripper_.can) {
-      if (gripper_.can->nodes[0].state() != State::fault) gripper_.can->nodes[0].injectFault(0x2310, *gripper_.can);
-    } else if (cell_.drives(SimCell::Arm::gripper).status(0) != hal::DriveStatus::fault) {
-      cell_.drives(SimCell::Arm::gripper).injectFault(0);
+      if (gripper_.can->nodes[0].state() != State::kFault) gripper_.can->nodes[0].injectFault(0x2310, *gripper_.can);
+    } else if (cell_.drives(SimCell::Arm::kGripper).status(0) != hal::DriveStatus::kFault) {
+      cell_.drives(SimCell::Arm::kGripper).injectFault(0);
     }
   }
 
   // 2. The world, `steps` periods.
   SimFaults world;
-  world.visionDropout = active(BenchFaultKind::visionDropout, t);
+  world.visionDropout = active(BenchFaultKind::kVisionDropout, t);
   for (int k = 0; k < steps; ++k) {
     for (ArmEnd* end : {&gripper_, &camera_}) {
       if (!end->can) continue;
       end->can->loss = loss;
-      end->can->dropHeartbeats = active(BenchFaultKind::heartbeatLoss, t);
+      end->can->dropHeartbeats = active(BenchFaultKind::kHeartbeatLoss, t);
       for (Cia402SimNode& n : end->can->nodes) n.advance(dt, *end->can);
       recordNodeStates(*end, t - (steps - 1 - k) * dt);
       cell_.setExternalJoints(end->arm, canJoints(*end));
@@ -370,7 +370,7 @@ bool BenchCell::tick(double t, int steps) {
     (void)haptic_.publish(hs.position, hs.velocity, b, false);
   }
   const hal::VisionReading v = cell_.vision().latest();
-  if (v.status == hal::VisionReadStatus::newSample && !world.visionDropout) {
+  if (v.status == hal::VisionReadStatus::kNewSample && !world.visionDropout) {
     isc_vision_pose cMo{};
     isc_vision_pose cMg{};
     toArray(v.sample.cTo, cMo);
@@ -379,13 +379,13 @@ bool BenchCell::tick(double t, int steps) {
     // as t ahead of it, and the capture time stays on the clock the firmware reads.
     double capture = start_ + v.sample.captureTime + std::max(0.0, t - cell_.time());
     for (const BenchFault& f : config_.faults) {
-      if (f.kind == BenchFaultKind::visionFutureTimestamp && t >= f.at && t < f.at + f.duration) capture += f.offset;
+      if (f.kind == BenchFaultKind::kVisionFutureTimestamp && t >= f.at && t < f.at + f.duration) capture += f.offset;
     }
     if (sceneTruth_ != nullptr) {
       // What the camera sees, when: a vision process of its own tracks and publishes it.
       unsigned present = 0;
-      if (v.sample.cToQuality != hal::PoseQuality::lost) present |= ISC_SCENE_OBJECT;
-      if (v.sample.cTgQuality != hal::PoseQuality::lost) present |= ISC_SCENE_GRIPPER;
+      if (v.sample.cToQuality != hal::PoseQuality::kLost) present |= ISC_SCENE_OBJECT;
+      if (v.sample.cTgQuality != hal::PoseQuality::kLost) present |= ISC_SCENE_GRIPPER;
       if (isc_scene_truth_publish(sceneTruth_, &cMo, &cMg, present, capture) != 0) {
         event(t, "camera", "publish_refused");
       }
@@ -500,7 +500,7 @@ void BenchCell::writeRow(double t) {
       n += std::snprintf(line + n, sizeof line - static_cast<std::size_t>(n), ",%.*f", decimals, v);
     }
   };
-  for (SimCell::Arm arm : {SimCell::Arm::gripper, SimCell::Arm::camera}) {
+  for (SimCell::Arm arm : {SimCell::Arm::kGripper, SimCell::Arm::kCamera}) {
     const JointVector q = cell_.joints(arm);
     for (int j = 0; j < 6; ++j) put(6, q[j]);
   }

@@ -39,7 +39,7 @@ namespace isc::sim {
 
 /// One arm's wire at the device end.
 struct BenchArmConfig {
-  enum class Bus : std::uint8_t { cia402, jointUdp } bus = Bus::jointUdp;
+  enum class Bus : std::uint8_t { kCia402, kJointUdp } bus = Bus::kJointUdp;
   drivers::UdpLinkConfig jointUdp;   ///< bus = jointUdp: the bridge's end (local = the PC's peer)
   bool socketCan = false;            ///< bus = cia402: on a SocketCAN interface (vcan0) instead of UDP
   std::string canInterface = "vcan0";
@@ -51,22 +51,22 @@ struct BenchArmConfig {
 
 /// Faults applied at the device end (a scenario's [[fault]], docs/bench.md).
 enum class BenchFaultKind : std::uint8_t {
-  hapticLinkLoss,         ///< the gateway neither sends nor reads
-  driveFault,             ///< joint 1 of the gripper arm: EMCY 0x2310 then fault (CiA 402), or fault (joint UDP)
-  visionDropout,          ///< the camera publishes nothing
-  heartbeatLoss,          ///< the gripper arm's nodes fall silent (a cut cable: nothing sent, still receiving)
-  estop,                  ///< the device's e-stop button pressed
-  visionFutureTimestamp,  ///< capture times stamped `offset` ahead of the clock
-  datagramLoss,           ///< a fraction `loss` of every datagram the cell sends is dropped
-  hapticDelay,            ///< the haptic link's datagrams held `delayDown` / `delayUp` (+ jitter) on the wire
-  hapticLoss,             ///< a fraction `loss` of the haptic link's datagrams dropped, each way (+ jitter)
+  kHapticLinkLoss,         ///< the gateway neither sends nor reads
+  kDriveFault,             ///< joint 1 of the gripper arm: EMCY 0x2310 then fault (CiA 402), or fault (joint UDP)
+  kVisionDropout,          ///< the camera publishes nothing
+  kHeartbeatLoss,          ///< the gripper arm's nodes fall silent (a cut cable: nothing sent, still receiving)
+  kEstop,                  ///< the device's e-stop button pressed
+  kVisionFutureTimestamp,  ///< capture times stamped `offset` ahead of the clock
+  kDatagramLoss,           ///< a fraction `loss` of every datagram the cell sends is dropped
+  kHapticDelay,            ///< the haptic link's datagrams held `delayDown` / `delayUp` (+ jitter) on the wire
+  kHapticLoss,             ///< a fraction `loss` of the haptic link's datagrams dropped, each way (+ jitter)
 };
 const char* toString(BenchFaultKind kind) noexcept;
 
 struct BenchFault {
   double at = 0.0;        ///< s since isc-cell started
   double duration = 0.0;  ///< s
-  BenchFaultKind kind = BenchFaultKind::visionDropout;
+  BenchFaultKind kind = BenchFaultKind::kVisionDropout;
   double loss = 0.0;      ///< datagramLoss, hapticLoss: fraction in [0, 1]
   double offset = 0.5;    ///< visionFutureTimestamp: s ahead
   double delayUp = 0.0;   ///< hapticDelay: s, device → PC (states)
@@ -134,7 +134,7 @@ class BenchCell {
   struct CanSide;
   struct ArmEnd {
     BenchArmConfig config;
-    SimCell::Arm arm = SimCell::Arm::gripper;
+    SimCell::Arm arm = SimCell::Arm::kGripper;
     std::string name;
     std::unique_ptr<JointUdpDriveSimulator> bridge;
     std::unique_ptr<CanSide> can;

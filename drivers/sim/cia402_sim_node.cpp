@@ -19,7 +19,7 @@ std::int32_t Cia402SimNode::position() const noexcept {
 }
 
 void Cia402SimNode::reboot() noexcept {
-  state_ = State::switchOnDisabled;
+  state_ = State::kSwitchOnDisabled;
   nmt_ = drivers::cia402::kNmtPreOperational;
   bootUpSent_ = false;
   sinceHeartbeat_ = 0.0;
@@ -72,7 +72,7 @@ void Cia402SimNode::onFrame(const drivers::CanFrame& f, CanFrameSink& out) noexc
     pendingTarget_ = pdo.targetPosition;
   } else if (f.id == drivers::cia402::kSyncId) {
     // CSP: the target received before this SYNC becomes active now.
-    latchedTarget_ = state_ == State::operationEnabled ? pendingTarget_ : position();
+    latchedTarget_ = state_ == State::kOperationEnabled ? pendingTarget_ : position();
     send(drivers::cia402::makeTpdo1(params_.nodeId, {drivers::cia402::statuswordOf(state_), position()}), out);
   }
 }
@@ -80,8 +80,8 @@ void Cia402SimNode::onFrame(const drivers::CanFrame& f, CanFrameSink& out) noexc
 void Cia402SimNode::applyControlword(std::uint16_t c) noexcept {
   const bool resetEdge = (c & cw::kFaultReset) != 0 && (lastControlword_ & cw::kFaultReset) == 0;
   lastControlword_ = c;
-  if (state_ == State::fault || state_ == State::faultReactionActive) {
-    if (resetEdge) state_ = State::switchOnDisabled;
+  if (state_ == State::kFault || state_ == State::kFaultReactionActive) {
+    if (resetEdge) state_ = State::kSwitchOnDisabled;
     return;
   }
   const bool disableVoltage = (c & 0x0002) == 0;
@@ -92,48 +92,48 @@ void Cia402SimNode::applyControlword(std::uint16_t c) noexcept {
   const State before = state_;
   transition(disableVoltage, quickStop, shutdown, switchOn, enableOp);
   // No operation while the master's heartbeat is missing: it must be heard again first.
-  if (heartbeatEventActive_ && state_ == State::operationEnabled && before != State::operationEnabled) state_ = before;
+  if (heartbeatEventActive_ && state_ == State::kOperationEnabled && before != State::kOperationEnabled) state_ = before;
 }
 
 void Cia402SimNode::transition(bool disableVoltage, bool quickStop, bool shutdown, bool switchOn,
                                bool enableOp) noexcept {
   switch (state_) {
-    case State::notReadyToSwitchOn: break;
-    case State::switchOnDisabled:
-      if (shutdown) state_ = State::readyToSwitchOn;
+    case State::kNotReadyToSwitchOn: break;
+    case State::kSwitchOnDisabled:
+      if (shutdown) state_ = State::kReadyToSwitchOn;
       break;
-    case State::readyToSwitchOn:
+    case State::kReadyToSwitchOn:
       if (switchOn)
-        state_ = State::switchedOn;
+        state_ = State::kSwitchedOn;
       else if (disableVoltage || quickStop)
-        state_ = State::switchOnDisabled;
+        state_ = State::kSwitchOnDisabled;
       break;
-    case State::switchedOn:
+    case State::kSwitchedOn:
       if (enableOp)
-        state_ = State::operationEnabled;
+        state_ = State::kOperationEnabled;
       else if (shutdown)
-        state_ = State::readyToSwitchOn;
+        state_ = State::kReadyToSwitchOn;
       else if (disableVoltage || quickStop)
-        state_ = State::switchOnDisabled;
+        state_ = State::kSwitchOnDisabled;
       break;
-    case State::operationEnabled:
+    case State::kOperationEnabled:
       if (quickStop)
-        state_ = State::quickStopActive;
+        state_ = State::kQuickStopActive;
       else if (disableVoltage)
-        state_ = State::switchOnDisabled;
+        state_ = State::kSwitchOnDisabled;
       else if (shutdown)
-        state_ = State::readyToSwitchOn;
+        state_ = State::kReadyToSwitchOn;
       else if (switchOn)
-        state_ = State::switchedOn;
+        state_ = State::kSwitchedOn;
       break;
-    case State::quickStopActive:
+    case State::kQuickStopActive:
       if (disableVoltage)
-        state_ = State::switchOnDisabled;
+        state_ = State::kSwitchOnDisabled;
       else if (enableOp)
-        state_ = State::operationEnabled;
+        state_ = State::kOperationEnabled;
       break;
-    case State::faultReactionActive:
-    case State::fault: break;
+    case State::kFaultReactionActive:
+    case State::kFault: break;
   }
 }
 
@@ -153,25 +153,25 @@ void Cia402SimNode::advance(double dt, CanFrameSink& out) noexcept {
       heartbeatEventActive_ = true;
       ++heartbeatEvents_;
       send(drivers::cia402::makeEmcy(params_.nodeId, {drivers::cia402::kEmcyHeartbeatError, 0x11}), out);
-      if (state_ == State::operationEnabled) {
-        state_ = State::quickStopActive;
+      if (state_ == State::kOperationEnabled) {
+        state_ = State::kQuickStopActive;
         latchedTarget_ = position();
         inReaction_ = 0.0;
-      } else if (state_ != State::fault && state_ != State::faultReactionActive) {
-        state_ = State::switchOnDisabled;
+      } else if (state_ != State::kFault && state_ != State::kFaultReactionActive) {
+        state_ = State::kSwitchOnDisabled;
       }
     }
   }
   if (inReaction_ >= 0.0) {
     inReaction_ += dt;
-    if (state_ != State::quickStopActive) {
+    if (state_ != State::kQuickStopActive) {
       inReaction_ = -1.0;
     } else if (inReaction_ >= params_.quickStopTime) {
-      state_ = State::switchOnDisabled;  // the quick stop ramp is over: power off
+      state_ = State::kSwitchOnDisabled;  // the quick stop ramp is over: power off
       inReaction_ = -1.0;
     }
   }
-  if (state_ == State::operationEnabled) {
+  if (state_ == State::kOperationEnabled) {
     const double v =
         std::clamp((latchedTarget_ - position_) / params_.timeConstant, -params_.maxVelocity, params_.maxVelocity);
     position_ += v * dt;
@@ -179,7 +179,7 @@ void Cia402SimNode::advance(double dt, CanFrameSink& out) noexcept {
 }
 
 void Cia402SimNode::injectFault(std::uint16_t errorCode, CanFrameSink& out) noexcept {
-  state_ = State::fault;
+  state_ = State::kFault;
   send(drivers::cia402::makeEmcy(params_.nodeId, {errorCode, 0x01}), out);
 }
 

@@ -63,7 +63,7 @@ class Cia402SimNode {
   }
 
   Cia402SimNodeParams params_;
-  drivers::cia402::State state_ = drivers::cia402::State::switchOnDisabled;
+  drivers::cia402::State state_ = drivers::cia402::State::kSwitchOnDisabled;
   drivers::cia402::NmtState nmt_ = drivers::cia402::kNmtPreOperational;
   double position_ = 0.0;  // counts, kept fractional so slow motion is not lost to rounding
   std::int32_t pendingTarget_ = 0;

@@ -10,18 +10,18 @@ InProcessCanTransport::InProcessCanTransport(std::span<const Cia402SimNodeParams
 }
 
 drivers::CanIo InProcessCanTransport::send(const drivers::CanFrame& frame) noexcept {
-  if (busOff_) return drivers::CanIo::busOff;
+  if (busOff_) return drivers::CanIo::kBusOff;
   for (std::size_t i = 0; i < count_; ++i) nodes_[i].onFrame(frame, *this);
-  return drivers::CanIo::ok;
+  return drivers::CanIo::kOk;
 }
 
 drivers::CanIo InProcessCanTransport::receive(drivers::CanFrame& frame) noexcept {
-  if (busOff_) return drivers::CanIo::busOff;
-  if (size_ == 0) return drivers::CanIo::wouldBlock;
+  if (busOff_) return drivers::CanIo::kBusOff;
+  if (size_ == 0) return drivers::CanIo::kWouldBlock;
   frame = queue_[head_];
   head_ = (head_ + 1) % kQueueCapacity;
   --size_;
-  return drivers::CanIo::ok;
+  return drivers::CanIo::kOk;
 }
 
 void InProcessCanTransport::advance(double dt) noexcept {

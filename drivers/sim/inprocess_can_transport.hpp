@@ -29,7 +29,7 @@ class InProcessCanTransport final : public drivers::CanTransport, private CanFra
   Cia402SimNode& node(std::size_t i) noexcept { return nodes_[i]; }
   std::size_t nodeCount() const noexcept { return count_; }
   void injectFault(std::size_t i, std::uint16_t errorCode) noexcept { nodes_[i].injectFault(errorCode, *this); }
-  /// While set, send() and receive() report drivers::CanIo::busOff.
+  /// While set, send() and receive() report drivers::CanIo::kBusOff.
   void setBusOff(bool off) noexcept { busOff_ = off; }
   std::size_t droppedFrames() const noexcept { return dropped_; }
 

@@ -23,7 +23,7 @@ void JointUdpDriveSimulator::step(double dt) noexcept {
 void JointUdpDriveSimulator::receiveCommands() noexcept {
   // The drive end counts what its drives refused, as a real bridge would log it.
   auto apply = [this](hal::DriveResult r) {
-    if (r != hal::DriveResult::ok) ++refused_;
+    if (r != hal::DriveResult::kOk) ++refused_;
   };
   if (link_.poll()) {
     const w::CommandPayload& c = link_.latest();
@@ -54,7 +54,7 @@ void JointUdpDriveSimulator::sendState() noexcept {
     s.velocity[i] = d.velocity[i];
   }
   for (std::size_t j = 0; j < hal::kJointsPerArm; ++j) {
-    const hal::DriveStatus st = d.status[j] == hal::DriveStatus::linkLost ? hal::DriveStatus::fault : d.status[j];
+    const hal::DriveStatus st = d.status[j] == hal::DriveStatus::kLinkLost ? hal::DriveStatus::kFault : d.status[j];
     s.status[j] = static_cast<std::uint8_t>(st);
   }
   std::array<std::uint8_t, sizeof(w::StatePayload)> bytes{};

@@ -38,7 +38,7 @@ SimCell::SimCell(SimCellParameters parameters, const HandScript& hand)
       gripperQ_(p_.gripperQ0),
       deviceCoupling_(p_.coupling, p_.period, p_.pspm) {
   hal::HapticState s;
-  s.status = hal::HapticLinkStatus::ok;
+  s.status = hal::HapticLinkStatus::kOk;
   s.buttons.deadman = hand_.deadman(0.0);
   haptic_.setState(s);
   nextCapture_ = 0.0;
@@ -158,12 +158,12 @@ void SimCell::stepDevice(const SimFaults& faults, double dt) noexcept {
   state.velocity = ydot_;
   state.timestamp = t + dt;
   state.sequence = ++hapticSequence_;
-  state.status = hal::HapticLinkStatus::ok;
+  state.status = hal::HapticLinkStatus::kOk;
   state.buttons.deadman = hand_.deadman(t + dt);
   sendState(faults, state, t + dt);
   receiveState(t + dt);
   if (faults.hapticLinkLoss || t + dt - stateAccepted_ > p_.linkTimeout + 1e-12) {
-    haptic_.state().status = hal::HapticLinkStatus::linkLost;  // nothing new arrives
+    haptic_.state().status = hal::HapticLinkStatus::kLinkLost;  // nothing new arrives
   }
 }
 
@@ -178,7 +178,7 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
   }
   if (t + 1e-12 < nextCapture_) return;
   nextCapture_ += 1.0 / s.visionRate;
-  const Pose baseToCamera = p_.cameraArmBase * flangePose(*p_.cameraArm, joints(Arm::camera)) * p_.flangeToCamera;
+  const Pose baseToCamera = p_.cameraArmBase * flangePose(*p_.cameraArm, joints(Arm::kCamera)) * p_.flangeToCamera;
   const Pose cameraToBase = baseToCamera.inverse();
   hal::VisionSample sample;
   sample.cTo = cameraToBase * s.baseToObject;
@@ -191,7 +191,7 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
     sample.cTg = measured.cTg;
     sample.cToQuality = measured.cToQuality;
     sample.cTgQuality = measured.cTgQuality;
-    lost_ = sample.cToQuality == hal::PoseQuality::lost || sample.cTgQuality == hal::PoseQuality::lost;
+    lost_ = sample.cToQuality == hal::PoseQuality::kLost || sample.cTgQuality == hal::PoseQuality::kLost;
   } else {
     if (s.visionPositionNoise > 0.0 || s.visionAngleNoise > 0.0) {
       // Six draws per body in a fixed order: a run is reproducible from its seed.
@@ -210,8 +210,8 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
     const bool objectSeen = visible(sample.cTo.p);
     const bool gripperSeen = visible(sample.cTg.p);
     lost_ = !objectSeen || !gripperSeen;
-    sample.cToQuality = objectSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
-    sample.cTgQuality = gripperSeen ? hal::PoseQuality::ok : hal::PoseQuality::lost;
+    sample.cToQuality = objectSeen ? hal::PoseQuality::kOk : hal::PoseQuality::kLost;
+    sample.cTgQuality = gripperSeen ? hal::PoseQuality::kOk : hal::PoseQuality::kLost;
   }
   // checked() keeps latency x rate below the capacity; were it full, the oldest would go.
   if (inFlightCaptured_ - inFlightReleased_ == kVisionInFlight) ++inFlightReleased_;
@@ -220,7 +220,7 @@ void SimCell::stepVision(const SimFaults& faults) noexcept {
 }
 
 void SimCell::setExternalJoints(Arm arm, const JointVector& q) noexcept {
-  if (arm == Arm::gripper) {
+  if (arm == Arm::kGripper) {
     externalGripper_ = true;
     externalGripperQ_ = q;
   } else {
@@ -230,7 +230,7 @@ void SimCell::setExternalJoints(Arm arm, const JointVector& q) noexcept {
 }
 
 JointVector SimCell::joints(Arm arm) const noexcept {
-  if (arm == Arm::gripper) return externalGripper_ ? externalGripperQ_ : gripper_.position();
+  if (arm == Arm::kGripper) return externalGripper_ ? externalGripperQ_ : gripper_.position();
   return externalCamera_ ? externalCameraQ_ : camera_.position();
 }
 
@@ -244,7 +244,7 @@ void SimCell::advance(const SimFaults& faults) noexcept {
   if (!faults.driveFault) driveFaultInjected_ = false;
   gripper_.step(dt);
   camera_.step(dt);
-  gripperQ_ = joints(Arm::gripper);
+  gripperQ_ = joints(Arm::kGripper);
   clock_.advance(dt);
   stepVision(faults);
 }

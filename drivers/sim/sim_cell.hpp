@@ -117,8 +117,8 @@ class SimCell {
   /// link is this cell's own SimJointDrives behind a JointUdpDriveSimulator; an arm on CiA 402
   /// is a set of Cia402SimNodes (their own position loop), whose joints the cell then takes
   /// as the arm's truth for the camera and the tracker (setExternalJoints, before advance()).
-  enum class Arm : std::uint8_t { gripper, camera };
-  SimJointDrives& drives(Arm arm) noexcept { return arm == Arm::gripper ? gripper_ : camera_; }
+  enum class Arm : std::uint8_t { kGripper, kCamera };
+  SimJointDrives& drives(Arm arm) noexcept { return arm == Arm::kGripper ? gripper_ : camera_; }
   void setExternalJoints(Arm arm, const JointVector& q) noexcept;
   /// The arm's true joints (rad): its drives', or the external ones when set.
   JointVector joints(Arm arm) const noexcept;

@@ -12,11 +12,11 @@ class SimHapticDevice final : public hal::HapticDevice {
  public:
   hal::HapticState read() noexcept override { return state_; }
   hal::HapticWriteResult write(const hal::HapticCommand& command) noexcept override {
-    if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
+    if (!command.force.allFinite()) return hal::HapticWriteResult::kRejected;
     lastCommand_ = command;
     if (!command.forcesEnabled) lastCommand_.force.setZero();  // what the device applies
     ++writes_;
-    return hal::HapticWriteResult::ok;
+    return hal::HapticWriteResult::kOk;
   }
 
   void setState(const hal::HapticState& state) noexcept { state_ = state; }

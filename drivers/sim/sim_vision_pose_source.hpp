@@ -13,7 +13,7 @@ class SimVisionPoseSource final : public hal::VisionPoseSource {
     fresh_ = false;
     // Built whole, not default-built then assigned: GCC 12 at -O1 with the sanitizers takes the
     // default-built rotation for uninitialised where this is inlined (-Wmaybe-uninitialized).
-    return hal::VisionReading{fresh ? hal::VisionReadStatus::newSample : hal::VisionReadStatus::noNewSample, sample_};
+    return hal::VisionReading{fresh ? hal::VisionReadStatus::kNewSample : hal::VisionReadStatus::kNoNewSample, sample_};
   }
 
   void publish(const hal::VisionSample& sample) noexcept {

@@ -49,7 +49,7 @@ bool VirtuoseDeviceSimulator::poll() noexcept {
   for (; taken < maxDatagramsPerPoll_; ++taken) {
     std::size_t size = 0;
     bool fromPeer = false;
-    if (link_.take(scratch_.data(), size, fromPeer) != drivers::UdpSocket::Receive::datagram) break;
+    if (link_.take(scratch_.data(), size, fromPeer) != drivers::UdpSocket::Receive::kDatagram) break;
     downLine_.push(scratch_.data(), std::min(size, scratch_.size()), fromPeer, now, down_);
   }
   int fresh = 0;

@@ -59,7 +59,7 @@ hal::HapticState VirtuoseApiDevice::read() noexcept {
   VirtContext c = vc(context_);
   if (virtGetPosition(c, pose) != 0 || virtGetSpeed(c, speed) != 0 || virtGetDeadMan(c, &deadman) != 0 ||
       virtGetEmergencyStop(c, &estop) != 0) {
-    s.status = hal::HapticLinkStatus::linkLost;
+    s.status = hal::HapticLinkStatus::kLinkLost;
     sampleValid_ = false;  // the coupling renders nothing on a sample it does not have
     resynchronise_ = true;
     return s;
@@ -89,15 +89,15 @@ hal::HapticState VirtuoseApiDevice::read() noexcept {
   sampleValid_ = s.position.allFinite();
   deadman_ = s.buttons.deadman && !s.buttons.estop;
   s.sequence = ++reads_;
-  s.status = error != 0 ? hal::HapticLinkStatus::fault : hal::HapticLinkStatus::ok;
+  s.status = error != 0 ? hal::HapticLinkStatus::kFault : hal::HapticLinkStatus::kOk;
   return s;
 }
 
 hal::HapticWriteResult VirtuoseApiDevice::write(const hal::HapticCommand& command) noexcept {
-  if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
+  if (!command.force.allFinite()) return hal::HapticWriteResult::kRejected;
   hal::HapticVector force = command.force;
   if (deviceCoupling_) {
-    if (!command.setPoint.allFinite()) return hal::HapticWriteResult::rejected;
+    if (!command.setPoint.allFinite()) return hal::HapticWriteResult::kRejected;
     const MasterVector y(sampled_[0], sampled_[1], sampled_[2], sampled_[3]);
     // Same process, same tick: the command is always fresh; the sample must be this tick's.
     // The first sample, and the first after a failed read, only resynchronises the damper's
@@ -119,7 +119,7 @@ hal::HapticWriteResult VirtuoseApiDevice::write(const hal::HapticCommand& comman
     wrench[3 + i] = static_cast<float>(std::clamp(tau, -config_.maxTorque, config_.maxTorque));
   }
   wrench[5] = static_cast<float>(std::clamp(force[3], -config_.maxTorque, config_.maxTorque));
-  return virtSetForce(vc(context_), wrench) == 0 ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
+  return virtSetForce(vc(context_), wrench) == 0 ? hal::HapticWriteResult::kOk : hal::HapticWriteResult::kIoError;
 }
 
 }  // namespace isc::drivers

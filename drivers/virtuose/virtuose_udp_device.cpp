@@ -20,7 +20,7 @@ VirtuoseUdpDevice::VirtuoseUdpDevice(const VirtuoseUdpConfig& config, const hal:
     // The device end refuses a datagram out of these ranges (every one, and silently for the
     // operator): refuse the configuration at start-up instead.
     w::CommandPayload probe = couplingPayload(hal::HapticVector::Zero(), false);
-    if (const w::CommandReject r = w::checkCommand(probe); r != w::CommandReject::none) {
+    if (const w::CommandReject r = w::checkCommand(probe); r != w::CommandReject::kNone) {
       throw std::invalid_argument(std::string("VirtuoseUdpDevice: the coupling's parameters are out of the wire's "
                                               "range (") + w::toString(r) + ")");
     }
@@ -57,22 +57,22 @@ hal::HapticState VirtuoseUdpDevice::read() noexcept {
     s.buttons.deadman = (p.buttons & w::kButtonDeadman) != 0;
     s.buttons.estop = (p.buttons & w::kButtonEstop) != 0;
     s.sequence = link_.lastSequence();
-    s.status = p.deviceStatus == w::kDeviceFault ? hal::HapticLinkStatus::fault : hal::HapticLinkStatus::ok;
+    s.status = p.deviceStatus == w::kDeviceFault ? hal::HapticLinkStatus::kFault : hal::HapticLinkStatus::kOk;
     s.roundTripDelay = link_.roundTrip();
   }
-  if (!link_.linkUp()) s.status = hal::HapticLinkStatus::linkLost;
+  if (!link_.linkUp()) s.status = hal::HapticLinkStatus::kLinkLost;
   return s;
 }
 
 hal::HapticWriteResult VirtuoseUdpDevice::write(const hal::HapticCommand& command) noexcept {
-  if (!command.force.allFinite()) return hal::HapticWriteResult::rejected;
+  if (!command.force.allFinite()) return hal::HapticWriteResult::kRejected;
   const bool armed = command.forcesEnabled && link_.linkUp() && (link_.latest().buttons & w::kButtonDeadman) != 0 &&
                      (link_.latest().buttons & w::kButtonEstop) == 0;
   std::array<std::uint8_t, sizeof(w::CommandPayload)> bytes{};
   if (config_.coupling.atDevice) {
-    if (!command.setPoint.allFinite()) return hal::HapticWriteResult::rejected;
+    if (!command.setPoint.allFinite()) return hal::HapticWriteResult::kRejected;
     w::encodeCommand(couplingPayload(command.setPoint, armed), bytes.data());
-    return link_.send(bytes.data()) ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
+    return link_.send(bytes.data()) ? hal::HapticWriteResult::kOk : hal::HapticWriteResult::kIoError;
   }
   w::CommandPayload c{};
   for (int i = 0; i < hal::kHapticDofs; ++i) {
@@ -81,7 +81,7 @@ hal::HapticWriteResult VirtuoseUdpDevice::write(const hal::HapticCommand& comman
   }
   c.flags = armed ? w::kFlagForcesEnabled : 0u;
   w::encodeCommand(c, bytes.data());
-  return link_.send(bytes.data()) ? hal::HapticWriteResult::ok : hal::HapticWriteResult::ioError;
+  return link_.send(bytes.data()) ? hal::HapticWriteResult::kOk : hal::HapticWriteResult::kIoError;
 }
 
 }  // namespace isc::drivers

@@ -44,19 +44,19 @@ void get(le::Reader& r, CommandPayload& c, Field f) noexcept {
 
 const char* toString(CommandReject r) noexcept {
   switch (r) {
-    case CommandReject::none: return "none";
-    case CommandReject::nonFiniteForce: return "non_finite_force";
-    case CommandReject::unknownFlags: return "unknown_flags";
-    case CommandReject::unknownMode: return "unknown_mode";
-    case CommandReject::reservedNotZero: return "reserved_not_zero";
-    case CommandReject::couplingFieldsInForceMode: return "coupling_fields_in_force_mode";
-    case CommandReject::setPoint: return "set_point";
-    case CommandReject::stiffness: return "stiffness";
-    case CommandReject::damping: return "damping";
-    case CommandReject::maxForce: return "max_force";
-    case CommandReject::maxEnergy: return "max_energy";
-    case CommandReject::initialEnergy: return "initial_energy";
-    case CommandReject::count: break;
+    case CommandReject::kNone: return "none";
+    case CommandReject::kNonFiniteForce: return "non_finite_force";
+    case CommandReject::kUnknownFlags: return "unknown_flags";
+    case CommandReject::kUnknownMode: return "unknown_mode";
+    case CommandReject::kReservedNotZero: return "reserved_not_zero";
+    case CommandReject::kCouplingFieldsInForceMode: return "coupling_fields_in_force_mode";
+    case CommandReject::kSetPoint: return "set_point";
+    case CommandReject::kStiffness: return "stiffness";
+    case CommandReject::kDamping: return "damping";
+    case CommandReject::kMaxForce: return "max_force";
+    case CommandReject::kMaxEnergy: return "max_energy";
+    case CommandReject::kInitialEnergy: return "initial_energy";
+    case CommandReject::kCount: break;
   }
   return "unknown";
 }
@@ -102,23 +102,23 @@ void encodeCommand(const CommandPayload& c, std::uint8_t* out) noexcept {
 }
 
 CommandReject checkCommand(const CommandPayload& c) noexcept {
-  if (!allFinite(c, &CommandPayload::force)) return CommandReject::nonFiniteForce;
-  if ((c.flags & ~kFlagForcesEnabled) != 0) return CommandReject::unknownFlags;
-  if (c.mode != kModeForce && c.mode != kModeCoupling) return CommandReject::unknownMode;
-  if (c.reserved[0] != 0 || c.reserved[1] != 0 || c.reserved[2] != 0) return CommandReject::reservedNotZero;
+  if (!allFinite(c, &CommandPayload::force)) return CommandReject::kNonFiniteForce;
+  if ((c.flags & ~kFlagForcesEnabled) != 0) return CommandReject::kUnknownFlags;
+  if (c.mode != kModeForce && c.mode != kModeCoupling) return CommandReject::kUnknownMode;
+  if (c.reserved[0] != 0 || c.reserved[1] != 0 || c.reserved[2] != 0) return CommandReject::kReservedNotZero;
   if (c.mode == kModeForce) {
     // A force-mode sender that fills the coupling's fields is not speaking this format.
     const bool zero = allZero(c, &CommandPayload::setPoint) && allZero(c, &CommandPayload::stiffness) && allZero(c, &CommandPayload::damping) && allZero(c, &CommandPayload::maxForce) &&
                       c.maxEnergy == 0.0 && c.initialEnergy == 0.0;
-    return zero ? CommandReject::none : CommandReject::couplingFieldsInForceMode;
+    return zero ? CommandReject::kNone : CommandReject::kCouplingFieldsInForceMode;
   }
-  if (!allWithin(c, &CommandPayload::setPoint, -kMaxSetPoint, kMaxSetPoint)) return CommandReject::setPoint;
-  if (!allWithin(c, &CommandPayload::stiffness, kMinStiffness, kMaxStiffness)) return CommandReject::stiffness;
-  if (!allWithin(c, &CommandPayload::damping, kMinDamping, kMaxDamping)) return CommandReject::damping;
-  if (!allWithin(c, &CommandPayload::maxForce, kMinMaxForce, kMaxMaxForce)) return CommandReject::maxForce;
-  if (!(c.maxEnergy >= 0.0 && c.maxEnergy <= kMaxEnergy)) return CommandReject::maxEnergy;
-  if (!(c.initialEnergy >= 0.0 && c.initialEnergy <= c.maxEnergy)) return CommandReject::initialEnergy;
-  return CommandReject::none;
+  if (!allWithin(c, &CommandPayload::setPoint, -kMaxSetPoint, kMaxSetPoint)) return CommandReject::kSetPoint;
+  if (!allWithin(c, &CommandPayload::stiffness, kMinStiffness, kMaxStiffness)) return CommandReject::kStiffness;
+  if (!allWithin(c, &CommandPayload::damping, kMinDamping, kMaxDamping)) return CommandReject::kDamping;
+  if (!allWithin(c, &CommandPayload::maxForce, kMinMaxForce, kMaxMaxForce)) return CommandReject::kMaxForce;
+  if (!(c.maxEnergy >= 0.0 && c.maxEnergy <= kMaxMaxEnergy)) return CommandReject::kMaxEnergy;
+  if (!(c.initialEnergy >= 0.0 && c.initialEnergy <= c.maxEnergy)) return CommandReject::kInitialEnergy;
+  return CommandReject::kNone;
 }
 
 bool decodeCommand(const std::uint8_t* in, CommandPayload& c) noexcept {
@@ -133,7 +133,7 @@ bool decodeCommand(const std::uint8_t* in, CommandPayload& c) noexcept {
   get(r, c, &CommandPayload::maxForce);
   c.maxEnergy = r.f64();
   c.initialEnergy = r.f64();
-  return checkCommand(c) == CommandReject::none;
+  return checkCommand(c) == CommandReject::kNone;
 }
 
 std::uint8_t classifyCommand(const std::uint8_t* in) noexcept {

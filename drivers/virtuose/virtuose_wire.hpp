@@ -58,24 +58,24 @@ inline constexpr std::uint32_t kFlagForcesEnabled = 1u << 0;
 inline constexpr double kMinStiffness = 1e-6, kMaxStiffness = 1e5;
 inline constexpr double kMinDamping = 1e-6, kMaxDamping = 1e3;
 inline constexpr double kMinMaxForce = 1e-3, kMaxMaxForce = 100.0;
-inline constexpr double kMaxEnergy = 100.0;
+inline constexpr double kMaxMaxEnergy = 100.0;
 inline constexpr double kMaxSetPoint = 10.0;  ///< |ψ_i| (m, rad)
 
 /// Why a command payload was refused (counted per reason at the device end).
 enum class CommandReject : std::uint8_t {
-  none = 0,
-  nonFiniteForce,
-  unknownFlags,
-  unknownMode,
-  reservedNotZero,
-  couplingFieldsInForceMode,  ///< force mode with any coupling field non-zero
-  setPoint,                   ///< non-finite or beyond kMaxSetPoint
-  stiffness,
-  damping,
-  maxForce,
-  maxEnergy,
-  initialEnergy,              ///< non-finite, negative or above maxEnergy
-  count
+  kNone = 0,
+  kNonFiniteForce,
+  kUnknownFlags,
+  kUnknownMode,
+  kReservedNotZero,
+  kCouplingFieldsInForceMode,  ///< force mode with any coupling field non-zero
+  kSetPoint,                   ///< non-finite or beyond kMaxSetPoint
+  kStiffness,
+  kDamping,
+  kMaxForce,
+  kMaxEnergy,
+  kInitialEnergy,              ///< non-finite, negative or above maxEnergy
+  kCount
 };
 const char* toString(CommandReject r) noexcept;
 

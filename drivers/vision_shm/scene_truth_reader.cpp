@@ -64,16 +64,16 @@ bool SceneTruthReader::reopen() {
 
 SceneTruthReading SceneTruthReader::latest() noexcept {
   ++counters_.reads;
-  const bool haveSample = last_.status != SceneTruthStatus::noSample;
+  const bool haveSample = last_.status != SceneTruthStatus::kNoSample;
   auto result = [&](SceneTruthStatus status) {
     SceneTruthReading r = last_;
-    r.status = (!haveSample && status == SceneTruthStatus::noNewSample) ? SceneTruthStatus::noSample : status;
+    r.status = (!haveSample && status == SceneTruthStatus::kNoNewSample) ? SceneTruthStatus::kNoSample : status;
     return r;
   };
   auto truncated = [this] { return mapping_ && mapping_->segment.truncated(); };
   if (truncated()) {
     ++counters_.truncated;
-    return result(SceneTruthStatus::untrusted);
+    return result(SceneTruthStatus::kUntrusted);
   }
   const std::uint64_t header = record_->header.load(std::memory_order_relaxed);
   st::Words words{};
@@ -81,36 +81,36 @@ SceneTruthReading SceneTruthReader::latest() noexcept {
   const bool consistent = seqlockRead(*record_, words, config_.maxAttempts, attempts);
   if (truncated()) {  // the copy may have read the zero pages put over a truncated mapping
     ++counters_.truncated;
-    return result(SceneTruthStatus::untrusted);
+    return result(SceneTruthStatus::kUntrusted);
   }
   // Created and sized by its writer, not yet stamped (see VisionShmReader::latest).
   if (header == 0 && (!haveSample || reopened_)) {
     ++counters_.notYetWritten;
-    return result(SceneTruthStatus::noNewSample);
+    return result(SceneTruthStatus::kNoNewSample);
   }
   if (header != st::kHeaderWord) {
     ++counters_.badHeader;
-    return result(SceneTruthStatus::invalid);
+    return result(SceneTruthStatus::kInvalid);
   }
   if (!consistent) {
     ++counters_.busy;
-    return result(SceneTruthStatus::inconsistent);
+    return result(SceneTruthStatus::kInconsistent);
   }
-  if (words[st::kSequence] == 0) return result(SceneTruthStatus::noNewSample);  // nothing published yet
+  if (words[st::kSequence] == 0) return result(SceneTruthStatus::kNoNewSample);  // nothing published yet
   if (haveSample && !reopened_ && words[st::kSequence] == last_.truth.sequence) {
-    return result(SceneTruthStatus::noNewSample);
+    return result(SceneTruthStatus::kNoNewSample);
   }
   st::Values v;
   switch (st::unpack(words, config_.quaternionTolerance, v)) {
-    case st::Validation::ok: break;
-    case st::Validation::badChecksum: ++counters_.badChecksum; return result(SceneTruthStatus::invalid);
-    case st::Validation::nonFinite: ++counters_.nonFinite; return result(SceneTruthStatus::invalid);
-    case st::Validation::notUnitQuaternion: ++counters_.notUnitQuaternion; return result(SceneTruthStatus::invalid);
-    case st::Validation::badPresence: ++counters_.badPresence; return result(SceneTruthStatus::invalid);
+    case st::Validation::kOk: break;
+    case st::Validation::kBadChecksum: ++counters_.badChecksum; return result(SceneTruthStatus::kInvalid);
+    case st::Validation::kNonFinite: ++counters_.nonFinite; return result(SceneTruthStatus::kInvalid);
+    case st::Validation::kNotUnitQuaternion: ++counters_.notUnitQuaternion; return result(SceneTruthStatus::kInvalid);
+    case st::Validation::kBadPresence: ++counters_.badPresence; return result(SceneTruthStatus::kInvalid);
   }
   reopened_ = false;
   ++counters_.newSamples;
-  last_.status = SceneTruthStatus::newSample;
+  last_.status = SceneTruthStatus::kNewSample;
   last_.truth = v;
   return last_;
 }

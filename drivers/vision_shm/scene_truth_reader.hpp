@@ -25,16 +25,16 @@ struct SceneTruthReaderConfig {
 };
 
 enum class SceneTruthStatus : std::uint8_t {
-  newSample,     ///< a sample new since the previous call that passed validation
-  noNewSample,   ///< nothing new; `truth` is the previous sample
-  noSample,      ///< nothing valid was ever read
-  inconsistent,  ///< the writer kept the record busy (or torn) for every bounded retry
-  invalid,       ///< a consistent record failed validation
-  untrusted,     ///< the segment was truncated under the mapping: nothing read
+  kNewSample,     ///< a sample new since the previous call that passed validation
+  kNoNewSample,   ///< nothing new; `truth` is the previous sample
+  kNoSample,      ///< nothing valid was ever read
+  kInconsistent,  ///< the writer kept the record busy (or torn) for every bounded retry
+  kInvalid,       ///< a consistent record failed validation
+  kUntrusted,     ///< the segment was truncated under the mapping: nothing read
 };
 
 struct SceneTruthReading {
-  SceneTruthStatus status = SceneTruthStatus::noSample;
+  SceneTruthStatus status = SceneTruthStatus::kNoSample;
   scene_truth::Values truth{};  ///< the last sample that passed validation (meaningful unless noSample)
 };
 

@@ -23,19 +23,19 @@ void pack(const Values& v, Words& w) noexcept {
 }
 
 Validation unpack(const Words& w, double tolerance, Values& v) noexcept {
-  if (w[kChecksum] != checksum(w)) return Validation::badChecksum;
+  if (w[kChecksum] != checksum(w)) return Validation::kBadChecksum;
   bool finite = getPose(w, kCtoP, kCtoQ, v.cTo);
   finite = getPose(w, kCtgP, kCtgQ, v.cTg) && finite;
   v.sceneTime = std::bit_cast<double>(w[kSceneTime]);
-  if (!finite || !std::isfinite(v.sceneTime)) return Validation::nonFinite;
+  if (!finite || !std::isfinite(v.sceneTime)) return Validation::kNonFinite;
   if (!vision_shm::unitQuaternion(v.cTo, tolerance) || !vision_shm::unitQuaternion(v.cTg, tolerance)) {
-    return Validation::notUnitQuaternion;
+    return Validation::kNotUnitQuaternion;
   }
-  if ((w[kPresence] & ~(kObjectPresent | kGripperPresent)) != 0) return Validation::badPresence;
+  if ((w[kPresence] & ~(kObjectPresent | kGripperPresent)) != 0) return Validation::kBadPresence;
   v.sequence = w[kSequence];
   v.objectPresent = (w[kPresence] & kObjectPresent) != 0;
   v.gripperPresent = (w[kPresence] & kGripperPresent) != 0;
-  return Validation::ok;
+  return Validation::kOk;
 }
 
 }  // namespace isc::drivers::scene_truth

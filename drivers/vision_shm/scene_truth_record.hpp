@@ -55,7 +55,7 @@ struct Values {
   bool gripperPresent = true;
 };
 
-enum class Validation : std::uint8_t { ok, badChecksum, nonFinite, notUnitQuaternion, badPresence };
+enum class Validation : std::uint8_t { kOk, kBadChecksum, kNonFinite, kNotUnitQuaternion, kBadPresence };
 
 std::uint32_t checksum(const Words& words) noexcept;
 /// Fills words from v, checksum included.

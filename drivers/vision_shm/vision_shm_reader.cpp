@@ -101,10 +101,10 @@ hal::VisionReading VisionShmReader::latest() noexcept {
     ++counters_.reopens;
     reopened_ = true;  // a new segment counts its samples from 1 again
   }
-  const bool haveSample = last_.status != hal::VisionReadStatus::noSample;
+  const bool haveSample = last_.status != hal::VisionReadStatus::kNoSample;
   auto result = [&](hal::VisionReadStatus status) {
     hal::VisionReading r = last_;
-    r.status = (!haveSample && status == hal::VisionReadStatus::noNewSample) ? hal::VisionReadStatus::noSample : status;
+    r.status = (!haveSample && status == hal::VisionReadStatus::kNoNewSample) ? hal::VisionReadStatus::kNoSample : status;
     return r;
   };
   // Truncated under us: the mapping is zero pages now (the first touch after the truncation
@@ -112,7 +112,7 @@ hal::VisionReading VisionShmReader::latest() noexcept {
   auto truncated = [this] { return mapping_ != nullptr && mapping_->segment.truncated(); };
   if (truncated()) {
     ++counters_.truncated;
-    return result(hal::VisionReadStatus::untrusted);
+    return result(hal::VisionReadStatus::kUntrusted);
   }
   const std::uint64_t header = record_->header.load(std::memory_order_relaxed);
   vs::Words words{};
@@ -120,42 +120,42 @@ hal::VisionReading VisionShmReader::latest() noexcept {
   const vs::ReadResult rr = vs::readRecord(*record_, words, config_.maxAttempts, attempts);
   if (truncated()) {
     ++counters_.truncated;
-    return result(hal::VisionReadStatus::untrusted);
+    return result(hal::VisionReadStatus::kUntrusted);
   }
   // A segment its writer has created and sized but not yet stamped: between the writer's
   // ftruncate and its first store the record is zero pages. Nothing to read yet, and no
   // reason to call it forged; a zero header after this segment's samples is.
   if (header == 0 && (!haveSample || reopened_)) {
     ++counters_.notYetWritten;
-    return result(hal::VisionReadStatus::noNewSample);
+    return result(hal::VisionReadStatus::kNoNewSample);
   }
   if (header != vs::kHeaderWord) {
     ++counters_.badHeader;
-    return result(hal::VisionReadStatus::invalid);
+    return result(hal::VisionReadStatus::kInvalid);
   }
   counters_.retries += static_cast<std::uint64_t>(attempts - 1);
-  if (rr == vs::ReadResult::busy) {
+  if (rr == vs::ReadResult::kBusy) {
     ++counters_.busy;
-    return result(hal::VisionReadStatus::inconsistent);
+    return result(hal::VisionReadStatus::kInconsistent);
   }
-  if (words[vs::kSequence] == 0) return result(hal::VisionReadStatus::noNewSample);  // nothing published yet
+  if (words[vs::kSequence] == 0) return result(hal::VisionReadStatus::kNoNewSample);  // nothing published yet
   if (haveSample && !reopened_ && words[vs::kSequence] == last_.sample.sequence) {
-    return result(hal::VisionReadStatus::noNewSample);
+    return result(hal::VisionReadStatus::kNoNewSample);
   }
   vs::Values v;
   switch (vs::unpack(words, config_.quaternionTolerance, v)) {
-    case vs::Validation::ok: break;
-    case vs::Validation::badChecksum: ++counters_.badChecksum; return result(hal::VisionReadStatus::invalid);
-    case vs::Validation::nonFinite: ++counters_.nonFinite; return result(hal::VisionReadStatus::invalid);
-    case vs::Validation::notUnitQuaternion:
+    case vs::Validation::kOk: break;
+    case vs::Validation::kBadChecksum: ++counters_.badChecksum; return result(hal::VisionReadStatus::kInvalid);
+    case vs::Validation::kNonFinite: ++counters_.nonFinite; return result(hal::VisionReadStatus::kInvalid);
+    case vs::Validation::kNotUnitQuaternion:
       ++counters_.notUnitQuaternion;
-      return result(hal::VisionReadStatus::invalid);
-    case vs::Validation::badQuality: ++counters_.badQuality; return result(hal::VisionReadStatus::invalid);
+      return result(hal::VisionReadStatus::kInvalid);
+    case vs::Validation::kBadQuality: ++counters_.badQuality; return result(hal::VisionReadStatus::kInvalid);
   }
   if (haveSample && (reopened_ || v.sequence < last_.sample.sequence)) ++counters_.writerRestarts;
   reopened_ = false;
   ++counters_.newSamples;
-  last_.status = hal::VisionReadStatus::newSample;
+  last_.status = hal::VisionReadStatus::kNewSample;
   last_.sample.cTo = toPose(v.cTo);
   last_.sample.cTg = toPose(v.cTg);
   last_.sample.captureTime = v.captureTime;

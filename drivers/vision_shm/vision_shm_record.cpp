@@ -20,18 +20,18 @@ void pack(const Values& v, Words& w) noexcept {
 }
 
 Validation unpack(const Words& w, double tolerance, Values& v) noexcept {
-  if (w[kChecksum] != checksum(w)) return Validation::badChecksum;
+  if (w[kChecksum] != checksum(w)) return Validation::kBadChecksum;
   bool finite = getPose(w, kCtoP, kCtoQ, v.cTo);
   finite = getPose(w, kCtgP, kCtgQ, v.cTg) && finite;
   v.captureTime = std::bit_cast<double>(w[kCaptureTime]);
-  if (!finite || !std::isfinite(v.captureTime)) return Validation::nonFinite;
-  if (!unitQuaternion(v.cTo, tolerance) || !unitQuaternion(v.cTg, tolerance)) return Validation::notUnitQuaternion;
+  if (!finite || !std::isfinite(v.captureTime)) return Validation::kNonFinite;
+  if (!unitQuaternion(v.cTo, tolerance) || !unitQuaternion(v.cTg, tolerance)) return Validation::kNotUnitQuaternion;
   v.sequence = w[kSequence];
-  if ((w[kQuality] >> 16) != 0) return Validation::badQuality;
+  if ((w[kQuality] >> 16) != 0) return Validation::kBadQuality;
   v.cToQuality = static_cast<std::uint8_t>(w[kQuality] & 0xFFu);
   v.cTgQuality = static_cast<std::uint8_t>((w[kQuality] >> 8) & 0xFFu);
-  if (v.cToQuality > 2 || v.cTgQuality > 2) return Validation::badQuality;
-  return Validation::ok;
+  if (v.cToQuality > 2 || v.cTgQuality > 2) return Validation::kBadQuality;
+  return Validation::kOk;
 }
 
 void writeRecord(Record& r, const Words& words) noexcept {
@@ -51,9 +51,9 @@ ReadResult readRecord(const Record& r, Words& words, int maxAttempts, int& attem
     if ((s1 & 1u) != 0) continue;
     for (std::size_t i = 0; i < kPayloadWords; ++i) words[i] = r.payload[i].load(std::memory_order_relaxed);
     std::atomic_thread_fence(std::memory_order_acquire);  // the copy is complete before the re-check
-    if (r.seqlock.load(std::memory_order_relaxed) == s1) return ReadResult::ok;
+    if (r.seqlock.load(std::memory_order_relaxed) == s1) return ReadResult::kOk;
   }
-  return ReadResult::busy;
+  return ReadResult::kBusy;
 }
 
 }  // namespace isc::drivers::vision_shm

@@ -55,7 +55,7 @@ struct Values {
   std::uint8_t cTgQuality = 2;
 };
 
-enum class Validation : std::uint8_t { ok, badChecksum, nonFinite, notUnitQuaternion, badQuality };
+enum class Validation : std::uint8_t { kOk, kBadChecksum, kNonFinite, kNotUnitQuaternion, kBadQuality };
 
 std::uint32_t checksum(const Words& words) noexcept;
 /// Fills words from v, checksum included.
@@ -66,7 +66,7 @@ Validation unpack(const Words& words, double quaternionTolerance, Values& v) noe
 /// Writer side of the seqlock (single writer).
 void writeRecord(Record& record, const Words& words) noexcept;
 
-enum class ReadResult : std::uint8_t { ok, busy };
+enum class ReadResult : std::uint8_t { kOk, kBusy };
 /// Reader side: at most maxAttempts copies; busy when every attempt found the
 /// seqlock odd or changed under the copy. Never blocks, no system call.
 ReadResult readRecord(const Record& record, Words& words, int maxAttempts, int& attemptsUsed) noexcept;

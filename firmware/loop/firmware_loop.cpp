@@ -11,7 +11,7 @@ std::array<double, 6> toArray(const JointVector& q) noexcept {
 }
 
 bool poseUsable(const hal::VisionSample& s) noexcept {
-  return s.cToQuality != hal::PoseQuality::lost && s.cTgQuality != hal::PoseQuality::lost;
+  return s.cToQuality != hal::PoseQuality::kLost && s.cTgQuality != hal::PoseQuality::kLost;
 }
 
 }  // namespace
@@ -47,14 +47,14 @@ void FirmwareLoop::finish() noexcept {
 }
 
 bool FirmwareLoop::checked(hal::DriveResult r) noexcept {
-  if (r == hal::DriveResult::ok) return true;
+  if (r == hal::DriveResult::kOk) return true;
   writeFailedThisTick_ = true;
   ++writeFailures_;
   return false;
 }
 
 bool FirmwareLoop::checked(hal::HapticWriteResult r) noexcept {
-  if (r == hal::HapticWriteResult::ok) return true;
+  if (r == hal::HapticWriteResult::kOk) return true;
   writeFailedThisTick_ = true;
   ++writeFailures_;
   return false;
@@ -66,8 +66,8 @@ void FirmwareLoop::readInputs(Readings& in) noexcept {
   in.gripper = dev_.gripperArm.read();
   in.camera = dev_.cameraArm.read();
   const hal::VisionReading vision = dev_.vision.latest();
-  in.visionUntrusted = vision.status == hal::VisionReadStatus::untrusted;
-  if (vision.status == hal::VisionReadStatus::newSample && poseUsable(vision.sample)) {
+  in.visionUntrusted = vision.status == hal::VisionReadStatus::kUntrusted;
+  if (vision.status == hal::VisionReadStatus::kNewSample && poseUsable(vision.sample)) {
     // The tracker stamps its image on this host's CLOCK_MONOTONIC: a capture time ahead of
     // now cannot be true (it would keep the age negative, and vision "fresh", for ever), and
     // one too old describes a scene that has moved on.
@@ -92,7 +92,7 @@ SafetyDecision FirmwareLoop::checkInputs(const Readings& in, const TickTiming& t
   missedPeriods_ += timing.missedPeriods;
   SafetyInputs si;
   si.t = in.now - startTime_;
-  si.hapticLinkOk = in.haptic.status == hal::HapticLinkStatus::ok;
+  si.hapticLinkOk = in.haptic.status == hal::HapticLinkStatus::kOk;
   si.deadman = in.haptic.buttons.deadman;
   si.estop = in.haptic.buttons.estop;
   si.y = in.haptic.position;
@@ -124,7 +124,7 @@ SafetyDecision FirmwareLoop::checkInputs(const Readings& in, const TickTiming& t
   // start from it (enabling a drive at the measured joints is what keeps it from jumping).
   auto reporting = [](const hal::JointDriveState& s) {
     for (const hal::DriveStatus d : s.status) {
-      if (d == hal::DriveStatus::linkLost) return false;
+      if (d == hal::DriveStatus::kLinkLost) return false;
     }
     return true;
   };

@@ -122,18 +122,18 @@ std::uint32_t SafetySupervisor::conditions(const SafetyInputs& in) noexcept {
   inputsValid_ = in.y.allFinite() && (in.y.cwiseAbs().array() <= p_.deviceRange.array()).all() &&
                  within(gripperLimits_, in.qGripper, p_.jointLimitTolerance) &&
                  within(cameraLimits_, in.qCamera, p_.jointLimitTolerance);
-  const bool drivesEnabled = !anyDrive(in.drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::enabled; });
+  const bool drivesEnabled = !anyDrive(in.drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::kEnabled; });
   const bool following =
       in.commandsValid && drivesEnabled && stop_.commandsFlow() &&
       ((in.qGripperCommanded - in.qGripper).cwiseAbs().maxCoeff() > p_.followingError ||
        (in.qCameraCommanded - in.qCamera).cwiseAbs().maxCoeff() > p_.followingError);
-  const bool linkLost = anyDrive(in.drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::linkLost; });
+  const bool linkLost = anyDrive(in.drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::kLinkLost; });
 
   std::uint32_t mask = 0;
   if (in.estop) mask |= bit(FaultCode::kEStop);
   if (in.sinceLastTick > p_.stallLimit) mask |= bit(FaultCode::kLoopStall);
   if (in.consecutiveDeadlineMisses >= p_.deadlineMissLimit) mask |= bit(FaultCode::kDeadlineMisses);
-  if (anyDrive(in.drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::fault; }) || following) {
+  if (anyDrive(in.drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::kFault; }) || following) {
     mask |= bit(FaultCode::kDriveFault);
   }
   if (!linkLost) drivesSeenUp_ = true;
@@ -241,7 +241,7 @@ SafetyDecision SafetySupervisor::evaluate(const SafetyInputs& in) noexcept {
     }
   }
 
-  const bool drivesEnabled = !anyDrive(in.drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::enabled; });
+  const bool drivesEnabled = !anyDrive(in.drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::kEnabled; });
   const bool normal = state_ == SafetyState::kNormal && stop_.commandsFlow();
   const bool operatorPresent = in.hapticLinkOk && in.deadman && inputsValid_ && !(mask & bit(FaultCode::kHapticDelay));
   d.allow.force = normal && operatorPresent;

@@ -29,11 +29,11 @@ bool every(const DriveStatuses& d, Pred pred) noexcept {
 /// quick stop has taken effect. A lost link is no acknowledgement (the drive's own
 /// heartbeat or command watchdog has to stop it; the wait then runs out).
 bool quickStopAcknowledged(hal::DriveStatus s) noexcept {
-  return s == hal::DriveStatus::quickStop || s == hal::DriveStatus::disabled || s == hal::DriveStatus::fault;
+  return s == hal::DriveStatus::kQuickStop || s == hal::DriveStatus::kDisabled || s == hal::DriveStatus::kFault;
 }
 
 bool disableAcknowledged(hal::DriveStatus s) noexcept {
-  return s == hal::DriveStatus::disabled || s == hal::DriveStatus::fault;
+  return s == hal::DriveStatus::kDisabled || s == hal::DriveStatus::kFault;
 }
 
 }  // namespace
@@ -117,14 +117,14 @@ DriveRequest StopSequence::step(const DriveStatuses& drives, double now, bool re
     case StopPhase::kStopped: return DriveRequest::kNone;
     case StopPhase::kRecovering: {
       if (first) return DriveRequest::kFaultReset;
-      if (every(drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::enabled; })) {
+      if (every(drives, [](hal::DriveStatus s) { return s == hal::DriveStatus::kEnabled; })) {
         enter(StopPhase::kRunning, now);
         requestIssued_ = true;
         enableAsked_ = true;  // already enabled: nothing more to ask
         return DriveRequest::kNone;
       }
       // Once no drive is faulted any more, enable (once); until then the reset goes on.
-      if (!enableAsked_ && every(drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::fault; })) {
+      if (!enableAsked_ && every(drives, [](hal::DriveStatus s) { return s != hal::DriveStatus::kFault; })) {
         enableAsked_ = true;
         return DriveRequest::kEnable;
       }

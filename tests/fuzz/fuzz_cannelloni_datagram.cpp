@@ -20,15 +20,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static std::array<c::WireFrame, c::kMaxFrames> frames{};
   c::Header h;
   const c::DecodeError e = c::decode(std::span(data, size), h, frames);
-  if (e != c::DecodeError::none) return 0;
+  if (e != c::DecodeError::kNone) return 0;
   ISC_FUZZ_CHECK(h.count <= c::kMaxFrames);
   for (std::size_t i = 0; i < h.count; ++i) {
     ISC_FUZZ_CHECK(frames[i].len <= 8);
     isc::drivers::CanFrame f;
     const isc::drivers::CanIo r = c::toCanFrame(frames[i], f);
     const bool flagged = (frames[i].canId & (c::kRtrFlag | c::kErrFlag)) != 0;
-    ISC_FUZZ_CHECK(flagged ? r != isc::drivers::CanIo::ok : r == isc::drivers::CanIo::ok);
-    if (r == isc::drivers::CanIo::ok) ISC_FUZZ_CHECK(f.dlc == frames[i].len);
+    ISC_FUZZ_CHECK(flagged ? r != isc::drivers::CanIo::kOk : r == isc::drivers::CanIo::kOk);
+    if (r == isc::drivers::CanIo::kOk) ISC_FUZZ_CHECK(f.dlc == frames[i].len);
   }
   std::array<std::uint8_t, c::kMaxDatagram> out{};
   const std::size_t n = c::encode(h.sequence, std::span(frames.data(), h.count), out);

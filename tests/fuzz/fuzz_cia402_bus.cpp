@@ -65,13 +65,13 @@ class FuzzTransport final : public CanTransport {
     return sendResult;
   }
   CanIo receive(CanFrame& frame) noexcept override {
-    if (queue.empty()) return CanIo::wouldBlock;
+    if (queue.empty()) return CanIo::kWouldBlock;
     frame = queue.front();
     queue.pop_front();
-    return CanIo::ok;
+    return CanIo::kOk;
   }
   std::deque<CanFrame> queue;
-  CanIo sendResult = CanIo::ok;
+  CanIo sendResult = CanIo::kOk;
   std::uint64_t sent = 0;
 };
 
@@ -145,7 +145,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       case 0x87: clock.t += 1e-3 * in.u8(); break;
       case 0x88: {
         const std::uint8_t r = in.u8() % 3;
-        transport.sendResult = r == 0 ? CanIo::ok : (r == 1 ? CanIo::wouldBlock : CanIo::error);
+        transport.sendResult = r == 0 ? CanIo::kOk : (r == 1 ? CanIo::kWouldBlock : CanIo::kError);
         break;
       }
       default: {
@@ -155,7 +155,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
           ISC_FUZZ_CHECK(std::isfinite(s.position[i]));
           ISC_FUZZ_CHECK(std::isfinite(s.velocity[i]));
         }
-        for (const auto st : s.status) ISC_FUZZ_CHECK(st <= isc::hal::DriveStatus::linkLost);
+        for (const auto st : s.status) ISC_FUZZ_CHECK(st <= isc::hal::DriveStatus::kLinkLost);
         break;
       }
     }

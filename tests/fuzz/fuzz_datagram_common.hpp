@@ -34,8 +34,8 @@ void decodeWithSpec(const dg::FrameSpec& spec, bool isCommand, const std::uint8_
   std::vector<std::uint8_t> buf(data, data + size);
   dg::Header h{};
   const dg::FrameError e = dg::decodeFrame(spec, buf.data(), buf.size(), h);
-  ISC_FUZZ_CHECK(e <= dg::FrameError::badAuth);
-  if (e != dg::FrameError::none) return;
+  ISC_FUZZ_CHECK(e <= dg::FrameError::kBadAuth);
+  if (e != dg::FrameError::kNone) return;
   ISC_FUZZ_CHECK(size == spec.datagramSize());
   ISC_FUZZ_CHECK(h.magic == spec.magic && h.type == spec.type && h.payloadSize == spec.payloadSize &&
                  h.version == dg::kVersion);
@@ -63,7 +63,7 @@ void decodeWithSpec(const dg::FrameSpec& spec, bool isCommand, const std::uint8_
   }
   // A re-encoded frame always decodes, with the same header.
   dg::Header h2{};
-  ISC_FUZZ_CHECK(dg::decodeFrame(spec, frame.data(), frame.size(), h2) == dg::FrameError::none);
+  ISC_FUZZ_CHECK(dg::decodeFrame(spec, frame.data(), frame.size(), h2) == dg::FrameError::kNone);
   ISC_FUZZ_CHECK(h2.sequence == h.sequence && h2.timestampNs == h.timestampNs && h2.session == h.session &&
                  h2.echoTimestampNs == h.echoTimestampNs && h2.echoHoldNs == h.echoHoldNs);
 }

@@ -81,7 +81,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool fromPeer = (flags & 1u) != 0;
     const double now = clock.now();
     dg::Header h;
-    const bool wellFormed = dg::decodeFrame(w::kStateFrame, bytes.data(), bytes.size(), h) == dg::FrameError::none;
+    const bool wellFormed = dg::decodeFrame(w::kStateFrame, bytes.data(), bytes.size(), h) == dg::FrameError::kNone;
     const bool taken = link.offer(bytes.data(), bytes.size(), fromPeer, now);
     const isc::drivers::LinkCounters& c = link.counters();
     ISC_FUZZ_CHECK(c.received == before.received + 1);

@@ -42,7 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     vw::CommandPayload c{};
     const bool ok = vw::decodeCommand(data + 1, c);
     ISC_FUZZ_CHECK(ok == (vw::classifyCommand(data + 1) == 0));
-    ISC_FUZZ_CHECK(vw::classifyCommand(data + 1) < static_cast<std::uint8_t>(vw::CommandReject::count));
+    ISC_FUZZ_CHECK(vw::classifyCommand(data + 1) < static_cast<std::uint8_t>(vw::CommandReject::kCount));
   }
   return isc::fuzz::fuzzDatagram<VirtuoseCodec>(data, size);
 }

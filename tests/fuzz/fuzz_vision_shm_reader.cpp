@@ -54,15 +54,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     record->seqlock.store(repair ? (word(s + 8) & ~std::uint64_t{1}) : word(s + 8), std::memory_order_relaxed);
     for (std::size_t i = 0; i < vs::kPayloadWords; ++i) record->payload[i].store(words[i], std::memory_order_relaxed);
     const isc::hal::VisionReading r = reader.latest();
-    if (r.status == isc::hal::VisionReadStatus::newSample) {
+    if (r.status == isc::hal::VisionReadStatus::kNewSample) {
       ISC_FUZZ_CHECK(r.sample.cTo.p.allFinite() && r.sample.cTg.p.allFinite());
       ISC_FUZZ_CHECK(rotation(r.sample.cTo.R) && rotation(r.sample.cTg.R));
       ISC_FUZZ_CHECK(std::isfinite(r.sample.captureTime));
       ISC_FUZZ_CHECK(static_cast<int>(r.sample.cToQuality) <= 2 && static_cast<int>(r.sample.cTgQuality) <= 2);
-    } else if (previous.status != isc::hal::VisionReadStatus::noSample && r.status != isc::hal::VisionReadStatus::noSample) {
+    } else if (previous.status != isc::hal::VisionReadStatus::kNoSample && r.status != isc::hal::VisionReadStatus::kNoSample) {
       ISC_FUZZ_CHECK(r.sample.sequence == previous.sample.sequence);  // the last good one, untouched
     }
-    if (r.status == isc::hal::VisionReadStatus::newSample || previous.status == isc::hal::VisionReadStatus::noSample) {
+    if (r.status == isc::hal::VisionReadStatus::kNewSample || previous.status == isc::hal::VisionReadStatus::kNoSample) {
       previous = r;
     }
   }

@@ -48,8 +48,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const vs::ReadResult rr = vs::readRecord(*record, words, 1 + (mode >> 4), attempts);
   ISC_FUZZ_CHECK(attempts >= 1 && attempts <= 1 + (mode >> 4));
   const bool odd = (record->seqlock.load(std::memory_order_relaxed) & 1u) != 0;
-  ISC_FUZZ_CHECK((rr == vs::ReadResult::busy) == odd);
-  if (rr != vs::ReadResult::ok) {
+  ISC_FUZZ_CHECK((rr == vs::ReadResult::kBusy) == odd);
+  if (rr != vs::ReadResult::kOk) {
     // The fuzzer still gets to validate the words: a reader never would, but
     // unpack() must be safe for any 18 words.
     for (std::size_t i = 0; i < vs::kPayloadWords; ++i) words[i] = record->payload[i].load(std::memory_order_relaxed);
@@ -61,9 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const double tolerance = kTolerance[(mode >> 1) & 7u];
   vs::Values v{};
   const vs::Validation r = vs::unpack(words, tolerance, v);
-  ISC_FUZZ_CHECK(r <= vs::Validation::badQuality);
-  if ((mode & 1u) != 0) ISC_FUZZ_CHECK(r != vs::Validation::badChecksum);
-  if (r == vs::Validation::ok) {
+  ISC_FUZZ_CHECK(r <= vs::Validation::kBadQuality);
+  if ((mode & 1u) != 0) ISC_FUZZ_CHECK(r != vs::Validation::kBadChecksum);
+  if (r == vs::Validation::kOk) {
     ISC_FUZZ_CHECK(v.cToQuality <= 2 && v.cTgQuality <= 2 && std::isfinite(v.captureTime));
     // pack(unpack(w)) == w for a valid record, and the writer/reader pair round-trips it.
     vs::Words again{};
@@ -71,7 +71,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ISC_FUZZ_CHECK(again == words);
     vs::writeRecord(*record, again);
     vs::Words back{};
-    ISC_FUZZ_CHECK(vs::readRecord(*record, back, 1, attempts) == vs::ReadResult::ok);
+    ISC_FUZZ_CHECK(vs::readRecord(*record, back, 1, attempts) == vs::ReadResult::kOk);
     ISC_FUZZ_CHECK(back == words);
   }
   return 0;

@@ -18,17 +18,17 @@ TEST(HalMocks, AreUsableThroughTheInterfaces) {
   MockJointDrives drives;
   MockVisionPoseSource vision;
   EXPECT_CALL(clock, now()).WillOnce(Return(1.5));
-  EXPECT_CALL(haptic, write(::testing::_)).WillOnce(Return(HapticWriteResult::ioError));
-  EXPECT_CALL(drives, enable()).WillOnce(Return(DriveResult::ok));
+  EXPECT_CALL(haptic, write(::testing::_)).WillOnce(Return(HapticWriteResult::kIoError));
+  EXPECT_CALL(drives, enable()).WillOnce(Return(DriveResult::kOk));
   EXPECT_CALL(vision, latest()).WillOnce(Return(VisionReading{}));
   const Clock& c = clock;
   HapticDevice& h = haptic;
   JointDrives& d = drives;
   VisionPoseSource& v = vision;
   EXPECT_EQ(c.now(), 1.5);
-  EXPECT_EQ(h.write({}), HapticWriteResult::ioError);
-  EXPECT_EQ(d.enable(), DriveResult::ok);
-  EXPECT_EQ(v.latest().status, VisionReadStatus::noSample);
+  EXPECT_EQ(h.write({}), HapticWriteResult::kIoError);
+  EXPECT_EQ(d.enable(), DriveResult::kOk);
+  EXPECT_EQ(v.latest().status, VisionReadStatus::kNoSample);
 }
 
 }  // namespace

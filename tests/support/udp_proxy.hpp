@@ -18,7 +18,7 @@ namespace isc::test {
 
 class UdpProxy {
  public:
-  enum class Action { forward, drop, duplicate, corrupt, hold };
+  enum class Action { kForward, kDrop, kDuplicate, kCorrupt, kHold };
 
   UdpProxy() : deviceSide_("127.0.0.1", 0), driverSide_("127.0.0.1", 0) {}
 
@@ -44,12 +44,12 @@ class UdpProxy {
       bool any = false;
       std::size_t n = 0;
       sockaddr_in from{};
-      while (deviceSide_.receive(buf_.data(), buf_.size(), n, from) == drivers::UdpSocket::Receive::datagram) {
+      while (deviceSide_.receive(buf_.data(), buf_.size(), n, from) == drivers::UdpSocket::Receive::kDatagram) {
         any = true;
         ++fromDevice;
         handleFromDevice(n);
       }
-      while (driverSide_.receive(buf_.data(), buf_.size(), n, from) == drivers::UdpSocket::Receive::datagram) {
+      while (driverSide_.receive(buf_.data(), buf_.size(), n, from) == drivers::UdpSocket::Receive::kDatagram) {
         any = true;
         deviceSide_.sendTo(device_, buf_.data(), n);
       }
@@ -75,23 +75,23 @@ class UdpProxy {
  private:
   void handleFromDevice(std::size_t n) {
     if (blackhole_) return;
-    Action a = Action::forward;
+    Action a = Action::kForward;
     if (!script_.empty()) {
       a = script_.front();
       script_.pop_front();
     }
     switch (a) {
-      case Action::forward: driverSide_.sendTo(driver_, buf_.data(), n); break;
-      case Action::drop: break;
-      case Action::duplicate:
+      case Action::kForward: driverSide_.sendTo(driver_, buf_.data(), n); break;
+      case Action::kDrop: break;
+      case Action::kDuplicate:
         driverSide_.sendTo(driver_, buf_.data(), n);
         driverSide_.sendTo(driver_, buf_.data(), n);
         break;
-      case Action::corrupt:
+      case Action::kCorrupt:
         buf_[drivers::datagram::kHeaderSize + 3] ^= 0x10;  // a payload byte
         driverSide_.sendTo(driver_, buf_.data(), n);
         break;
-      case Action::hold: held_.emplace_back(buf_.begin(), buf_.begin() + static_cast<std::ptrdiff_t>(n)); break;
+      case Action::kHold: held_.emplace_back(buf_.begin(), buf_.begin() + static_cast<std::ptrdiff_t>(n)); break;
     }
   }
 

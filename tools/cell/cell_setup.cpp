@@ -22,11 +22,11 @@ drivers::UdpLinkConfig farEnd(const UdpEndpointConfig& e) {
 sim::BenchArmConfig arm(const ArmBusConfig& b) {
   sim::BenchArmConfig a;
   if (b.transport == "udp") {
-    a.bus = sim::BenchArmConfig::Bus::jointUdp;
+    a.bus = sim::BenchArmConfig::Bus::kJointUdp;
     a.jointUdp = farEnd(b.udp);
     return a;
   }
-  a.bus = sim::BenchArmConfig::Bus::cia402;
+  a.bus = sim::BenchArmConfig::Bus::kCia402;
   for (std::size_t i = 0; i < 6; ++i) {
     a.nodeIds[i] = static_cast<std::uint8_t>(b.nodeIds[i]);
     a.scaling[i].countsPerRad = b.countsPerRad[i];
@@ -74,15 +74,15 @@ sim::BenchCellConfig benchCellConfig(const SystemConfig& config, const Scenario*
       bf.jitter = f.jitter;
       bf.seed = f.seed;
       switch (f.kind) {
-        case FaultKind::kVisionDropout: bf.kind = sim::BenchFaultKind::visionDropout; break;
-        case FaultKind::kHapticLinkLoss: bf.kind = sim::BenchFaultKind::hapticLinkLoss; break;
-        case FaultKind::kDriveFault: bf.kind = sim::BenchFaultKind::driveFault; break;
-        case FaultKind::kHeartbeatLoss: bf.kind = sim::BenchFaultKind::heartbeatLoss; break;
-        case FaultKind::kDatagramLoss: bf.kind = sim::BenchFaultKind::datagramLoss; break;
-        case FaultKind::kEstop: bf.kind = sim::BenchFaultKind::estop; break;
-        case FaultKind::kVisionFutureTimestamp: bf.kind = sim::BenchFaultKind::visionFutureTimestamp; break;
-        case FaultKind::kHapticDelay: bf.kind = sim::BenchFaultKind::hapticDelay; break;
-        case FaultKind::kHapticLoss: bf.kind = sim::BenchFaultKind::hapticLoss; break;
+        case FaultKind::kVisionDropout: bf.kind = sim::BenchFaultKind::kVisionDropout; break;
+        case FaultKind::kHapticLinkLoss: bf.kind = sim::BenchFaultKind::kHapticLinkLoss; break;
+        case FaultKind::kDriveFault: bf.kind = sim::BenchFaultKind::kDriveFault; break;
+        case FaultKind::kHeartbeatLoss: bf.kind = sim::BenchFaultKind::kHeartbeatLoss; break;
+        case FaultKind::kDatagramLoss: bf.kind = sim::BenchFaultKind::kDatagramLoss; break;
+        case FaultKind::kEstop: bf.kind = sim::BenchFaultKind::kEstop; break;
+        case FaultKind::kVisionFutureTimestamp: bf.kind = sim::BenchFaultKind::kVisionFutureTimestamp; break;
+        case FaultKind::kHapticDelay: bf.kind = sim::BenchFaultKind::kHapticDelay; break;
+        case FaultKind::kHapticLoss: bf.kind = sim::BenchFaultKind::kHapticLoss; break;
         case FaultKind::kLoopStall:
           continue;  // the firmware's process, not a device: tools/run-bench stops it (SIGSTOP)
       }

@@ -29,8 +29,8 @@ hal::VisionSample VispVisionTracker::measure(const hal::VisionSample& truth) {
   measured.cToQuality = r.object.quality;
   measured.cTg = r.gripper.pose;
   measured.cTgQuality = r.gripper.quality;
-  if (r.object.quality == hal::PoseQuality::lost) ++objectLost_;
-  if (r.gripper.quality == hal::PoseQuality::lost) ++gripperLost_;
+  if (r.object.quality == hal::PoseQuality::kLost) ++objectLost_;
+  if (r.gripper.quality == hal::PoseQuality::kLost) ++gripperLost_;
   return measured;
 }
 

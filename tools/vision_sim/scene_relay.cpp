@@ -43,13 +43,13 @@ int relayScene(const SceneRelayOptions& options, const volatile std::sig_atomic_
     const long periodNs = std::lround(options.pollPeriod * 1e9);
     while (stop == 0 && (options.duration <= 0.0 || isc_vision_clock_now() - start < options.duration)) {
       drivers::SceneTruthReading r = reader.latest();
-      if (r.status == drivers::SceneTruthStatus::untrusted) {
+      if (r.status == drivers::SceneTruthStatus::kUntrusted) {
         if (reader.reopen()) r = reader.latest();  // the cell re-created its segment
       }
-      if (r.status == drivers::SceneTruthStatus::invalid || r.status == drivers::SceneTruthStatus::inconsistent) {
+      if (r.status == drivers::SceneTruthStatus::kInvalid || r.status == drivers::SceneTruthStatus::kInconsistent) {
         ++refusedViews;  // nothing published: the firmware's vision ages, as with a tracker that lost the view
       }
-      if (r.status == drivers::SceneTruthStatus::newSample) {
+      if (r.status == drivers::SceneTruthStatus::kNewSample) {
         const isc_vision_pose cMo = toRecord(r.truth.cTo);
         const isc_vision_pose cMg = toRecord(r.truth.cTg);
         if (isc_vision_writer_publish(writer, &cMo, r.truth.objectPresent ? ISC_VISION_OK : ISC_VISION_LOST, &cMg,

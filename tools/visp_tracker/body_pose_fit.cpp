@@ -58,8 +58,8 @@ BodyEstimate fitBody(const std::vector<SeenTag>& tags, const vpCameraParameters&
     e.pose = pose;
     e.reprojectionErrorPx = rms;
     e.tagsUsed = used;
-    e.quality = !lowConfidence && rms <= config.degradedReprojectionErrorPx ? hal::PoseQuality::ok
-                                                                      : hal::PoseQuality::degraded;
+    e.quality = !lowConfidence && rms <= config.degradedReprojectionErrorPx ? hal::PoseQuality::kOk
+                                                                      : hal::PoseQuality::kDegraded;
     return e;
   };
   // One tag whose two pose solutions both fit, with no previous pose to choose: degraded.

@@ -22,9 +22,9 @@ namespace {
 
 const char* qualityName(hal::PoseQuality q) {
   switch (q) {
-    case hal::PoseQuality::ok: return "ok";
-    case hal::PoseQuality::degraded: return "degraded";
-    case hal::PoseQuality::lost: return "lost";
+    case hal::PoseQuality::kOk: return "ok";
+    case hal::PoseQuality::kDegraded: return "degraded";
+    case hal::PoseQuality::kLost: return "lost";
   }
   return "?";
 }
@@ -57,7 +57,7 @@ void writeOverlay(const std::string& path, const GrayImage& image, const TrackRe
   const BodyEstimate* bodies[2] = {&result.object, &result.gripper};
   const TagSet* sets[2] = {&config.object, &config.gripper};
   for (int b = 0; b < 2; ++b) {
-    if (bodies[b]->quality == hal::PoseQuality::lost || !(bodies[b]->pose.p.z() > 0.0)) continue;
+    if (bodies[b]->quality == hal::PoseQuality::kLost || !(bodies[b]->pose.p.z() > 0.0)) continue;
     vpImageDraw::drawFrame(I, toHomogeneousMatrix(bodies[b]->pose), cam, largestTag(*sets[b]), vpColor::none, 2);
   }
   char status[160];

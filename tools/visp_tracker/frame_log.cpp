@@ -32,7 +32,7 @@ void body(std::string& line, const BodyEstimate& b, const Pose* truth) {
   for (double v : p.p) line += ',' + number(v);
   for (double v : p.q) line += ',' + number(v);
   line += ',' + number(b.reprojectionErrorPx) + ',' + std::to_string(b.tagsUsed);
-  if (truth != nullptr && b.quality != hal::PoseQuality::lost) {
+  if (truth != nullptr && b.quality != hal::PoseQuality::kLost) {
     const PoseError e = poseError(b.pose, *truth);
     line += ',' + number(1e3 * e.position) + ',' + number(e.angle * 180.0 / M_PI);
   } else {

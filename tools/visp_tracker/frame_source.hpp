@@ -22,9 +22,9 @@ struct Frame {
 };
 
 enum class SourceStatus : std::uint8_t {
-  frame,    ///< `frame` holds a new image
-  noFrame,  ///< nothing new this period (sim: no new scene truth)
-  ended,    ///< no more frames (images: the last one was read)
+  kFrame,    ///< `frame` holds a new image
+  kNoFrame,  ///< nothing new this period (sim: no new scene truth)
+  kEnded,    ///< no more frames (images: the last one was read)
 };
 
 class FrameSource {

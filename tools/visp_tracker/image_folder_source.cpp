@@ -69,7 +69,7 @@ class ImageFolderSource final : public FrameSource {
       : folder_(folder), config_(config), frames_(readTimes(folder)), start_(monotonicNow()) {}
 
   SourceStatus next(Frame& frame) override {
-    if (index_ >= frames_.size()) return SourceStatus::ended;
+    if (index_ >= frames_.size()) return SourceStatus::kEnded;
     const RecordedFrame& f = frames_[index_++];
     const double due = start_ + (f.time - frames_.front().time);
     const double wait = due - monotonicNow();
@@ -94,7 +94,7 @@ class ImageFolderSource final : public FrameSource {
     frame.sourceTime = f.time;
     frame.captureTime = due;
     frame.truth.reset();
-    return SourceStatus::frame;
+    return SourceStatus::kFrame;
   }
 
   std::string describe() const override { return "images:" + folder_; }

@@ -104,8 +104,8 @@ int run(const Options& o) {
       code = fail(e.what());
       break;
     }
-    if (status == isc::visp::SourceStatus::ended) break;
-    if (status == isc::visp::SourceStatus::noFrame) continue;
+    if (status == isc::visp::SourceStatus::kEnded) break;
+    if (status == isc::visp::SourceStatus::kNoFrame) continue;
     const isc::visp::TrackResult r = tracker.track(frame.image, frame.captureTime);
     const double detectionTime = isc_vision_clock_now();
     const isc_vision_pose cMo = isc::visp::toRecord(r.object.pose);
@@ -116,8 +116,8 @@ int run(const Options& o) {
       break;
     }
     ++n.published;
-    n.objectSeen += r.object.quality != isc::hal::PoseQuality::lost ? 1 : 0;
-    n.gripperSeen += r.gripper.quality != isc::hal::PoseQuality::lost ? 1 : 0;
+    n.objectSeen += r.object.quality != isc::hal::PoseQuality::kLost ? 1 : 0;
+    n.gripperSeen += r.gripper.quality != isc::hal::PoseQuality::kLost ? 1 : 0;
     if (log && !log->write(n.frames, frame.sourceTime, detectionTime, r, frame.truth)) {
       code = fail(log->error());
       break;

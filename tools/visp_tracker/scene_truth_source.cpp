@@ -38,10 +38,10 @@ class SceneTruthSource final : public FrameSource {
     while (::clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next_, nullptr) == EINTR) {
     }
     drivers::SceneTruthReading r = reader_.latest();
-    if (r.status == drivers::SceneTruthStatus::untrusted || r.status == drivers::SceneTruthStatus::noSample) {
+    if (r.status == drivers::SceneTruthStatus::kUntrusted || r.status == drivers::SceneTruthStatus::kNoSample) {
       if (reader_.reopen()) r = reader_.latest();  // the simulator re-created its segment
     }
-    if (r.status != drivers::SceneTruthStatus::newSample) return SourceStatus::noFrame;
+    if (r.status != drivers::SceneTruthStatus::kNewSample) return SourceStatus::kNoFrame;
     SceneTruth truth;
     truth.cTo = toPose(r.truth.cTo);
     truth.cTg = toPose(r.truth.cTg);
@@ -51,7 +51,7 @@ class SceneTruthSource final : public FrameSource {
     frame.captureTime = r.truth.sceneTime;
     frame.sourceTime = r.truth.sceneTime;
     frame.truth = truth;
-    return SourceStatus::frame;
+    return SourceStatus::kFrame;
   }
 
   std::string describe() const override { return "sim:" + name_; }

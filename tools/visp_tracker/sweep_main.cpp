@@ -123,7 +123,7 @@ int sweep(isc::visp::TrackerConfig config, const std::string& body, double tagSi
         ++cell.views;
         cell.renderMs.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         cell.trackMs.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-        const bool seen = e.quality != isc::hal::PoseQuality::lost;
+        const bool seen = e.quality != isc::hal::PoseQuality::kLost;
         double pe = NAN, ae = NAN;
         if (seen) {
           ++cell.detected;
@@ -228,7 +228,7 @@ int replay(const isc::visp::TrackerConfig& config, const std::string& posesPath,
     for (int b = 0; b < 2; ++b) {
       ++bodies[b].views;
       row += ',' + std::to_string(static_cast<int>(e[b]->quality));
-      if (e[b]->quality == isc::hal::PoseQuality::lost) {
+      if (e[b]->quality == isc::hal::PoseQuality::kLost) {
         *lostFor[b] += dt;
         *longest[b] = std::max(*longest[b], *lostFor[b]);
         row += ",,";

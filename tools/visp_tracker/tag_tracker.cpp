@@ -60,8 +60,8 @@ TagTracker::TagTracker(const TrackerConfig& config) : impl_(std::make_unique<Imp
   m.detector.setAprilTagQuadSigma(static_cast<float>(config.detector.quadSigma));
   m.detector.setAprilTagDecodeSharpening(config.detector.decodeSharpening);
   m.detector.setAprilTagNbThreads(config.detector.threads);
-  for (const TagPlacement& t : m.config.object.tags) m.byId[t.id] = {TagOwner::object, &t};
-  for (const TagPlacement& t : m.config.gripper.tags) m.byId[t.id] = {TagOwner::gripper, &t};
+  for (const TagPlacement& t : m.config.object.tags) m.byId[t.id] = {TagOwner::kObject, &t};
+  for (const TagPlacement& t : m.config.gripper.tags) m.byId[t.id] = {TagOwner::kGripper, &t};
 }
 
 TagTracker::~TagTracker() = default;
@@ -114,9 +114,9 @@ TrackResult TagTracker::track(const GrayImage& image, double captureTime) {
     o.reprojectionErrorPx = e1;
     const bool bothFit = e2 <= m.config.maxReprojectionErrorPx && rotationAngle(first.R, second.R) > kDistinctSolutions;
     if (bothFit) {
-      const bool tracked = o.owner == TagOwner::object ? m.objectTracked : m.gripperTracked;
+      const bool tracked = o.owner == TagOwner::kObject ? m.objectTracked : m.gripperTracked;
       if (tracked) {
-        const Pose predicted = (o.owner == TagOwner::object ? m.lastObject : m.lastGripper) * placement.fTt;
+        const Pose predicted = (o.owner == TagOwner::kObject ? m.lastObject : m.lastGripper) * placement.fTt;
         if (rotationAngle(second.R, predicted.R) < rotationAngle(first.R, predicted.R)) {
           o.cTt = second;
           o.reprojectionErrorPx = e2;
@@ -140,14 +140,14 @@ TrackResult TagTracker::track(const GrayImage& image, double captureTime) {
   std::vector<SeenTag> objectTags, gripperTags;
   for (const TagObservation& o : result.tags) {
     if (!o.accepted) continue;
-    (o.owner == TagOwner::object ? objectTags : gripperTags).push_back({&o, m.byId.at(o.id).second});
+    (o.owner == TagOwner::kObject ? objectTags : gripperTags).push_back({&o, m.byId.at(o.id).second});
   }
   result.object = fitBody(objectTags, m.cam, m.config, m.lastObject);
   result.gripper = fitBody(gripperTags, m.cam, m.config, m.lastGripper);
   m.lastObject = result.object.pose;
   m.lastGripper = result.gripper.pose;
-  m.objectTracked = result.object.quality != hal::PoseQuality::lost;
-  m.gripperTracked = result.gripper.quality != hal::PoseQuality::lost;
+  m.objectTracked = result.object.quality != hal::PoseQuality::kLost;
+  m.gripperTracked = result.gripper.quality != hal::PoseQuality::kLost;
   return result;
 }
 

@@ -19,12 +19,12 @@
 
 namespace isc::visp {
 
-enum class TagOwner : std::uint8_t { object, gripper, unknown };
+enum class TagOwner : std::uint8_t { kObject, kGripper, kUnknown };
 
 /// One tag found in the image.
 struct TagObservation {
   int id = -1;
-  TagOwner owner = TagOwner::unknown;
+  TagOwner owner = TagOwner::kUnknown;
   std::array<std::array<double, 2>, 4> corners{};  ///< (u, v) px, in ViSP's corner order
   Pose cTt{};                                     ///< the tag's pose (meaningless for unknown ids)
   double reprojectionErrorPx = 0.0;               ///< RMS over the four corners (px)
@@ -35,7 +35,7 @@ struct TagObservation {
 /// One body's pose as measured in this image.
 struct BodyEstimate {
   Pose pose{};                                        ///< cTo or cTg (m); the last good one when lost
-  hal::PoseQuality quality = hal::PoseQuality::lost;  ///< ok / degraded / lost (rule: docs/vision.md)
+  hal::PoseQuality quality = hal::PoseQuality::kLost;  ///< ok / degraded / lost (rule: docs/vision.md)
   double reprojectionErrorPx = 0.0;                   ///< RMS over every corner used (px); 0 when lost
   int tagsUsed = 0;
 };

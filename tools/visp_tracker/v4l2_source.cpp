@@ -80,7 +80,7 @@ class V4l2Source final : public FrameSource {
     }
     frame.image = fromVisp(image_);
     frame.truth.reset();
-    return SourceStatus::frame;
+    return SourceStatus::kFrame;
   }
 
   std::string describe() const override { return "v4l2:" + device_; }

@@ -65,10 +65,10 @@ TEST(RecordingCanTransport, RecordsBothDirections) {
   CandumpRecorder rec(4096, "can0");
   sim::SimulatedClock clock(1.5);
   RecordingCanTransport recording(bus, rec, clock);
-  ASSERT_EQ(recording.send(cia402::makeNmt(cia402::kNmtStart, 7)), CanIo::ok);
+  ASSERT_EQ(recording.send(cia402::makeNmt(cia402::kNmtStart, 7)), CanIo::kOk);
   bus.advance(0.001);  // boot-up message
   CanFrame f;
-  ASSERT_EQ(recording.receive(f), CanIo::ok);
+  ASSERT_EQ(recording.receive(f), CanIo::kOk);
   EXPECT_EQ(rec.text(), "(1.500000) can0 000#0107\n(1.500000) can0 707#00\n");
 }
 
@@ -96,28 +96,28 @@ TEST(SocketCanFrames, DataFramesPassErrorAndRemoteFramesDoNot) {
   data.can_id = 0x181;
   data.can_dlc = 6;
   data.data[0] = 0x37;
-  EXPECT_EQ(fromKernelFrame(data, sizeof(can_frame), out), CanIo::ok);
+  EXPECT_EQ(fromKernelFrame(data, sizeof(can_frame), out), CanIo::kOk);
   EXPECT_EQ(out.id, 0x181u);
   EXPECT_EQ(out.dlc, 6);
   EXPECT_EQ(out.data[0], 0x37);
   EXPECT_FALSE(out.extended);
   can_frame ext = data;
   ext.can_id = 0x1234567u | CAN_EFF_FLAG;
-  EXPECT_EQ(fromKernelFrame(ext, sizeof(can_frame), out), CanIo::ok);
+  EXPECT_EQ(fromKernelFrame(ext, sizeof(can_frame), out), CanIo::kOk);
   EXPECT_TRUE(out.extended);
   EXPECT_EQ(out.id, 0x1234567u);
   can_frame rtr = data;
   rtr.can_id |= CAN_RTR_FLAG;
-  EXPECT_EQ(fromKernelFrame(rtr, sizeof(can_frame), out), CanIo::ignored);
+  EXPECT_EQ(fromKernelFrame(rtr, sizeof(can_frame), out), CanIo::kIgnored);
   can_frame busOff{};
   busOff.can_id = CAN_ERR_FLAG | CAN_ERR_BUSOFF;
-  EXPECT_EQ(fromKernelFrame(busOff, sizeof(can_frame), out), CanIo::busOff);
+  EXPECT_EQ(fromKernelFrame(busOff, sizeof(can_frame), out), CanIo::kBusOff);
   can_frame warning{};
   warning.can_id = CAN_ERR_FLAG | CAN_ERR_CRTL;
-  EXPECT_EQ(fromKernelFrame(warning, sizeof(can_frame), out), CanIo::ignored);
-  EXPECT_EQ(fromKernelFrame(data, 8, out), CanIo::ignored);  // a short read is no frame
+  EXPECT_EQ(fromKernelFrame(warning, sizeof(can_frame), out), CanIo::kIgnored);
+  EXPECT_EQ(fromKernelFrame(data, 8, out), CanIo::kIgnored);  // a short read is no frame
   CanFrame plain;
-  ASSERT_EQ(fromKernelFrame(data, sizeof(can_frame), plain), CanIo::ok);
+  ASSERT_EQ(fromKernelFrame(data, sizeof(can_frame), plain), CanIo::kOk);
   const can_frame back = toKernelFrame(plain);
   EXPECT_EQ(back.can_id, 0x181u);
   EXPECT_EQ(back.can_dlc, 6);

@@ -50,7 +50,7 @@ TEST(CannelloniWire, ADecodedDatagramGivesBackItsFrames) {
   const auto d = encoded(200, frames);
   Header h;
   std::array<WireFrame, kMaxFrames> out{};
-  ASSERT_EQ(decoded(d, h, out), DecodeError::none);
+  ASSERT_EQ(decoded(d, h, out), DecodeError::kNone);
   EXPECT_EQ(h.sequence, 200);
   ASSERT_EQ(h.count, frames.size());
   for (std::size_t i = 0; i < frames.size(); ++i) {
@@ -65,19 +65,19 @@ TEST(CannelloniWire, FlagsMapLikeTheKernelsCanId) {
   WireFrame w;
   w.canId = 0x80000000u | 0x12345u;
   w.len = 1;
-  ASSERT_EQ(toCanFrame(w, f), CanIo::ok);
+  ASSERT_EQ(toCanFrame(w, f), CanIo::kOk);
   EXPECT_TRUE(f.extended);
   EXPECT_EQ(f.id, 0x12345u);
   w.canId = 0x7FF | 0x0800;  // bits above the 11-bit id of a standard frame are not the id
-  ASSERT_EQ(toCanFrame(w, f), CanIo::ok);
+  ASSERT_EQ(toCanFrame(w, f), CanIo::kOk);
   EXPECT_FALSE(f.extended);
   EXPECT_EQ(f.id, 0x7FFu);
   w.canId = kRtrFlag | 0x181;
-  EXPECT_EQ(toCanFrame(w, f), CanIo::ignored);
+  EXPECT_EQ(toCanFrame(w, f), CanIo::kIgnored);
   w.canId = kErrFlag | 0x004;  // controller problem
-  EXPECT_EQ(toCanFrame(w, f), CanIo::ignored);
+  EXPECT_EQ(toCanFrame(w, f), CanIo::kIgnored);
   w.canId = kErrFlag | kErrBusOff;
-  EXPECT_EQ(toCanFrame(w, f), CanIo::busOff);
+  EXPECT_EQ(toCanFrame(w, f), CanIo::kBusOff);
 }
 
 TEST(CannelloniWire, EveryMalformedDatagramIsRefusedWhole) {
@@ -87,38 +87,38 @@ TEST(CannelloniWire, EveryMalformedDatagramIsRefusedWhole) {
   const auto good = encoded(1, {w, w});
   Header h;
   std::array<WireFrame, kMaxFrames> out{};
-  ASSERT_EQ(decoded(good, h, out), DecodeError::none);
+  ASSERT_EQ(decoded(good, h, out), DecodeError::kNone);
 
-  EXPECT_EQ(decoded({2, 0, 1, 0}, h, out), DecodeError::tooShort);
+  EXPECT_EQ(decoded({2, 0, 1, 0}, h, out), DecodeError::kTooShort);
   auto bad = good;
   bad[0] = 1;
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::badVersion);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kBadVersion);
   bad = good;
   bad[1] = 1;  // ACK
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::badOpCode);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kBadOpCode);
   bad = good;
   bad[4] = 3;  // count says 3, two present
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::truncated);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kTruncated);
   bad = good;
   bad[4] = 1;  // count says 1, two present
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::trailingBytes);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kTrailingBytes);
   bad = good;
   bad[3] = 0xFF;
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::tooManyFrames);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kTooManyFrames);
   bad = good;
   bad[9] = 0x80 | 6;  // CAN FD
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::canFd);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kCanFd);
   bad = good;
   bad[9] = 9;
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::badLength);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kBadLength);
   bad = good;
   bad.pop_back();
-  EXPECT_EQ(decoded(bad, h, out), DecodeError::truncated);
+  EXPECT_EQ(decoded(bad, h, out), DecodeError::kTruncated);
   std::vector<std::uint8_t> huge(kMaxDatagram + 1, 0);
   huge[0] = 2;
-  EXPECT_EQ(decoded(huge, h, out), DecodeError::tooLong);
+  EXPECT_EQ(decoded(huge, h, out), DecodeError::kTooLong);
   // An empty DATA datagram is valid and carries nothing.
-  EXPECT_EQ(decoded({2, 0, 9, 0, 0}, h, out), DecodeError::none);
+  EXPECT_EQ(decoded({2, 0, 9, 0, 0}, h, out), DecodeError::kNone);
   EXPECT_EQ(h.count, 0);
 }
 

@@ -46,16 +46,16 @@ class Cia402BusTest : public ::testing::Test {
   /// One cycle: read → write (RPDOs + SYNC) → the bus time advances by kDt.
   hal::JointDriveState tick(const JointVector& target) {
     const hal::JointDriveState s = bus.read();
-    EXPECT_EQ(bus.writePositionTargets(target), hal::DriveResult::ok);
+    EXPECT_EQ(bus.writePositionTargets(target), hal::DriveResult::kOk);
     transport.advance(kDt);
     clock.advance(kDt);
     return s;
   }
   hal::JointDriveState bringUp() {
-    EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+    EXPECT_EQ(bus.start(), hal::DriveResult::kOk);
     hal::JointDriveState s;
     for (int k = 0; k < 15; ++k) s = tick(hold);
-    EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
+    EXPECT_EQ(bus.enable(), hal::DriveResult::kOk);
     for (int k = 0; k < 6; ++k) s = tick(hold);
     return s;
   }
@@ -69,32 +69,32 @@ class Cia402BusTest : public ::testing::Test {
 
 TEST_F(Cia402BusTest, BeforeHeartbeatsEveryDriveIsLinkLost) {
   const hal::JointDriveState s = bus.read();
-  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::linkLost);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::kLinkLost);
 }
 
 TEST_F(Cia402BusTest, BringUpReachesOperationEnabledWithoutMoving) {
   hold = bus.read().position;  // not known yet: zeros; targets are replaced by actual until enabled
-  EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.start(), hal::DriveResult::kOk);
   hal::JointDriveState s;
   for (int k = 0; k < 15; ++k) s = tick(hold);
-  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::disabled);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::kDisabled);
   EXPECT_NEAR(s.position[3], 0.15, 1e-12);
   EXPECT_NEAR(s.position[1], -0.05, 1e-12);  // direction -1
   hold = s.position;
-  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.enable(), hal::DriveResult::kOk);
   for (int k = 0; k < 6; ++k) s = tick(hold);
   ASSERT_TRUE(s.allEnabled());
   for (std::size_t j = 0; j < 6; ++j) {
-    EXPECT_EQ(bus.driveState(j), cia402::State::operationEnabled);
+    EXPECT_EQ(bus.driveState(j), cia402::State::kOperationEnabled);
     EXPECT_EQ(transport.node(j).position(), params[j].initialPosition);
   }
 }
 
 TEST_F(Cia402BusTest, CyclicTargetIsFollowed) {
   hold = JointVector::Zero();
-  EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.start(), hal::DriveResult::kOk);
   for (int k = 0; k < 15; ++k) hold = tick(hold).position;
-  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.enable(), hal::DriveResult::kOk);
   hal::JointDriveState s;
   for (int k = 0; k < 6; ++k) s = tick(hold);
   ASSERT_TRUE(s.allEnabled());
@@ -116,18 +116,18 @@ TEST_F(Cia402BusTest, EmcyReportsFaultUntilResetThenReenables) {
   transport.injectFault(2, 0x2310);  // over-current
   s = tick(hold);
   s = tick(hold);
-  EXPECT_EQ(s.status[2], hal::DriveStatus::fault);
+  EXPECT_EQ(s.status[2], hal::DriveStatus::kFault);
   EXPECT_EQ(bus.lastEmcyCode(2), 0x2310);
-  EXPECT_EQ(s.status[0], hal::DriveStatus::enabled);
+  EXPECT_EQ(s.status[0], hal::DriveStatus::kEnabled);
   EXPECT_EQ(bus.counters().emcyReceived, 1u);
-  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);  // enabling does not clear a fault
+  EXPECT_EQ(bus.enable(), hal::DriveResult::kOk);  // enabling does not clear a fault
   for (int k = 0; k < 5; ++k) s = tick(hold);
-  EXPECT_EQ(s.status[2], hal::DriveStatus::fault);
-  EXPECT_EQ(bus.faultReset(), hal::DriveResult::ok);
+  EXPECT_EQ(s.status[2], hal::DriveStatus::kFault);
+  EXPECT_EQ(bus.faultReset(), hal::DriveResult::kOk);
   for (int k = 0; k < 6; ++k) s = tick(hold);
-  EXPECT_EQ(s.status[2], hal::DriveStatus::disabled);
+  EXPECT_EQ(s.status[2], hal::DriveStatus::kDisabled);
   EXPECT_EQ(bus.lastEmcyCode(2), 0);
-  EXPECT_EQ(bus.enable(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.enable(), hal::DriveResult::kOk);
   for (int k = 0; k < 6; ++k) s = tick(hold);
   EXPECT_TRUE(s.allEnabled());
 }
@@ -137,14 +137,14 @@ TEST_F(Cia402BusTest, HeartbeatLossIsLinkLostThenRecovers) {
   ASSERT_TRUE(s.allEnabled());
   transport.node(4).setSilent(true);
   for (int k = 0; k < 25; ++k) s = tick(s.position);
-  EXPECT_EQ(s.status[4], hal::DriveStatus::enabled);  // within the 30 ms timeout
+  EXPECT_EQ(s.status[4], hal::DriveStatus::kEnabled);  // within the 30 ms timeout
   for (int k = 0; k < 20; ++k) s = tick(s.position);
-  EXPECT_EQ(s.status[4], hal::DriveStatus::linkLost);
-  EXPECT_EQ(s.status[3], hal::DriveStatus::enabled);
+  EXPECT_EQ(s.status[4], hal::DriveStatus::kLinkLost);
+  EXPECT_EQ(s.status[3], hal::DriveStatus::kEnabled);
   EXPECT_EQ(bus.counters().heartbeatTimeouts, 1u);
   transport.node(4).setSilent(false);
   for (int k = 0; k < 15; ++k) s = tick(s.position);
-  EXPECT_EQ(s.status[4], hal::DriveStatus::enabled);
+  EXPECT_EQ(s.status[4], hal::DriveStatus::kEnabled);
 }
 
 TEST_F(Cia402BusTest, WithoutSyncTheStatesAgeAndTheDrivesAreLinkLost) {
@@ -157,7 +157,7 @@ TEST_F(Cia402BusTest, WithoutSyncTheStatesAgeAndTheDrivesAreLinkLost) {
     clock.advance(kDt);
   }
   EXPECT_DOUBLE_EQ(s.timestamp, lastState + kDt);  // the last TPDO arrived one tick after that read
-  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::linkLost);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::kLinkLost);
   EXPECT_GT(bus.counters().heartbeatsReceived, 20u);
 }
 
@@ -173,34 +173,34 @@ TEST_F(Cia402BusTest, RebootedNodeIsRestartedAndReenabled) {
 
 TEST_F(Cia402BusTest, QuickStopHolds) {
   hal::JointDriveState s = bringUp();
-  EXPECT_EQ(bus.quickStop(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.quickStop(), hal::DriveResult::kOk);
   for (int k = 0; k < 3; ++k) s = tick(s.position);
-  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::quickStop);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::kQuickStop);
   const JointVector q = s.position;
   for (int k = 0; k < 50; ++k) s = tick(q + JointVector::Constant(0.1));
   EXPECT_LT((s.position - q).cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_EQ(bus.disable(), hal::DriveResult::ok);
+  EXPECT_EQ(bus.disable(), hal::DriveResult::kOk);
   for (int k = 0; k < 3; ++k) s = tick(q);
-  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::disabled);
+  for (const hal::DriveStatus d : s.status) EXPECT_EQ(d, hal::DriveStatus::kDisabled);
 }
 
 TEST_F(Cia402BusTest, BadTargetsAndBusOffAreResults) {
   bringUp();
-  EXPECT_EQ(bus.writePositionTargets(JointVector::Constant(std::nan(""))), hal::DriveResult::rejected);
-  EXPECT_EQ(bus.writePositionTargets(JointVector::Constant(1e6)), hal::DriveResult::rejected);  // > int32 counts
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Constant(std::nan(""))), hal::DriveResult::kRejected);
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Constant(1e6)), hal::DriveResult::kRejected);  // > int32 counts
   transport.setBusOff(true);
-  EXPECT_EQ(bus.writePositionTargets(JointVector::Zero()), hal::DriveResult::ioError);
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Zero()), hal::DriveResult::kIoError);
   EXPECT_GT(bus.counters().sendErrors, 0u);
 }
 
 TEST_F(Cia402BusTest, ForeignAndMalformedFramesAreCountedNotApplied) {
   hal::JointDriveState s = bringUp();
   struct Injector : CanTransport {
-    CanIo send(const CanFrame&) noexcept override { return CanIo::ok; }
+    CanIo send(const CanFrame&) noexcept override { return CanIo::kOk; }
     CanIo receive(CanFrame& f) noexcept override {
-      if (n >= frames.size()) return CanIo::wouldBlock;
+      if (n >= frames.size()) return CanIo::kWouldBlock;
       f = frames[n++];
-      return CanIo::ok;
+      return CanIo::kOk;
     }
     std::array<CanFrame, 3> frames{};
     std::size_t n = 0;
@@ -229,12 +229,12 @@ TEST_F(Cia402BusTest, CyclesDoNotAllocate) {
 TEST_F(Cia402BusTest, EmcyErrorResetCodeIsNotAFault) {
   hal::JointDriveState s = bringUp();
   struct OneFrame : CanTransport {
-    CanIo send(const CanFrame&) noexcept override { return CanIo::ok; }
+    CanIo send(const CanFrame&) noexcept override { return CanIo::kOk; }
     CanIo receive(CanFrame& f) noexcept override {
-      if (done) return CanIo::wouldBlock;
+      if (done) return CanIo::kWouldBlock;
       done = true;
       f = cia402::makeEmcy(13, {0x0000, 0});  // "error reset / no error"
-      return CanIo::ok;
+      return CanIo::kOk;
     }
     bool done = false;
   } emcyReset;
@@ -267,14 +267,14 @@ TEST(Cia402BusConfig, IsValidatedAtStartUp) {
 struct Scripted : CanTransport {
   CanIo send(const CanFrame&) noexcept override { return sendResult; }
   CanIo receive(CanFrame& f) noexcept override {
-    if (n >= script.size()) return CanIo::wouldBlock;
+    if (n >= script.size()) return CanIo::kWouldBlock;
     const auto& [io, frame] = script[n++];
-    if (io == CanIo::ok) f = frame;
+    if (io == CanIo::kOk) f = frame;
     return io;
   }
   std::vector<std::pair<CanIo, CanFrame>> script;
   std::size_t n = 0;
-  CanIo sendResult = CanIo::ok;
+  CanIo sendResult = CanIo::kOk;
 };
 
 TEST(Cia402BusTransport, RemoteRequestsAndErrorFramesDoNotEndATicksReading) {
@@ -283,10 +283,10 @@ TEST(Cia402BusTransport, RemoteRequestsAndErrorFramesDoNotEndATicksReading) {
   // Before: one RTR or error frame ended the tick's receive loop and every frame behind it
   // waited a tick (or was lost in a burst).
   for (std::uint8_t id = 11; id <= 16; ++id) {
-    t.script.push_back({CanIo::ignored, {}});
-    t.script.push_back({CanIo::ok, cia402::makeHeartbeat(id, cia402::kNmtOperational)});
-    t.script.push_back({CanIo::ignored, {}});
-    t.script.push_back({CanIo::ok, cia402::makeTpdo1(id, {cia402::statuswordOf(cia402::State::operationEnabled), 1000})});
+    t.script.push_back({CanIo::kIgnored, {}});
+    t.script.push_back({CanIo::kOk, cia402::makeHeartbeat(id, cia402::kNmtOperational)});
+    t.script.push_back({CanIo::kIgnored, {}});
+    t.script.push_back({CanIo::kOk, cia402::makeTpdo1(id, {cia402::statuswordOf(cia402::State::kOperationEnabled), 1000})});
   }
   Cia402Bus bus(busConfig(), t, clock);
   const hal::JointDriveState s = bus.read();
@@ -301,22 +301,22 @@ TEST(Cia402BusTransport, BusOffIsReportedAsEveryDriveLostUntilFramesArriveAgain)
   Scripted t;
   auto upAgain = [&] {
     for (std::uint8_t id = 11; id <= 16; ++id) {
-      t.script.push_back({CanIo::ok, cia402::makeHeartbeat(id, cia402::kNmtOperational)});
-      t.script.push_back({CanIo::ok, cia402::makeTpdo1(id, {cia402::statuswordOf(cia402::State::operationEnabled), 0})});
+      t.script.push_back({CanIo::kOk, cia402::makeHeartbeat(id, cia402::kNmtOperational)});
+      t.script.push_back({CanIo::kOk, cia402::makeTpdo1(id, {cia402::statuswordOf(cia402::State::kOperationEnabled), 0})});
     }
   };
   upAgain();
   Cia402Bus bus(busConfig(), t, clock);
   ASSERT_TRUE(bus.read().allEnabled());
-  t.script.push_back({CanIo::busOff, {}});
+  t.script.push_back({CanIo::kBusOff, {}});
   const hal::JointDriveState off = bus.read();
-  for (const hal::DriveStatus d : off.status) EXPECT_EQ(d, hal::DriveStatus::linkLost);
+  for (const hal::DriveStatus d : off.status) EXPECT_EQ(d, hal::DriveStatus::kLinkLost);
   EXPECT_TRUE(bus.busOff());
   EXPECT_EQ(bus.counters().busOffEvents, 1u);
-  t.sendResult = CanIo::busOff;
-  EXPECT_EQ(bus.writePositionTargets(JointVector::Zero()), hal::DriveResult::ioError);  // a result, not silence
+  t.sendResult = CanIo::kBusOff;
+  EXPECT_EQ(bus.writePositionTargets(JointVector::Zero()), hal::DriveResult::kIoError);  // a result, not silence
   EXPECT_EQ(bus.counters().busOffEvents, 1u);  // the same event
-  t.sendResult = CanIo::ok;
+  t.sendResult = CanIo::kOk;
   upAgain();  // the controller restarted: frames again
   EXPECT_TRUE(bus.read().allEnabled());
   EXPECT_FALSE(bus.busOff());
@@ -344,15 +344,15 @@ TEST(Cia402Watchdog, ConfiguredAtStartUpTheDrivesStopByThemselvesWhenTheHostFall
   Cia402Bus bus(c, transport, clock);
   auto tick = [&](const JointVector& q) {
     (void)bus.read();
-    EXPECT_EQ(bus.writePositionTargets(q), hal::DriveResult::ok);
+    EXPECT_EQ(bus.writePositionTargets(q), hal::DriveResult::kOk);
     transport.advance(kDt);
     clock.advance(kDt);
   };
-  ASSERT_EQ(bus.start(), hal::DriveResult::ok);
+  ASSERT_EQ(bus.start(), hal::DriveResult::kOk);
   JointVector hold = JointVector::Zero();
   for (int k = 0; k < 15; ++k) tick(hold);
   hold = bus.read().position;
-  ASSERT_EQ(bus.enable(), hal::DriveResult::ok);
+  ASSERT_EQ(bus.enable(), hal::DriveResult::kOk);
   for (int k = 0; k < 200; ++k) tick(hold);  // 200 ms: heartbeats every 10 ms keep them up
   // Every NMT start (start(), and again for a node still booting) goes with its configuration.
   EXPECT_GE(bus.counters().sdoConfirmed, 6u);
@@ -362,19 +362,19 @@ TEST(Cia402Watchdog, ConfiguredAtStartUpTheDrivesStopByThemselvesWhenTheHostFall
   for (std::size_t j = 0; j < 6; ++j) {
     EXPECT_NEAR(transport.node(j).consumerTime(), 0.05, 1e-9);
     EXPECT_EQ(transport.node(j).consumerProducer(), 0x7F);
-    EXPECT_EQ(transport.node(j).state(), cia402::State::operationEnabled);
+    EXPECT_EQ(transport.node(j).state(), cia402::State::kOperationEnabled);
   }
   // The host is gone: only the drives' time passes.
   // The last heartbeat went out 0-10 ms before the host stopped: 35 ms later it is < 50 ms old.
   for (int k = 0; k < 35; ++k) transport.advance(kDt);
-  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(transport.node(j).state(), cia402::State::operationEnabled);
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(transport.node(j).state(), cia402::State::kOperationEnabled);
   for (int k = 0; k < 30; ++k) transport.advance(kDt);  // 65 ms: 50-60 ms old at the event, < 50 ms of quick stop
   for (std::size_t j = 0; j < 6; ++j) {
-    EXPECT_EQ(transport.node(j).state(), cia402::State::quickStopActive);
+    EXPECT_EQ(transport.node(j).state(), cia402::State::kQuickStopActive);
     EXPECT_EQ(transport.node(j).heartbeatEvents(), 1u);
   }
   for (int k = 0; k < 60; ++k) transport.advance(kDt);
-  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(transport.node(j).state(), cia402::State::switchOnDisabled);
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_EQ(transport.node(j).state(), cia402::State::kSwitchOnDisabled);
 }
 
 /// GIVEN the consumer configured WHEN the host's heartbeat is missing but its controlwords
@@ -401,14 +401,14 @@ TEST(Cia402Watchdog, NoOperationWithoutTheHeartbeatAndUnknownObjectsAreRefused) 
                            cia402::controlword::kEnableOperation}) {
     node.onFrame(cia402::makeRpdo1(5, {cw, 0}), sink);
   }
-  ASSERT_EQ(node.state(), cia402::State::operationEnabled);
+  ASSERT_EQ(node.state(), cia402::State::kOperationEnabled);
   for (int k = 0; k < 25; ++k) node.advance(kDt, sink);  // 25 ms > 20 ms without the heartbeat
-  EXPECT_EQ(node.state(), cia402::State::quickStopActive);
+  EXPECT_EQ(node.state(), cia402::State::kQuickStopActive);
   node.onFrame(cia402::makeRpdo1(5, {cia402::controlword::kEnableOperation, 0}), sink);
-  EXPECT_EQ(node.state(), cia402::State::quickStopActive);  // refused while it is missing
+  EXPECT_EQ(node.state(), cia402::State::kQuickStopActive);  // refused while it is missing
   node.onFrame(cia402::makeHeartbeat(0x7F, cia402::kNmtOperational), sink);
   node.onFrame(cia402::makeRpdo1(5, {cia402::controlword::kEnableOperation, 0}), sink);
-  EXPECT_EQ(node.state(), cia402::State::operationEnabled);
+  EXPECT_EQ(node.state(), cia402::State::kOperationEnabled);
 }
 
 }  // namespace

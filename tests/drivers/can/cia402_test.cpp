@@ -7,14 +7,14 @@ namespace isc::drivers::cia402 {
 namespace {
 
 TEST(Cia402, StatuswordOfEveryStateDecodesBack) {
-  for (State s : {State::notReadyToSwitchOn, State::switchOnDisabled, State::readyToSwitchOn, State::switchedOn,
-                  State::operationEnabled, State::quickStopActive, State::faultReactionActive, State::fault}) {
+  for (State s : {State::kNotReadyToSwitchOn, State::kSwitchOnDisabled, State::kReadyToSwitchOn, State::kSwitchedOn,
+                  State::kOperationEnabled, State::kQuickStopActive, State::kFaultReactionActive, State::kFault}) {
     EXPECT_EQ(decodeStatusword(statuswordOf(s)), s);
     // Manufacturer and unrelated bits (warning 7, remote 9, target reached 10) do not change the state.
     EXPECT_EQ(decodeStatusword(static_cast<std::uint16_t>(statuswordOf(s) | 0x0680)), s);
   }
-  EXPECT_EQ(decodeStatusword(0x0237), State::operationEnabled);  // a typical drive's "remote, enabled"
-  EXPECT_EQ(decodeStatusword(0x0008), State::fault);
+  EXPECT_EQ(decodeStatusword(0x0237), State::kOperationEnabled);  // a typical drive's "remote, enabled"
+  EXPECT_EQ(decodeStatusword(0x0008), State::kFault);
 }
 
 TEST(Cia402, PdosRoundTripLittleEndian) {

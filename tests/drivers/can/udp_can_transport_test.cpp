@@ -29,10 +29,10 @@ void sleepMs(int ms) {
 CanIo await(CanTransport& t, CanFrame& f) {
   for (int i = 0; i < 2000; ++i) {
     const CanIo r = t.receive(f);
-    if (r != CanIo::wouldBlock) return r;
+    if (r != CanIo::kWouldBlock) return r;
     sleepMs(1);
   }
-  return CanIo::wouldBlock;
+  return CanIo::kWouldBlock;
 }
 
 class UdpCan : public ::testing::Test {
@@ -71,16 +71,16 @@ class UdpCan : public ::testing::Test {
 TEST_F(UdpCan, FramesOfOneDatagramAreHandedUpOneByOneInOrder) {
   sendRaw(datagram(5, {wire(0x181, 6), wire(0x701, 1), wire(0x80000000u | 0x1234, 3)}));
   CanFrame f;
-  ASSERT_EQ(await(*transport_, f), CanIo::ok);
+  ASSERT_EQ(await(*transport_, f), CanIo::kOk);
   EXPECT_EQ(f.id, 0x181u);
   EXPECT_EQ(f.dlc, 6);
   EXPECT_EQ(f.data[1], 0x82);
-  ASSERT_EQ(transport_->receive(f), CanIo::ok);
+  ASSERT_EQ(transport_->receive(f), CanIo::kOk);
   EXPECT_EQ(f.id, 0x701u);
-  ASSERT_EQ(transport_->receive(f), CanIo::ok);
+  ASSERT_EQ(transport_->receive(f), CanIo::kOk);
   EXPECT_TRUE(f.extended);
   EXPECT_EQ(f.id, 0x1234u);
-  EXPECT_EQ(transport_->receive(f), CanIo::wouldBlock);
+  EXPECT_EQ(transport_->receive(f), CanIo::kWouldBlock);
   EXPECT_EQ(transport_->counters().datagramsAccepted, 1u);
   EXPECT_EQ(transport_->counters().framesReceived, 3u);
 }
@@ -90,21 +90,21 @@ TEST_F(UdpCan, SentFramesAreOneDatagramEachWithARisingSequence) {
   f.id = 0x205;
   f.dlc = 6;
   f.data = {1, 2, 3, 4, 5, 6};
-  ASSERT_EQ(transport_->send(f), CanIo::ok);
-  ASSERT_EQ(transport_->send(f), CanIo::ok);
+  ASSERT_EQ(transport_->send(f), CanIo::kOk);
+  ASSERT_EQ(transport_->send(f), CanIo::kOk);
   std::array<std::uint8_t, 600> buf{};
   std::array<cannelloni::WireFrame, cannelloni::kMaxFrames> frames{};
   for (std::uint8_t expectSeq = 0; expectSeq < 2; ++expectSeq) {
     std::size_t n = 0;
     sockaddr_in from{};
-    UdpSocket::Receive r = UdpSocket::Receive::empty;
-    for (int i = 0; i < 2000 && r == UdpSocket::Receive::empty; ++i) {
+    UdpSocket::Receive r = UdpSocket::Receive::kEmpty;
+    for (int i = 0; i < 2000 && r == UdpSocket::Receive::kEmpty; ++i) {
       r = peer_->receive(buf.data(), buf.size(), n, from);
-      if (r == UdpSocket::Receive::empty) sleepMs(1);
+      if (r == UdpSocket::Receive::kEmpty) sleepMs(1);
     }
-    ASSERT_EQ(r, UdpSocket::Receive::datagram);
+    ASSERT_EQ(r, UdpSocket::Receive::kDatagram);
     cannelloni::Header h;
-    ASSERT_EQ(cannelloni::decode(std::span(buf.data(), n), h, frames), cannelloni::DecodeError::none);
+    ASSERT_EQ(cannelloni::decode(std::span(buf.data(), n), h, frames), cannelloni::DecodeError::kNone);
     EXPECT_EQ(h.sequence, expectSeq);
     ASSERT_EQ(h.count, 1);
     EXPECT_EQ(frames[0].canId, 0x205u);
@@ -122,33 +122,33 @@ TEST_F(UdpCan, AStrangersAndMalformedDatagramsAreDroppedAndCounted) {
   sendRaw(bad);
   sendRaw(datagram(1, {wire(0x182, 6)}));
   CanFrame f;
-  EXPECT_EQ(await(*transport_, f), CanIo::ignored);  // the stranger's
-  EXPECT_EQ(await(*transport_, f), CanIo::ignored);  // the malformed one
-  ASSERT_EQ(await(*transport_, f), CanIo::ok);
+  EXPECT_EQ(await(*transport_, f), CanIo::kIgnored);  // the stranger's
+  EXPECT_EQ(await(*transport_, f), CanIo::kIgnored);  // the malformed one
+  ASSERT_EQ(await(*transport_, f), CanIo::kOk);
   EXPECT_EQ(f.id, 0x182u);
   EXPECT_EQ(transport_->counters().wrongPeer, 1u);
   EXPECT_EQ(transport_->counters().malformed, 1u);
-  EXPECT_EQ(transport_->counters().lastError, cannelloni::DecodeError::truncated);
+  EXPECT_EQ(transport_->counters().lastError, cannelloni::DecodeError::kTruncated);
   EXPECT_EQ(transport_->counters().datagramsAccepted, 1u);
 }
 
 TEST_F(UdpCan, DuplicatesAndOldSequencesAreDroppedTheSequenceWrapsAndResyncsAfterSilence) {
   CanFrame f;
   sendRaw(datagram(254, {wire(0x181, 6)}));
-  ASSERT_EQ(await(*transport_, f), CanIo::ok);
+  ASSERT_EQ(await(*transport_, f), CanIo::kOk);
   sendRaw(datagram(254, {wire(0x182, 6)}));  // a duplicate
-  EXPECT_EQ(await(*transport_, f), CanIo::ignored);
+  EXPECT_EQ(await(*transport_, f), CanIo::kIgnored);
   sendRaw(datagram(200, {wire(0x183, 6)}));  // behind
-  EXPECT_EQ(await(*transport_, f), CanIo::ignored);
+  EXPECT_EQ(await(*transport_, f), CanIo::kIgnored);
   sendRaw(datagram(1, {wire(0x184, 6)}));  // 254 -> 1: three ahead across the wrap
-  ASSERT_EQ(await(*transport_, f), CanIo::ok);
+  ASSERT_EQ(await(*transport_, f), CanIo::kOk);
   EXPECT_EQ(f.id, 0x184u);
   EXPECT_EQ(transport_->counters().stale, 2u);
   EXPECT_EQ(transport_->counters().missing, 2u);  // 255 and 0, never seen
   // A restarted gateway counts from anywhere: after resyncAfter of silence it is taken.
   clock_.advance(0.051);
   sendRaw(datagram(0, {wire(0x185, 6)}));
-  ASSERT_EQ(await(*transport_, f), CanIo::ok);
+  ASSERT_EQ(await(*transport_, f), CanIo::kOk);
   EXPECT_EQ(f.id, 0x185u);
   EXPECT_EQ(transport_->counters().resyncs, 1u);
 }
@@ -157,9 +157,9 @@ TEST_F(UdpCan, RemoteRequestsAndErrorFramesAreNotDataBusOffIsReported) {
   sendRaw(datagram(1, {wire(cannelloni::kRtrFlag | 0x181, 0), wire(cannelloni::kErrFlag | cannelloni::kErrBusOff, 8),
                        wire(0x181, 6)}));
   CanFrame f;
-  EXPECT_EQ(await(*transport_, f), CanIo::ignored);
-  EXPECT_EQ(transport_->receive(f), CanIo::busOff);
-  EXPECT_EQ(transport_->receive(f), CanIo::ok);
+  EXPECT_EQ(await(*transport_, f), CanIo::kIgnored);
+  EXPECT_EQ(transport_->receive(f), CanIo::kBusOff);
+  EXPECT_EQ(transport_->receive(f), CanIo::kOk);
   EXPECT_EQ(transport_->counters().ignoredFrames, 1u);
 }
 

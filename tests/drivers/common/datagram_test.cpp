@@ -84,7 +84,7 @@ void reseal(std::array<std::uint8_t, kFrame>& f) {
 TEST(Datagram, RoundTripsHeaderAndPayload) {
   auto f = goodFrame();
   datagram::Header h;
-  ASSERT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h), datagram::FrameError::none);
+  ASSERT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h), datagram::FrameError::kNone);
   EXPECT_EQ(h.sequence, 42u);
   EXPECT_EQ(h.timestampNs, 123456789u);
   EXPECT_EQ(h.echoTimestampNs, 987654321u);
@@ -98,42 +98,42 @@ TEST(Datagram, RoundTripsHeaderAndPayload) {
 TEST(Datagram, RejectsEveryMalformedForm) {
   datagram::Header h;
   auto f = goodFrame();
-  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size() - 1, h), datagram::FrameError::badSize);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), 0, h), datagram::FrameError::badSize);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size() - 1, h), datagram::FrameError::kBadSize);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), 0, h), datagram::FrameError::kBadSize);
   std::array<std::uint8_t, kFrame + 1> longer{};
   std::memcpy(longer.data(), f.data(), f.size());
-  EXPECT_EQ(datagram::decodeFrame(kSpec, longer.data(), longer.size(), h), datagram::FrameError::badSize);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, longer.data(), longer.size(), h), datagram::FrameError::kBadSize);
 
   auto magic = goodFrame();
   magic[0] ^= 0x01;
   reseal(magic);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, magic.data(), magic.size(), h), datagram::FrameError::badMagic);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, magic.data(), magic.size(), h), datagram::FrameError::kBadMagic);
 
   for (std::size_t byte = 4; byte < f.size(); ++byte) {  // any flipped bit after the magic
     auto c = goodFrame();
     c[byte] ^= 0x40;
-    EXPECT_EQ(datagram::decodeFrame(kSpec, c.data(), c.size(), h), datagram::FrameError::badChecksum) << byte;
+    EXPECT_EQ(datagram::decodeFrame(kSpec, c.data(), c.size(), h), datagram::FrameError::kBadChecksum) << byte;
   }
 
   auto version = goodFrame();
   version[4] = 1;  // the protocol before sessions and echoes
   reseal(version);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, version.data(), version.size(), h), datagram::FrameError::badVersion);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, version.data(), version.size(), h), datagram::FrameError::kBadVersion);
 
   auto type = goodFrame();
   type[6] = 8;
   reseal(type);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, type.data(), type.size(), h), datagram::FrameError::badType);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, type.data(), type.size(), h), datagram::FrameError::kBadType);
 
   auto size = goodFrame();
   size[40] = 9;  // payloadSize field disagrees with the type's size
   reseal(size);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, size.data(), size.size(), h), datagram::FrameError::badType);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, size.data(), size.size(), h), datagram::FrameError::kBadType);
 
   auto flagged = goodFrame();
   flagged[42] = 1;  // claims a MAC it does not carry
   reseal(flagged);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, flagged.data(), flagged.size(), h), datagram::FrameError::badAuth);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, flagged.data(), flagged.size(), h), datagram::FrameError::kBadAuth);
 }
 
 TEST(Datagram, AuthenticatedFramesNeedTheKeyAndAnyChangeBreaksTheMac) {
@@ -145,55 +145,55 @@ TEST(Datagram, AuthenticatedFramesNeedTheKeyAndAnyChangeBreaksTheMac) {
   std::array<std::uint8_t, 72> f{};
   datagram::encodeFrame(kSpec, headerFor(5), payload.data(), f.data(), &key);
   datagram::Header h;
-  ASSERT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h, &key), datagram::FrameError::none);
+  ASSERT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h, &key), datagram::FrameError::kNone);
   EXPECT_EQ(h.flags, datagram::kFlagAuthenticated);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h, &other), datagram::FrameError::badAuth);
-  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h), datagram::FrameError::badSize);  // plain receiver
+  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h, &other), datagram::FrameError::kBadAuth);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, f.data(), f.size(), h), datagram::FrameError::kBadSize);  // plain receiver
   for (std::size_t byte = 4; byte < f.size(); ++byte) {
     auto c = f;
     c[byte] ^= 0x01;
-    EXPECT_EQ(datagram::decodeFrame(kSpec, c.data(), c.size(), h, &key), datagram::FrameError::badAuth) << byte;
+    EXPECT_EQ(datagram::decodeFrame(kSpec, c.data(), c.size(), h, &key), datagram::FrameError::kBadAuth) << byte;
   }
   auto plain = goodFrame();  // a CRC frame can never pass for an authenticated one
-  EXPECT_EQ(datagram::decodeFrame(kSpec, plain.data(), plain.size(), h, &key), datagram::FrameError::badSize);
+  EXPECT_EQ(datagram::decodeFrame(kSpec, plain.data(), plain.size(), h, &key), datagram::FrameError::kBadSize);
 }
 
 TEST(LinkAcceptor, SequencesIncreaseWithinASessionAndAJumpFarAheadIsRefused) {
   LinkAcceptor a(0.05, 1000);
-  EXPECT_EQ(a.offer(7, 1, 0.0), LinkAcceptor::Verdict::acceptFirst);
-  EXPECT_EQ(a.offer(7, 2, 0.001), LinkAcceptor::Verdict::accept);
-  EXPECT_EQ(a.offer(7, 2, 0.002), LinkAcceptor::Verdict::stale);
-  EXPECT_EQ(a.offer(7, 1, 0.002), LinkAcceptor::Verdict::stale);
-  EXPECT_EQ(a.offer(7, ~std::uint64_t{0}, 0.003), LinkAcceptor::Verdict::tooFarAhead);  // forged 2^64 - 1
-  EXPECT_EQ(a.offer(7, 3, 0.004), LinkAcceptor::Verdict::accept);  // the genuine sender is not locked out
-  EXPECT_EQ(a.offer(7, 1003, 0.005), LinkAcceptor::Verdict::accept);  // a jump within the bound (lost datagrams)
+  EXPECT_EQ(a.offer(7, 1, 0.0), LinkAcceptor::Verdict::kAcceptFirst);
+  EXPECT_EQ(a.offer(7, 2, 0.001), LinkAcceptor::Verdict::kAccept);
+  EXPECT_EQ(a.offer(7, 2, 0.002), LinkAcceptor::Verdict::kStale);
+  EXPECT_EQ(a.offer(7, 1, 0.002), LinkAcceptor::Verdict::kStale);
+  EXPECT_EQ(a.offer(7, ~std::uint64_t{0}, 0.003), LinkAcceptor::Verdict::kTooFarAhead);  // forged 2^64 - 1
+  EXPECT_EQ(a.offer(7, 3, 0.004), LinkAcceptor::Verdict::kAccept);  // the genuine sender is not locked out
+  EXPECT_EQ(a.offer(7, 1003, 0.005), LinkAcceptor::Verdict::kAccept);  // a jump within the bound (lost datagrams)
   EXPECT_EQ(a.lastSequence(), 1003u);
 }
 
 TEST(LinkAcceptor, AnotherSessionTakesOverOnlyAfterTheCurrentOneFellSilent) {
   LinkAcceptor a(0.05, 1000);
   a.offer(7, 100, 0.0);
-  EXPECT_EQ(a.offer(9, 1, 0.01), LinkAcceptor::Verdict::otherSession);  // a stranger, the link alive
-  EXPECT_EQ(a.offer(7, 101, 0.02), LinkAcceptor::Verdict::accept);
+  EXPECT_EQ(a.offer(9, 1, 0.01), LinkAcceptor::Verdict::kOtherSession);  // a stranger, the link alive
+  EXPECT_EQ(a.offer(7, 101, 0.02), LinkAcceptor::Verdict::kAccept);
   // The device reboots: its old session stops, the new one starts from 1.
-  EXPECT_EQ(a.offer(9, 1, 0.06), LinkAcceptor::Verdict::otherSession);
+  EXPECT_EQ(a.offer(9, 1, 0.06), LinkAcceptor::Verdict::kOtherSession);
   EXPECT_TRUE(a.up(0.06));
   EXPECT_FALSE(a.up(0.0705));
-  EXPECT_EQ(a.offer(9, 2, 0.071), LinkAcceptor::Verdict::acceptResync);
+  EXPECT_EQ(a.offer(9, 2, 0.071), LinkAcceptor::Verdict::kAcceptResync);
   EXPECT_EQ(a.session(), 9u);
-  EXPECT_EQ(a.offer(9, 3, 0.072), LinkAcceptor::Verdict::accept);
-  EXPECT_EQ(a.offer(7, 102, 0.073), LinkAcceptor::Verdict::otherSession);  // the old one is gone for good
+  EXPECT_EQ(a.offer(9, 3, 0.072), LinkAcceptor::Verdict::kAccept);
+  EXPECT_EQ(a.offer(7, 102, 0.073), LinkAcceptor::Verdict::kOtherSession);  // the old one is gone for good
 }
 
 TEST(LinkAcceptor, AForgedDatagramCannotHoldTheLinkLongerThanOneTimeout) {
   LinkAcceptor a(0.05, 1000);
   a.offer(7, 10, 0.0);
   // A silence lets a forger in, with the genuine session id and a huge sequence...
-  EXPECT_EQ(a.offer(7, 500000, 0.06), LinkAcceptor::Verdict::acceptResync);
+  EXPECT_EQ(a.offer(7, 500000, 0.06), LinkAcceptor::Verdict::kAcceptResync);
   // ...the genuine sender's next datagrams are stale for one timeout, then taken again.
-  EXPECT_EQ(a.offer(7, 11, 0.07), LinkAcceptor::Verdict::stale);
-  EXPECT_EQ(a.offer(7, 60, 0.111), LinkAcceptor::Verdict::acceptResync);
-  EXPECT_EQ(a.offer(7, 61, 0.112), LinkAcceptor::Verdict::accept);
+  EXPECT_EQ(a.offer(7, 11, 0.07), LinkAcceptor::Verdict::kStale);
+  EXPECT_EQ(a.offer(7, 60, 0.111), LinkAcceptor::Verdict::kAcceptResync);
+  EXPECT_EQ(a.offer(7, 61, 0.112), LinkAcceptor::Verdict::kAccept);
 }
 
 TEST(VirtuoseWire, StateAndCommandRoundTripAndRejectBadValues) {

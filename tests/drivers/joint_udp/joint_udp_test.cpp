@@ -34,7 +34,7 @@ class JointUdpLink : public ::testing::Test {
   /// One 1 kHz cycle: read → (step) → write on the PC, then the drives' cycle.
   hal::JointDriveState tick(const JointVector& target) {
     const hal::JointDriveState s = drives->read();
-    EXPECT_EQ(drives->writePositionTargets(target), hal::DriveResult::ok);
+    EXPECT_EQ(drives->writePositionTargets(target), hal::DriveResult::kOk);
     proxy.pump();
     sim->step(kDt);
     proxy.pump(1);
@@ -56,12 +56,12 @@ bool all(const hal::JointDriveState& s, hal::DriveStatus status) {
 }
 
 TEST_F(JointUdpLink, BringUpThenTargetIsFollowed) {
-  EXPECT_TRUE(all(drives->read(), hal::DriveStatus::linkLost));
+  EXPECT_TRUE(all(drives->read(), hal::DriveStatus::kLinkLost));
   JointVector target = JointVector::Zero();
   hal::JointDriveState s;
   for (int k = 0; k < 5; ++k) s = tick(target);
-  EXPECT_TRUE(all(s, hal::DriveStatus::disabled));
-  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
+  EXPECT_TRUE(all(s, hal::DriveStatus::kDisabled));
+  EXPECT_EQ(drives->enable(), hal::DriveResult::kOk);
   for (int k = 0; k < 5; ++k) s = tick(target);
   ASSERT_TRUE(s.allEnabled());
   target << 0.1, -0.2, 0.3, -0.1, 0.05, 0.2;
@@ -71,33 +71,33 @@ TEST_F(JointUdpLink, BringUpThenTargetIsFollowed) {
 }
 
 TEST_F(JointUdpLink, FaultThenResetThenEnable) {
-  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
+  EXPECT_EQ(drives->enable(), hal::DriveResult::kOk);
   JointVector q = JointVector::Zero();
   for (int k = 0; k < 5; ++k) tick(q);
   sim->drives().injectFault(4);
   hal::JointDriveState s;
   for (int k = 0; k < 3; ++k) s = tick(q);
-  EXPECT_EQ(s.status[4], hal::DriveStatus::fault);
-  EXPECT_EQ(s.status[0], hal::DriveStatus::enabled);
-  EXPECT_EQ(drives->faultReset(), hal::DriveResult::ok);
+  EXPECT_EQ(s.status[4], hal::DriveStatus::kFault);
+  EXPECT_EQ(s.status[0], hal::DriveStatus::kEnabled);
+  EXPECT_EQ(drives->faultReset(), hal::DriveResult::kOk);
   for (int k = 0; k < 3; ++k) s = tick(q);
-  EXPECT_TRUE(all(s, hal::DriveStatus::disabled));
-  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
+  EXPECT_TRUE(all(s, hal::DriveStatus::kDisabled));
+  EXPECT_EQ(drives->enable(), hal::DriveResult::kOk);
   for (int k = 0; k < 3; ++k) s = tick(q);
   EXPECT_TRUE(s.allEnabled());
-  EXPECT_EQ(drives->quickStop(), hal::DriveResult::ok);
+  EXPECT_EQ(drives->quickStop(), hal::DriveResult::kOk);
   for (int k = 0; k < 3; ++k) s = tick(q);
-  EXPECT_TRUE(all(s, hal::DriveStatus::quickStop));
+  EXPECT_TRUE(all(s, hal::DriveStatus::kQuickStop));
 }
 
 TEST_F(JointUdpLink, LinkLossIsReportedAndTheDrivesQuickStopThemselves) {
-  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
+  EXPECT_EQ(drives->enable(), hal::DriveResult::kOk);
   JointVector q = JointVector::Zero();
   for (int k = 0; k < 5; ++k) tick(q);
   proxy.setBlackhole(true);  // drive → PC lost
   hal::JointDriveState s;
   for (int k = 0; k < 30; ++k) s = tick(q);
-  EXPECT_TRUE(all(s, hal::DriveStatus::linkLost));
+  EXPECT_TRUE(all(s, hal::DriveStatus::kLinkLost));
   EXPECT_EQ(drives->counters().linkLostEvents, 1u);
   EXPECT_LT(s.timestamp, clock.now() - kTimeout);  // the age of the last state
   proxy.setBlackhole(false);
@@ -112,16 +112,16 @@ TEST_F(JointUdpLink, LinkLossIsReportedAndTheDrivesQuickStopThemselves) {
     clock.advance(kDt);
   }
   s = test::readUntil([&] { return drives->read(); },
-                      [](const hal::JointDriveState& r) { return r.status[0] == hal::DriveStatus::quickStop; });
-  EXPECT_TRUE(all(s, hal::DriveStatus::quickStop));
+                      [](const hal::JointDriveState& r) { return r.status[0] == hal::DriveStatus::kQuickStop; });
+  EXPECT_TRUE(all(s, hal::DriveStatus::kQuickStop));
 }
 
 TEST_F(JointUdpLink, FaultyStatePathNeverAppliesBadData) {
-  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
+  EXPECT_EQ(drives->enable(), hal::DriveResult::kOk);
   JointVector q = JointVector::Zero();
   for (int k = 0; k < 5; ++k) tick(q);
   const std::uint64_t before = drives->counters().accepted;
-  proxy.script({Action::corrupt, Action::duplicate, Action::hold, Action::forward});
+  proxy.script({Action::kCorrupt, Action::kDuplicate, Action::kHold, Action::kForward});
   for (int k = 0; k < 4; ++k) tick(q);
   proxy.releaseHeld();
   hal::JointDriveState s = test::readUntil([&] { return drives->read(); },
@@ -133,11 +133,11 @@ TEST_F(JointUdpLink, FaultyStatePathNeverAppliesBadData) {
   // The state sent at the end of the last warm-up tick, the duplicated one once, the forwarded one.
   EXPECT_EQ(c.accepted - before, 3u);
   EXPECT_TRUE(s.allEnabled());
-  EXPECT_EQ(drives->writePositionTargets(JointVector::Constant(std::nan(""))), hal::DriveResult::rejected);
+  EXPECT_EQ(drives->writePositionTargets(JointVector::Constant(std::nan(""))), hal::DriveResult::kRejected);
 }
 
 TEST_F(JointUdpLink, TicksDoNotAllocate) {
-  EXPECT_EQ(drives->enable(), hal::DriveResult::ok);
+  EXPECT_EQ(drives->enable(), hal::DriveResult::kOk);
   JointVector q = JointVector::Constant(0.01);
   test::NoAllocGuard guard;
   for (int k = 0; k < 200; ++k) tick(q);

@@ -36,7 +36,7 @@ struct Pc {
     c.force = force;
     c.setPoint = setPoint;
     c.forcesEnabled = enabled;
-    EXPECT_EQ(cell.devices().haptic.write(c), hal::HapticWriteResult::ok);
+    EXPECT_EQ(cell.devices().haptic.write(c), hal::HapticWriteResult::kOk);
   }
 };
 
@@ -53,7 +53,7 @@ TEST(SimCellHapticLink, TheRoundTripIsBothDelaysPlusTheDevicesPeriod) {
   }
   EXPECT_NEAR(cell.measuredRoundTrip(), 0.051, 1e-9);
   EXPECT_NEAR(pc.read().roundTripDelay, 0.051, 1e-9);
-  EXPECT_EQ(pc.read().status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(pc.read().status, hal::HapticLinkStatus::kOk);
   // The state that arrives is the one sent 30 ms ago: its sequence is 30 behind.
   EXPECT_EQ(pc.read().sequence, 300u - 30u);
 }
@@ -74,9 +74,9 @@ TEST(SimCellHapticLink, ADelayThatRisesIsASilenceAndTheLinkIsLostAfterTheTimeout
     cell.advance(f);
     status.push_back(pc.read().status);
   }
-  EXPECT_EQ(status[40], hal::HapticLinkStatus::ok);        // 41 ms of silence
-  EXPECT_EQ(status[60], hal::HapticLinkStatus::linkLost);  // 61 ms > the 50 ms timeout
-  EXPECT_EQ(status[150], hal::HapticLinkStatus::ok);       // the delayed states arrive
+  EXPECT_EQ(status[40], hal::HapticLinkStatus::kOk);        // 41 ms of silence
+  EXPECT_EQ(status[60], hal::HapticLinkStatus::kLinkLost);  // 61 ms > the 50 ms timeout
+  EXPECT_EQ(status[150], hal::HapticLinkStatus::kOk);       // the delayed states arrive
   EXPECT_NEAR(cell.measuredRoundTrip(), 0.201, 1e-9);
 }
 

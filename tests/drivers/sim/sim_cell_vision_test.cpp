@@ -35,7 +35,7 @@ std::vector<Arrival> run(SimCell& cell, int ticks) {
   std::vector<Arrival> arrivals;
   for (int k = 0; k < ticks; ++k) {
     const hal::VisionReading r = cell.devices().vision.latest();
-    if (r.status == hal::VisionReadStatus::newSample) arrivals.push_back({cell.time(), r.sample});
+    if (r.status == hal::VisionReadStatus::kNewSample) arrivals.push_back({cell.time(), r.sample});
     cell.advance(SimFaults{});
   }
   return arrivals;

@@ -68,7 +68,7 @@ TEST_F(VirtuoseApiDeviceTest, ReadsTheHandleAsThreeTranslationsAndTheRollWithIts
   fake::device().speed = {0.1f, 0.2f, -0.3f, 0.0f, 0.0f, 0.5f};
   fake::device().deadman = 1;
   const hal::HapticState s = device.read();
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kOk);
   EXPECT_NEAR(s.position[0], 0.01, 1e-7);
   EXPECT_NEAR(s.position[1], -0.02, 1e-7);
   EXPECT_NEAR(s.position[2], 0.03, 1e-7);
@@ -81,7 +81,7 @@ TEST_F(VirtuoseApiDeviceTest, ReadsTheHandleAsThreeTranslationsAndTheRollWithIts
   fake::device().estop = 1;
   EXPECT_TRUE(device.read().buttons.estop);
   fake::device().error = 5;
-  EXPECT_EQ(device.read().status, hal::HapticLinkStatus::fault) << "the controller's own error is a fault";
+  EXPECT_EQ(device.read().status, hal::HapticLinkStatus::kFault) << "the controller's own error is a fault";
 }
 
 TEST_F(VirtuoseApiDeviceTest, AFailingReadIsALostLinkAndTheCouplingRendersNothingOnIt) {
@@ -89,12 +89,12 @@ TEST_F(VirtuoseApiDeviceTest, AFailingReadIsALostLinkAndTheCouplingRendersNothin
   config.couplingAtDevice = true;
   VirtuoseApiDevice device(config, clock_);
   fake::device().pose = {0.02f, 0, 0, 0, 0, 0, 1};
-  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::ok);
+  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kOk);
   fake::device().failingCall = "virtGetPosition";
-  EXPECT_EQ(device.read().status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(device.read().status, hal::HapticLinkStatus::kLinkLost);
   hal::HapticCommand command;
   command.setPoint << 0.0, 0.0, 0.0, 0.0;
-  ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+  ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(fake::device().wrench[static_cast<std::size_t>(i)], 0.0f);
 }
 
@@ -107,10 +107,10 @@ TEST_F(VirtuoseApiDeviceTest, SendsTheCommandsForceClampedAndHoldsTheTwoUnusedRo
   VirtuoseApiDevice device(config, clock_);
   const double tilt = 0.1;  // about x: the hold pushes it back
   fake::device().pose = {0, 0, 0, static_cast<float>(std::sin(tilt / 2)), 0, 0, static_cast<float>(std::cos(tilt / 2))};
-  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::ok);
+  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kOk);
   hal::HapticCommand command;
   command.force << 3.0, -40.0, 0.5, 2.0;
-  ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+  ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
   const auto& w = fake::device().wrench;
   EXPECT_FLOAT_EQ(w[0], 3.0f);
   EXPECT_FLOAT_EQ(w[1], -15.0f) << "not clamped to maxForce";
@@ -119,15 +119,15 @@ TEST_F(VirtuoseApiDeviceTest, SendsTheCommandsForceClampedAndHoldsTheTwoUnusedRo
   EXPECT_FLOAT_EQ(w[4], 0.0f);
   EXPECT_FLOAT_EQ(w[5], 1.0f) << "the roll's torque is not clamped to maxTorque";
   command.forcesEnabled = false;
-  ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+  ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
   EXPECT_FLOAT_EQ(w[0], 0.0f);
   EXPECT_FLOAT_EQ(w[1], 0.0f);
   command.forcesEnabled = true;
   command.force[0] = std::nan("");
-  EXPECT_EQ(device.write(command), hal::HapticWriteResult::rejected);
+  EXPECT_EQ(device.write(command), hal::HapticWriteResult::kRejected);
   fake::device().failingCall = "virtSetForce";
   command.force[0] = 1.0;
-  EXPECT_EQ(device.write(command), hal::HapticWriteResult::ioError);
+  EXPECT_EQ(device.write(command), hal::HapticWriteResult::kIoError);
 }
 
 TEST_F(VirtuoseApiDeviceTest, WithTheCouplingAtTheDeviceTheSpringPullsTheHandleToTheSetPointOnlyWhileTheDeadmanIsHeld) {
@@ -141,8 +141,8 @@ TEST_F(VirtuoseApiDeviceTest, WithTheCouplingAtTheDeviceTheSpringPullsTheHandleT
   command.setPoint.setZero();
   double pull = 0.0;
   for (int k = 0; k < 5; ++k) {
-    ASSERT_EQ(device.read().status, hal::HapticLinkStatus::ok);
-    ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+    ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kOk);
+    ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
     pull = std::min(pull, double{fake::device().wrench[0]});
     EXPECT_LE(fake::device().wrench[0], 0.0f) << "the spring pushes away from the set-point";
     EXPECT_LT(std::fabs(fake::device().wrench[1]), 1e-6f);
@@ -152,8 +152,8 @@ TEST_F(VirtuoseApiDeviceTest, WithTheCouplingAtTheDeviceTheSpringPullsTheHandleT
   // sample's jump away from the coupling's initial 0.
   EXPECT_GT(pull, -config.coupling.K_M[0] * 0.01 - 1e-6) << "more than K_M times the stretch";
   fake::device().deadman = 0;
-  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::ok);
-  ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kOk);
+  ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
   EXPECT_EQ(fake::device().wrench[0], 0.0f) << "a released handle is pulled";
 }
 
@@ -166,17 +166,17 @@ TEST_F(VirtuoseApiDeviceTest, AfterAFailedReadTheCouplingDoesNotTakeTheGapsTrave
   command.setPoint.setZero();
   fake::device().pose = {0.0f, 0, 0, 0, 0, 0, 1};
   for (int k = 0; k < 3; ++k) {
-    ASSERT_EQ(device.read().status, hal::HapticLinkStatus::ok);
-    ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+    ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kOk);
+    ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
   }
   fake::device().failingCall = "virtGetPosition";
-  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::linkLost);
-  ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+  ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kLinkLost);
+  ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
   fake::device().failingCall.clear();
   fake::device().pose = {0.02f, 0, 0, 0, 0, 0, 1};  // the hand moved 2 cm during the gap
   for (int k = 0; k < 3; ++k) {
-    ASSERT_EQ(device.read().status, hal::HapticLinkStatus::ok);
-    ASSERT_EQ(device.write(command), hal::HapticWriteResult::ok);
+    ASSERT_EQ(device.read().status, hal::HapticLinkStatus::kOk);
+    ASSERT_EQ(device.write(command), hal::HapticWriteResult::kOk);
     // 2 cm over one period would be 20 m/s, a 100 N damping command clamped to 15 N.
     EXPECT_GT(fake::device().wrench[0], -config.coupling.K_M[0] * 0.02 - 1e-6) << "a damping kick at sample " << k;
   }

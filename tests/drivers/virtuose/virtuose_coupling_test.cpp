@@ -48,14 +48,14 @@ w::CommandReject roundTrip(const w::CommandPayload& c, w::CommandPayload& back) 
   w::encodeCommand(c, b.data());
   const bool ok = w::decodeCommand(b.data(), back);
   const auto reason = static_cast<w::CommandReject>(w::classifyCommand(b.data()));
-  EXPECT_EQ(ok, reason == w::CommandReject::none);
+  EXPECT_EQ(ok, reason == w::CommandReject::kNone);
   return reason;
 }
 
 TEST(VirtuoseCouplingWire, BothModesRoundTripFieldForField) {
   w::CommandPayload back{};
   const w::CommandPayload c = couplingCommand();
-  ASSERT_EQ(roundTrip(c, back), w::CommandReject::none);
+  ASSERT_EQ(roundTrip(c, back), w::CommandReject::kNone);
   EXPECT_EQ(back.mode, w::kModeCoupling);
   EXPECT_EQ(back.flags, w::kFlagForcesEnabled);
   for (int i = 0; i < 4; ++i) {
@@ -71,7 +71,7 @@ TEST(VirtuoseCouplingWire, BothModesRoundTripFieldForField) {
   force.force[0] = 1.5;
   force.force[3] = -0.25;
   force.flags = w::kFlagForcesEnabled;
-  ASSERT_EQ(roundTrip(force, back), w::CommandReject::none);
+  ASSERT_EQ(roundTrip(force, back), w::CommandReject::kNone);
   EXPECT_EQ(back.mode, w::kModeForce);
   EXPECT_EQ(back.force[0], 1.5);
   EXPECT_EQ(back.force[3], -0.25);
@@ -96,28 +96,28 @@ TEST(VirtuoseCouplingWire, EveryFieldOutOfRangeIsRefusedWithItsReason) {
     R reason;
   };
   const Case cases[] = {
-      {"NaN force", [](w::CommandPayload& c) { c.force[2] = kNan; }, R::nonFiniteForce},
-      {"unknown flag", [](w::CommandPayload& c) { c.flags = 2; }, R::unknownFlags},
-      {"mode 2", [](w::CommandPayload& c) { c.mode = 2; }, R::unknownMode},
-      {"reserved byte", [](w::CommandPayload& c) { c.reserved[1] = 1; }, R::reservedNotZero},
+      {"NaN force", [](w::CommandPayload& c) { c.force[2] = kNan; }, R::kNonFiniteForce},
+      {"unknown flag", [](w::CommandPayload& c) { c.flags = 2; }, R::kUnknownFlags},
+      {"mode 2", [](w::CommandPayload& c) { c.mode = 2; }, R::kUnknownMode},
+      {"reserved byte", [](w::CommandPayload& c) { c.reserved[1] = 1; }, R::kReservedNotZero},
       {"force mode with a set-point",
        [](w::CommandPayload& c) {
          c.mode = w::kModeForce;
        },
-       R::couplingFieldsInForceMode},
-      {"NaN set-point", [](w::CommandPayload& c) { c.setPoint[1] = kNan; }, R::setPoint},
-      {"set-point beyond 10", [](w::CommandPayload& c) { c.setPoint[3] = -10.5; }, R::setPoint},
-      {"zero stiffness", [](w::CommandPayload& c) { c.stiffness[0] = 0.0; }, R::stiffness},
-      {"infinite stiffness", [](w::CommandPayload& c) { c.stiffness[3] = kInf; }, R::stiffness},
-      {"negative damping", [](w::CommandPayload& c) { c.damping[2] = -1.0; }, R::damping},
-      {"damping beyond 1e3", [](w::CommandPayload& c) { c.damping[1] = 2e3; }, R::damping},
-      {"max force 0", [](w::CommandPayload& c) { c.maxForce[0] = 0.0; }, R::maxForce},
-      {"max force NaN", [](w::CommandPayload& c) { c.maxForce[3] = kNan; }, R::maxForce},
-      {"E_max beyond 100", [](w::CommandPayload& c) { c.maxEnergy = 101.0; }, R::maxEnergy},
-      {"E_max NaN", [](w::CommandPayload& c) { c.maxEnergy = kNan; }, R::maxEnergy},
-      {"E(0) above E_max", [](w::CommandPayload& c) { c.initialEnergy = 0.6; }, R::initialEnergy},
-      {"E(0) negative", [](w::CommandPayload& c) { c.initialEnergy = -0.01; }, R::initialEnergy},
-      {"E(0) NaN", [](w::CommandPayload& c) { c.initialEnergy = kNan; }, R::initialEnergy},
+       R::kCouplingFieldsInForceMode},
+      {"NaN set-point", [](w::CommandPayload& c) { c.setPoint[1] = kNan; }, R::kSetPoint},
+      {"set-point beyond 10", [](w::CommandPayload& c) { c.setPoint[3] = -10.5; }, R::kSetPoint},
+      {"zero stiffness", [](w::CommandPayload& c) { c.stiffness[0] = 0.0; }, R::kStiffness},
+      {"infinite stiffness", [](w::CommandPayload& c) { c.stiffness[3] = kInf; }, R::kStiffness},
+      {"negative damping", [](w::CommandPayload& c) { c.damping[2] = -1.0; }, R::kDamping},
+      {"damping beyond 1e3", [](w::CommandPayload& c) { c.damping[1] = 2e3; }, R::kDamping},
+      {"max force 0", [](w::CommandPayload& c) { c.maxForce[0] = 0.0; }, R::kMaxForce},
+      {"max force NaN", [](w::CommandPayload& c) { c.maxForce[3] = kNan; }, R::kMaxForce},
+      {"E_max beyond 100", [](w::CommandPayload& c) { c.maxEnergy = 101.0; }, R::kMaxEnergy},
+      {"E_max NaN", [](w::CommandPayload& c) { c.maxEnergy = kNan; }, R::kMaxEnergy},
+      {"E(0) above E_max", [](w::CommandPayload& c) { c.initialEnergy = 0.6; }, R::kInitialEnergy},
+      {"E(0) negative", [](w::CommandPayload& c) { c.initialEnergy = -0.01; }, R::kInitialEnergy},
+      {"E(0) NaN", [](w::CommandPayload& c) { c.initialEnergy = kNan; }, R::kInitialEnergy},
   };
   for (const Case& k : cases) {
     w::CommandPayload c = couplingCommand();
@@ -136,7 +136,7 @@ TEST(VirtuoseCouplingWire, EveryFieldOutOfRangeIsRefusedWithItsReason) {
     if (field == 4) c.initialEnergy = 1.0;
     if (field == 5) c.setPoint[0] = 1e-9;
     w::CommandPayload back{};
-    EXPECT_EQ(roundTrip(c, back), R::couplingFieldsInForceMode) << field;
+    EXPECT_EQ(roundTrip(c, back), R::kCouplingFieldsInForceMode) << field;
   }
 }
 
@@ -158,8 +158,8 @@ TEST(VirtuoseCouplingWire, TheRangesAreTheDeclaredParameterRanges) {
   EXPECT_EQ(range(master, "damping").max, w::kMaxDamping);
   EXPECT_EQ(range(master, "max_force").min, w::kMinMaxForce);
   EXPECT_EQ(range(master, "max_force").max, w::kMaxMaxForce);
-  EXPECT_EQ(range(pspm, "max_energy_j").max, w::kMaxEnergy);
-  EXPECT_EQ(range(pspm, "initial_energy_j").max, w::kMaxEnergy);
+  EXPECT_EQ(range(pspm, "max_energy_j").max, w::kMaxMaxEnergy);
+  EXPECT_EQ(range(pspm, "initial_energy_j").max, w::kMaxMaxEnergy);
 }
 
 TEST(DatagramDelayLine, HoldsEachDatagramItsDelayDropsItsShareAndRepeatsWithTheSeed) {
@@ -246,7 +246,7 @@ class CouplingAtTheGateway : public ::testing::Test {
     c.force = hal::HapticVector::Constant(99.0);  // the firmware's replica: the device ignores it
     c.forcesEnabled = enabled;
     c.setPoint = psi;
-    EXPECT_EQ(driver->write(c), hal::HapticWriteResult::ok);
+    EXPECT_EQ(driver->write(c), hal::HapticWriteResult::kOk);
     proxy.pump();
     (void)device->poll();
     const hal::HapticVector tau = device->render(y, true);
@@ -317,7 +317,7 @@ TEST_F(CouplingAtTheGateway, ABadDatagramIsCountedByItsReasonAndChangesNothing) 
   datagram::encodeFrame(w::kCommandFrame, h, payload.data(), frame.data());
   proxy.injectToDevice(frame.data(), frame.size());
   EXPECT_FALSE(device->poll());
-  EXPECT_EQ(device->rejected(w::CommandReject::stiffness), 1u);
+  EXPECT_EQ(device->rejected(w::CommandReject::kStiffness), 1u);
   EXPECT_EQ(device->counters().badValue, 1u);
   EXPECT_EQ(device->render(y, true), before);
 }

@@ -72,26 +72,26 @@ class VirtuoseLink : public ::testing::Test {
 };
 
 TEST_F(VirtuoseLink, GivenNoDatagramYetThenLinkLost) {
-  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::kLinkLost);
 }
 
 TEST_F(VirtuoseLink, StateAndCommandTravelBothWays) {
   publish(0.01);
   const hal::HapticState s = readAccepted(1);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kOk);
   EXPECT_DOUBLE_EQ(s.position[0], 0.01);
   EXPECT_TRUE(s.buttons.deadman);
   EXPECT_EQ(s.sequence, 1u);
 
   hal::HapticCommand c;
   c.force << 20.0, -1.0, 2.0, -3.0;  // clamped to 10 N and 0.5 Nm
-  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::ok);
+  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::kOk);
   proxy.pump();
   test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
   EXPECT_EQ(device->appliedForce(), (hal::HapticVector() << 10.0, -1.0, 2.0, -0.5).finished());
 
   c.force[2] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(driver->write(c), hal::HapticWriteResult::rejected);
+  EXPECT_EQ(driver->write(c), hal::HapticWriteResult::kRejected);
 }
 
 TEST_F(VirtuoseLink, WithoutDeadmanForcesAreSentDisabled) {
@@ -99,7 +99,7 @@ TEST_F(VirtuoseLink, WithoutDeadmanForcesAreSentDisabled) {
   readAccepted(1);
   hal::HapticCommand c;
   c.force << 1.0, 1.0, 1.0, 0.1;
-  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::ok);
+  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::kOk);
   proxy.pump();
   test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
   EXPECT_EQ(device->appliedForce(), hal::HapticVector::Zero());
@@ -108,7 +108,7 @@ TEST_F(VirtuoseLink, WithoutDeadmanForcesAreSentDisabled) {
 TEST_F(VirtuoseLink, DroppedDatagramKeepsThePreviousState) {
   publish(0.01);
   readAccepted(1);
-  proxy.script({Action::drop});
+  proxy.script({Action::kDrop});
   publish(0.02);
   const hal::HapticState s = driver->read();
   EXPECT_DOUBLE_EQ(s.position[0], 0.01);
@@ -118,7 +118,7 @@ TEST_F(VirtuoseLink, DroppedDatagramKeepsThePreviousState) {
 }
 
 TEST_F(VirtuoseLink, DuplicateIsCountedStale) {
-  proxy.script({Action::duplicate});
+  proxy.script({Action::kDuplicate});
   publish(0.01);
   test::readUntil([&] { return driver->read(); },
                   [&](const hal::HapticState&) { return driver->counters().received >= 2; });
@@ -127,7 +127,7 @@ TEST_F(VirtuoseLink, DuplicateIsCountedStale) {
 }
 
 TEST_F(VirtuoseLink, ReorderedAndDelayedDatagramsAreNeverApplied) {
-  proxy.script({Action::hold});  // A held, B overtakes it
+  proxy.script({Action::kHold});  // A held, B overtakes it
   publish(0.01);
   publish(0.02);
   EXPECT_DOUBLE_EQ(readAccepted(1).position[0], 0.02);
@@ -140,13 +140,13 @@ TEST_F(VirtuoseLink, ReorderedAndDelayedDatagramsAreNeverApplied) {
 }
 
 TEST_F(VirtuoseLink, CorruptedDatagramFailsTheChecksum) {
-  proxy.script({Action::corrupt});
+  proxy.script({Action::kCorrupt});
   publish(0.05);
   const hal::HapticState s = test::readUntil([&] { return driver->read(); },
                                              [&](const hal::HapticState&) { return driver->counters().received >= 1; });
   EXPECT_EQ(driver->counters().badChecksum, 1u);
   EXPECT_EQ(driver->counters().accepted, 0u);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kLinkLost);
   EXPECT_DOUBLE_EQ(s.position[0], 0.0);
 }
 
@@ -206,7 +206,7 @@ TEST_F(VirtuoseLink, MalformedDatagramsFromThePeerAreCountedByKind) {
   EXPECT_EQ(c.badChecksum, 1u);
   EXPECT_EQ(c.badValue, 1u);
   EXPECT_EQ(c.accepted, 0u);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kLinkLost);
 }
 
 TEST_F(VirtuoseLink, AQueueOfStatesIsDrainedInOneTickAndTheNewestTaken) {
@@ -280,7 +280,7 @@ TEST(VirtuoseLinkFlood, ReachingThePerTickCapMeansTheStateIsNotTrustedThatTick) 
   const hal::HapticState s = driver.read();
   EXPECT_EQ(driver.counters().received, 8u);
   EXPECT_EQ(driver.counters().floods, 1u);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::linkLost);  // more is waiting: this is not the newest
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kLinkLost);  // more is waiting: this is not the newest
 }
 
 TEST_F(VirtuoseLink, ASequenceOf2To64MinusOneCannotLockTheLinkOut) {
@@ -302,7 +302,7 @@ TEST_F(VirtuoseLink, ASequenceOf2To64MinusOneCannotLockTheLinkOut) {
   publish(0.02);
   const hal::HapticState s = readAccepted(2);
   EXPECT_DOUBLE_EQ(s.position[0], 0.02);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kOk);
 }
 
 TEST_F(VirtuoseLink, ARebootedDeviceIsTakenBackAfterOneLinkTimeout) {
@@ -334,7 +334,7 @@ TEST_F(VirtuoseLink, TheRoundTripIsMeasuredFromTheDevicesEchoOfOurSendTimes) {
   publish(0.01);
   EXPECT_LT(readAccepted(1).roundTripDelay, 0.0);  // nothing measured yet
   hal::HapticCommand c;
-  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::ok);  // sent at T
+  ASSERT_EQ(driver->write(c), hal::HapticWriteResult::kOk);  // sent at T
   proxy.pump(0);
   clock.advance(0.0025);  // on the wire to the device
   test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
@@ -359,17 +359,17 @@ TEST(VirtuoseUdpDeviceConfig, IsValidatedAtStartUp) {
 
 TEST_F(VirtuoseLink, LinkLostAfterTimeoutThenRecovers) {
   publish(0.01);
-  ASSERT_EQ(readAccepted(1).status, hal::HapticLinkStatus::ok);
+  ASSERT_EQ(readAccepted(1).status, hal::HapticLinkStatus::kOk);
   proxy.setBlackhole(true);
   clock.advance(kTimeout * 0.9);
   publish(0.02);
-  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::kOk);
   clock.advance(kTimeout * 0.2);
-  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(driver->read().status, hal::HapticLinkStatus::kLinkLost);
   EXPECT_EQ(driver->counters().linkLostEvents, 1u);
   hal::HapticCommand c;
   c.force << 1.0, 0.0, 0.0, 0.0;
-  EXPECT_EQ(driver->write(c), hal::HapticWriteResult::ok);  // link lost: sent with forces disabled
+  EXPECT_EQ(driver->write(c), hal::HapticWriteResult::kOk);  // link lost: sent with forces disabled
   proxy.pump();
   test::readUntil([&] { return device->poll(); }, [](bool fresh) { return fresh; });
   EXPECT_EQ(device->appliedForce(), hal::HapticVector::Zero());
@@ -377,7 +377,7 @@ TEST_F(VirtuoseLink, LinkLostAfterTimeoutThenRecovers) {
   proxy.setBlackhole(false);
   publish(0.03);
   const hal::HapticState s = readAccepted(2);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kOk);
   EXPECT_DOUBLE_EQ(s.position[0], 0.03);
 }
 
@@ -385,7 +385,7 @@ TEST_F(VirtuoseLink, DeviceFaultIsReported) {
   ASSERT_TRUE(device->publish(hal::HapticVector::Zero(), hal::HapticVector::Zero(), {true, true}, true));
   proxy.pump(1);
   const hal::HapticState s = readAccepted(1);
-  EXPECT_EQ(s.status, hal::HapticLinkStatus::fault);
+  EXPECT_EQ(s.status, hal::HapticLinkStatus::kFault);
   EXPECT_TRUE(s.buttons.estop);
 }
 
@@ -399,7 +399,7 @@ TEST_F(VirtuoseLink, ReadAndWriteDoNotAllocate) {
     device->publish(hal::HapticVector::Constant(0.001 * k), hal::HapticVector::Zero(), {true, false}, false);
     proxy.pump();
     const hal::HapticState s = driver->read();
-    EXPECT_EQ(driver->write(c), hal::HapticWriteResult::ok);
+    EXPECT_EQ(driver->write(c), hal::HapticWriteResult::kOk);
     proxy.pump();
     device->poll();
     clock.advance(0.001);
@@ -437,10 +437,10 @@ TEST(VirtuoseLinkAuthenticated, OnlyDatagramsUnderTheSharedKeyAreTaken) {
     return std::make_pair(s, driver.counters());
   };
   const auto [good, goodCounters] = run(key);
-  EXPECT_EQ(good.status, hal::HapticLinkStatus::ok);
+  EXPECT_EQ(good.status, hal::HapticLinkStatus::kOk);
   EXPECT_DOUBLE_EQ(good.position[0], 0.03);
   const auto [bad, badCounters] = run(wrong);
-  EXPECT_EQ(bad.status, hal::HapticLinkStatus::linkLost);
+  EXPECT_EQ(bad.status, hal::HapticLinkStatus::kLinkLost);
   EXPECT_EQ(badCounters.badAuth, 1u);
   EXPECT_EQ(badCounters.accepted, 0u);
 }

@@ -67,19 +67,19 @@ TEST(SceneTruth, GivenAPublishedTruthWhenReadThenTheSameValuesArriveOnce) {
   Writer writer(uniqueName("roundtrip"));
   ASSERT_NE(writer.w, nullptr) << writer.err;
   SceneTruthReader reader(configFor(writer.name));
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::noSample);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kNoSample);
 
   const isc_vision_pose cMo = pose(0.9, 0.4), cMg = pose(0.7, -2.0);
   ASSERT_EQ(isc_scene_truth_publish(writer.w, &cMo, &cMg, ISC_SCENE_OBJECT, 42.25), 0);
   const SceneTruthReading r = reader.latest();
-  ASSERT_EQ(r.status, SceneTruthStatus::newSample);
+  ASSERT_EQ(r.status, SceneTruthStatus::kNewSample);
   EXPECT_EQ(r.truth.sequence, 1u);
   EXPECT_EQ(r.truth.sceneTime, 42.25);
   EXPECT_EQ(r.truth.cTo.p[2], 0.9);
   EXPECT_EQ(r.truth.cTg.q[1], std::sin(-1.0));
   EXPECT_TRUE(r.truth.objectPresent);
   EXPECT_FALSE(r.truth.gripperPresent);
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::noNewSample);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kNoNewSample);
   ASSERT_EQ(isc_scene_truth_publish(writer.w, &cMo, &cMg, ISC_SCENE_OBJECT | ISC_SCENE_GRIPPER, 42.5), 0);
   EXPECT_EQ(reader.latest().truth.sequence, 2u);
   EXPECT_EQ(isc_scene_truth_sequence(writer.w), 2u);
@@ -112,7 +112,7 @@ TEST(SceneTruth, GivenACorruptRecordWhenReadThenItIsRejectedCountedAndTheLastGoo
   const isc_vision_pose cMo = pose(0.9, 0.4), cMg = pose(0.7, 0.1);
   ASSERT_EQ(isc_scene_truth_publish(writer.w, &cMo, &cMg, 3u, 1.0), 0);
   SceneTruthReader reader(configFor(writer.name));
-  ASSERT_EQ(reader.latest().status, SceneTruthStatus::newSample);
+  ASSERT_EQ(reader.latest().status, SceneTruthStatus::kNewSample);
   RawRecord raw(writer.name);
 
   st::Values v;
@@ -128,21 +128,21 @@ TEST(SceneTruth, GivenACorruptRecordWhenReadThenItIsRejectedCountedAndTheLastGoo
   words[st::kCtoP + 1] ^= 1u;  // one bit of a translation flipped after the checksum
   seqlockWrite(*raw.p, words);
   SceneTruthReading r = reader.latest();
-  EXPECT_EQ(r.status, SceneTruthStatus::invalid);
+  EXPECT_EQ(r.status, SceneTruthStatus::kInvalid);
   EXPECT_EQ(r.truth.sequence, 1u);  // the previous good sample stays
   EXPECT_EQ(reader.counters().badChecksum, 1u);
 
   v.cTg.p[0] = NAN;
   publishRaw(3);
   seqlockWrite(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::invalid);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kInvalid);
   EXPECT_EQ(reader.counters().nonFinite, 1u);
 
   v.cTg.p[0] = 0.0;
   v.cTg.q = {0.5, 0.0, 0.0, 0.0};
   publishRaw(4);
   seqlockWrite(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::invalid);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kInvalid);
   EXPECT_EQ(reader.counters().notUnitQuaternion, 1u);
 
   v.cTg.q = {1.0, 0.0, 0.0, 0.0};
@@ -150,12 +150,12 @@ TEST(SceneTruth, GivenACorruptRecordWhenReadThenItIsRejectedCountedAndTheLastGoo
   words[st::kPresence] = 8;
   words[st::kChecksum] = st::checksum(words);
   seqlockWrite(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::invalid);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kInvalid);
   EXPECT_EQ(reader.counters().badPresence, 1u);
 
   // A vision record's header (another magic) is not a scene truth.
   raw.p->header.store(vision_shm::kHeaderWord, std::memory_order_relaxed);
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::invalid);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kInvalid);
   EXPECT_EQ(reader.counters().badHeader, 1u);
   EXPECT_EQ(reader.counters().newSamples, 1u);
 }
@@ -166,17 +166,17 @@ TEST(SceneTruth, GivenASegmentNotYetStampedWhenReadThenNoSampleAndAfterSamplesAZ
   SceneTruthReader reader(configFor(writer.name));
   RawRecord raw(writer.name);
   raw.p->header.store(0, std::memory_order_relaxed);  // as between ftruncate and the first store
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::noSample);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kNoSample);
   EXPECT_EQ(reader.counters().notYetWritten, 1u);
   EXPECT_EQ(reader.counters().badHeader, 0u);
 
   raw.p->header.store(st::kHeaderWord, std::memory_order_relaxed);
   const isc_vision_pose cMo = pose(0.9, 0.4), cMg = pose(0.7, 0.1);
   ASSERT_EQ(isc_scene_truth_publish(writer.w, &cMo, &cMg, 3u, 1.0), 0);
-  ASSERT_EQ(reader.latest().status, SceneTruthStatus::newSample);
+  ASSERT_EQ(reader.latest().status, SceneTruthStatus::kNewSample);
 
   raw.p->header.store(0, std::memory_order_relaxed);
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::invalid);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kInvalid);
   EXPECT_EQ(reader.counters().badHeader, 1u);
 }
 
@@ -186,18 +186,18 @@ TEST(SceneTruth, GivenAWriterDeadMidWriteWhenReadThenTheReaderGivesUpBoundedAndT
   const isc_vision_pose p = pose(0.8, 0.0);
   ASSERT_EQ(isc_scene_truth_publish(writer.w, &p, &p, 3u, 1.0), 0);
   SceneTruthReader reader(configFor(writer.name));
-  ASSERT_EQ(reader.latest().status, SceneTruthStatus::newSample);
+  ASSERT_EQ(reader.latest().status, SceneTruthStatus::kNewSample);
   {
     RawRecord raw(writer.name);
     raw.p->seqlock.fetch_add(1);  // odd forever: died mid-write
   }
   ASSERT_EQ(isc_scene_truth_publish(writer.w, &p, &p, 3u, 1.5), 0);  // its next write repairs it
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::newSample);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kNewSample);
   {
     RawRecord raw(writer.name);
     raw.p->seqlock.fetch_add(1);
   }
-  EXPECT_EQ(reader.latest().status, SceneTruthStatus::inconsistent);
+  EXPECT_EQ(reader.latest().status, SceneTruthStatus::kInconsistent);
   EXPECT_EQ(reader.counters().busy, 1u);
   isc_scene_truth_writer* next = isc_scene_truth_writer_open(writer.name.c_str(), 0640, nullptr, nullptr, 0);
   ASSERT_NE(next, nullptr);
@@ -245,11 +245,11 @@ TEST(SceneTruth, GivenATruncatedSegmentWhenReadThenUntrustedAndAReCreatedOneIsRe
     SceneTruthReader reader(configFor(name));
     const isc_vision_pose p = pose(0.6, 0.0);
     if (isc_scene_truth_publish(w, &p, &p, 3u, 1.0) != 0) _exit(3);
-    if (reader.latest().status != SceneTruthStatus::newSample) _exit(4);
+    if (reader.latest().status != SceneTruthStatus::kNewSample) _exit(4);
     const int fd = ::shm_open(name.c_str(), O_RDWR, 0);
     if (fd < 0 || ::ftruncate(fd, 0) != 0) _exit(5);
     ::close(fd);
-    if (reader.latest().status != SceneTruthStatus::untrusted) _exit(6);  // would be SIGBUS
+    if (reader.latest().status != SceneTruthStatus::kUntrusted) _exit(6);  // would be SIGBUS
     isc_scene_truth_writer_close(w, 1);
     w = isc_scene_truth_writer_open(name.c_str(), 0640, nullptr, nullptr, 0);
     if (w == nullptr) _exit(7);
@@ -257,7 +257,7 @@ TEST(SceneTruth, GivenATruncatedSegmentWhenReadThenUntrustedAndAReCreatedOneIsRe
     if (isc_scene_truth_publish(w, &q, &q, 3u, 2.0) != 0) _exit(8);
     if (!reader.reopen()) _exit(9);
     const SceneTruthReading r = reader.latest();
-    if (r.status != SceneTruthStatus::newSample || r.truth.cTo.p[2] != 0.75) _exit(10);
+    if (r.status != SceneTruthStatus::kNewSample || r.truth.cTo.p[2] != 0.75) _exit(10);
     if (reader.reopen()) _exit(11);  // nothing changed since
     isc_scene_truth_writer_close(w, 1);
     _exit(0);
@@ -277,7 +277,7 @@ TEST(SceneTruth, GivenAPlainCClientWhenItPublishesThenTheReaderReadsIt) {
   ASSERT_EQ(std::system(command.c_str()), 0);
   SceneTruthReader reader(configFor(name));
   const SceneTruthReading r = reader.latest();
-  ASSERT_EQ(r.status, SceneTruthStatus::newSample);
+  ASSERT_EQ(r.status, SceneTruthStatus::kNewSample);
   EXPECT_EQ(r.truth.sequence, 3u);
   EXPECT_TRUE(r.truth.objectPresent && r.truth.gripperPresent);
   ::shm_unlink(name.c_str());

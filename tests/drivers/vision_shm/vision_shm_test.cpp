@@ -66,21 +66,21 @@ TEST(VisionShm, PublishedPosesReachTheReaderOnce) {
   Writer writer(uniqueName("roundtrip"));
   ASSERT_NE(writer.w, nullptr) << writer.err;
   VisionShmReader reader({writer.name, 16, 1e-6});
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::noSample);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kNoSample);
 
   const isc_vision_pose cMo = pose(0.1, 0.3);
   const isc_vision_pose cMg = pose(-0.2, -0.1);
   ASSERT_EQ(isc_vision_writer_publish(writer.w, &cMo, ISC_VISION_OK, &cMg, ISC_VISION_DEGRADED, 12.5), 0);
   const hal::VisionReading r = reader.latest();
-  ASSERT_EQ(r.status, hal::VisionReadStatus::newSample);
+  ASSERT_EQ(r.status, hal::VisionReadStatus::kNewSample);
   EXPECT_EQ(r.sample.sequence, 1u);
   EXPECT_DOUBLE_EQ(r.sample.captureTime, 12.5);
   EXPECT_DOUBLE_EQ(r.sample.cTo.p.y(), 0.2);
   EXPECT_NEAR(r.sample.cTo.R(1, 0), std::sin(0.3), 1e-12);
   EXPECT_NEAR(r.sample.cTg.R(0, 1), std::sin(0.1), 1e-12);
-  EXPECT_EQ(r.sample.cToQuality, hal::PoseQuality::ok);
-  EXPECT_EQ(r.sample.cTgQuality, hal::PoseQuality::degraded);
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::noNewSample);
+  EXPECT_EQ(r.sample.cToQuality, hal::PoseQuality::kOk);
+  EXPECT_EQ(r.sample.cTgQuality, hal::PoseQuality::kDegraded);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kNoNewSample);
   EXPECT_EQ(reader.latest().sample.sequence, 1u);
 }
 
@@ -140,7 +140,7 @@ TEST(VisionShm, InvalidRecordsAreRejectedAndCounted) {
   v.cTo.q = {0.9, 0.0, 0.0, 0.0};  // not unit
   vs::pack(v, words);
   vs::writeRecord(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kInvalid);
   EXPECT_EQ(reader.counters().notUnitQuaternion, 1u);
 
   v.cTo.q = {1.0, 0.0, 0.0, 0.0};
@@ -148,7 +148,7 @@ TEST(VisionShm, InvalidRecordsAreRejectedAndCounted) {
   v.cTg.p[1] = INFINITY;
   vs::pack(v, words);
   vs::writeRecord(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kInvalid);
   EXPECT_EQ(reader.counters().nonFinite, 1u);
 
   v.cTg.p[1] = 0.0;
@@ -156,7 +156,7 @@ TEST(VisionShm, InvalidRecordsAreRejectedAndCounted) {
   v.cTgQuality = 7;
   vs::pack(v, words);
   vs::writeRecord(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kInvalid);
   EXPECT_EQ(reader.counters().badQuality, 1u);
 
   v.cTgQuality = 0;
@@ -164,11 +164,11 @@ TEST(VisionShm, InvalidRecordsAreRejectedAndCounted) {
   vs::pack(v, words);
   words[vs::kCtoP + 2] ^= 1u;  // one bit of a translation flipped after the checksum
   vs::writeRecord(*raw.p, words);
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kInvalid);
   EXPECT_EQ(reader.counters().badChecksum, 1u);
 
   raw.p->header.store(vs::kHeaderWord + (1ull << 32), std::memory_order_relaxed);  // version 2
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kInvalid);
   EXPECT_EQ(reader.counters().badHeader, 1u);
   EXPECT_EQ(reader.counters().newSamples, 0u);
 }
@@ -182,7 +182,7 @@ TEST(VisionShm, GivenASegmentNotYetStampedWhenReadThenNoSampleAndAfterSamplesAZe
   VisionShmReader reader({writer.name, 16, 1e-6});
   RawRecord raw(writer.name);
   raw.p->header.store(0, std::memory_order_relaxed);  // as between ftruncate and the first store
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::noSample);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kNoSample);
   EXPECT_EQ(reader.counters().notYetWritten, 1u);
   EXPECT_EQ(reader.counters().badHeader, 0u);
 
@@ -194,10 +194,10 @@ TEST(VisionShm, GivenASegmentNotYetStampedWhenReadThenNoSampleAndAfterSamplesAZe
   vs::Words words{};
   vs::pack(v, words);
   vs::writeRecord(*raw.p, words);
-  ASSERT_EQ(reader.latest().status, hal::VisionReadStatus::newSample);
+  ASSERT_EQ(reader.latest().status, hal::VisionReadStatus::kNewSample);
 
   raw.p->header.store(0, std::memory_order_relaxed);
-  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::invalid);
+  EXPECT_EQ(reader.latest().status, hal::VisionReadStatus::kInvalid);
   EXPECT_EQ(reader.counters().badHeader, 1u);
   EXPECT_EQ(reader.counters().notYetWritten, 1u);
 }
@@ -215,8 +215,8 @@ TEST(VisionShm, TornCopyFailsTheChecksum) {
   vs::Words torn = wa;
   for (std::size_t i = 0; i < vs::kPayloadWords / 2; ++i) torn[i] = wb[i];
   vs::Values out;
-  EXPECT_EQ(vs::unpack(torn, 1e-6, out), vs::Validation::badChecksum);
-  EXPECT_EQ(vs::unpack(wb, 1e-6, out), vs::Validation::ok);
+  EXPECT_EQ(vs::unpack(torn, 1e-6, out), vs::Validation::kBadChecksum);
+  EXPECT_EQ(vs::unpack(wb, 1e-6, out), vs::Validation::kOk);
 }
 
 TEST(VisionShm, WriterDeadMidWriteDoesNotBlockTheReader) {
@@ -225,7 +225,7 @@ TEST(VisionShm, WriterDeadMidWriteDoesNotBlockTheReader) {
   const isc_vision_pose p = pose(0.1, 0.2);
   ASSERT_EQ(isc_vision_writer_publish(writer.w, &p, 0, &p, 0, 1.0), 0);
   VisionShmReader reader({writer.name, 8, 1e-6});
-  ASSERT_EQ(reader.latest().status, hal::VisionReadStatus::newSample);
+  ASSERT_EQ(reader.latest().status, hal::VisionReadStatus::kNewSample);
   {
     RawRecord raw(writer.name);
     raw.p->seqlock.fetch_add(1);  // odd, and nobody will ever finish the write
@@ -233,7 +233,7 @@ TEST(VisionShm, WriterDeadMidWriteDoesNotBlockTheReader) {
   const auto t0 = std::chrono::steady_clock::now();
   const hal::VisionReading r = reader.latest();
   const auto elapsed = std::chrono::steady_clock::now() - t0;
-  EXPECT_EQ(r.status, hal::VisionReadStatus::inconsistent);
+  EXPECT_EQ(r.status, hal::VisionReadStatus::kInconsistent);
   EXPECT_EQ(r.sample.sequence, 1u);  // the last good sample is still there to age out
   EXPECT_EQ(reader.counters().busy, 1u);
   EXPECT_EQ(reader.counters().retries, 7u);
@@ -244,7 +244,7 @@ TEST(VisionShm, WriterDeadMidWriteDoesNotBlockTheReader) {
   ASSERT_NE(again, nullptr);
   ASSERT_EQ(isc_vision_writer_publish(again, &p, 0, &p, 0, 2.0), 0);
   const hal::VisionReading after = reader.latest();
-  EXPECT_EQ(after.status, hal::VisionReadStatus::newSample);
+  EXPECT_EQ(after.status, hal::VisionReadStatus::kNewSample);
   EXPECT_EQ(after.sample.sequence, 2u);
   isc_vision_writer_close(again, 0);
 }
@@ -286,11 +286,11 @@ TEST(VisionShm, ConcurrentWriterNeverYieldsATornSample) {
   // threads share a CPU and overlap only at preemptions).
   for (; (reads < 2000000 || fresh < 20000) && std::chrono::steady_clock::now() < deadline; ++reads) {
     const hal::VisionReading r = reader.latest();
-    if (r.status == hal::VisionReadStatus::newSample) {
+    if (r.status == hal::VisionReadStatus::kNewSample) {
       ++fresh;
       if (!consistent(r.sample) || r.sample.sequence <= last) ++torn;
       last = r.sample.sequence;
-    } else if (r.status == hal::VisionReadStatus::inconsistent) {
+    } else if (r.status == hal::VisionReadStatus::kInconsistent) {
       ++busy;
     }
   }
@@ -331,7 +331,7 @@ TEST(VisionShm, ForkedWriterProcessIsReadConsistently) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   for (int k = 0; !exited && std::chrono::steady_clock::now() < deadline; ++k) {
     const hal::VisionReading r = reader.latest();
-    if (r.status == hal::VisionReadStatus::newSample) {
+    if (r.status == hal::VisionReadStatus::kNewSample) {
       ++fresh;
       torn += consistent(r.sample) ? 0 : 1;
     }
@@ -358,7 +358,7 @@ TEST(VisionShm, LatestDoesNotAllocate) {
   for (int k = 0; k < 1000; ++k) {
     isc_vision_writer_publish(writer.w, &p, 0, &p, 0, 1e-3 * k);
     const hal::VisionReading r = reader.latest();
-    EXPECT_EQ(r.status, hal::VisionReadStatus::newSample);
+    EXPECT_EQ(r.status, hal::VisionReadStatus::kNewSample);
   }
   EXPECT_EQ(guard.allocations(), 0u);
 }
@@ -426,13 +426,13 @@ TEST(VisionShm, ATruncatedSegmentIsSurvivedAndReopenedWhenTheWriterRecreatesIt) 
     VisionShmReader reader(config);
     const isc_vision_pose o = poseAt(0.6), g = poseAt(0.4);
     if (isc_vision_writer_publish(w, &o, ISC_VISION_OK, &g, ISC_VISION_OK, 1.0) != 0) _exit(3);
-    if (reader.latest().status != hal::VisionReadStatus::newSample) _exit(4);
+    if (reader.latest().status != hal::VisionReadStatus::kNewSample) _exit(4);
     const int fd = ::shm_open(name.c_str(), O_RDWR, 0);
     if (fd < 0 || ::ftruncate(fd, 0) != 0) _exit(5);
     ::close(fd);
-    if (reader.latest().status != hal::VisionReadStatus::untrusted) _exit(6);  // would be SIGBUS
+    if (reader.latest().status != hal::VisionReadStatus::kUntrusted) _exit(6);  // would be SIGBUS
     if (reader.maintain().find("empty") == std::string::npos) _exit(7);  // still truncated: said, nothing handed over
-    if (reader.latest().status != hal::VisionReadStatus::untrusted) _exit(8);
+    if (reader.latest().status != hal::VisionReadStatus::kUntrusted) _exit(8);
     // The writer starts again: a new segment under the same name.
     isc_vision_writer_close(w, 1);
     w = isc_vision_writer_open(name.c_str(), 0640, err, sizeof err);
@@ -441,7 +441,7 @@ TEST(VisionShm, ATruncatedSegmentIsSurvivedAndReopenedWhenTheWriterRecreatesIt) 
     if (isc_vision_writer_publish(w, &o2, ISC_VISION_OK, &g, ISC_VISION_OK, 2.0) != 0) _exit(10);
     if (!reader.maintain().empty()) _exit(11);
     const hal::VisionReading r = reader.latest();
-    if (r.status != hal::VisionReadStatus::newSample || std::fabs(r.sample.cTo.p.z() - 0.7) > 1e-12) _exit(12);
+    if (r.status != hal::VisionReadStatus::kNewSample || std::fabs(r.sample.cTo.p.z() - 0.7) > 1e-12) _exit(12);
     if (reader.counters().reopens != 1 || reader.counters().truncated < 2) _exit(13);
     reader.maintain();  // releases the old mapping
     isc_vision_writer_close(w, 1);

@@ -48,7 +48,7 @@ TEST(VisionSimTool, PublishesMovingValidPosesAt30Hz) {
   int status = 0;
   while (::waitpid(child, &status, WNOHANG) != child && std::chrono::steady_clock::now() < deadline) {
     const hal::VisionReading r = reader->latest();
-    if (r.status == hal::VisionReadStatus::newSample) {
+    if (r.status == hal::VisionReadStatus::kNewSample) {
       if (fresh++ == 0) first = r.sample;
       last = r.sample;
     }
@@ -60,7 +60,7 @@ TEST(VisionSimTool, PublishesMovingValidPosesAt30Hz) {
   EXPECT_GT(last.sequence, first.sequence);
   EXPECT_GT(last.captureTime, first.captureTime);
   EXPECT_NE(last.cTo.p, first.cTo.p);
-  EXPECT_EQ(last.cToQuality, hal::PoseQuality::ok);
+  EXPECT_EQ(last.cToQuality, hal::PoseQuality::kOk);
   EXPECT_NEAR(last.cTo.p.z(), 0.6, 1e-12);
   EXPECT_EQ(reader->counters().badChecksum + reader->counters().notUnitQuaternion, 0u);
 }
@@ -86,10 +86,10 @@ TEST(VisionWriterCApi, APlainCProgramPublishesToTheReader) {
   VisionShmReader reader({name, 16, 1e-6});
   const hal::VisionReading r = reader.latest();
   ::shm_unlink(name.c_str());
-  ASSERT_EQ(r.status, hal::VisionReadStatus::newSample);
+  ASSERT_EQ(r.status, hal::VisionReadStatus::kNewSample);
   EXPECT_EQ(r.sample.sequence, 3u);
   EXPECT_NEAR(r.sample.cTo.p.x(), 0.013, 1e-12);
-  EXPECT_EQ(r.sample.cTgQuality, hal::PoseQuality::degraded);
+  EXPECT_EQ(r.sample.cTgQuality, hal::PoseQuality::kDegraded);
   EXPECT_NEAR(r.sample.cTg.R(1, 1), -1.0, 1e-12);  // 180 deg about x
 }
 }  // namespace

@@ -173,7 +173,7 @@ TEST(ClosedLoop, GivenADriveFaultThenEveryDriveQuickStops) {
   EXPECT_EQ(run.loop().safety().state(), SafetyState::kSafeStop);
   EXPECT_EQ(run.records.back().fault, static_cast<int>(FaultCode::kDriveFault));
   const hal::JointDriveState camera = run.cell().devices().cameraArm.read();
-  for (const hal::DriveStatus s : camera.status) EXPECT_EQ(s, hal::DriveStatus::quickStop);
+  for (const hal::DriveStatus s : camera.status) EXPECT_EQ(s, hal::DriveStatus::kQuickStop);
 }
 
 /// A haptic device that reports NaN positions: they must never reach an output.

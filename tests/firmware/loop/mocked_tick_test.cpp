@@ -24,7 +24,7 @@ using ::testing::Truly;
 hal::JointDriveState enabledAt(const JointVector& q) {
   hal::JointDriveState s;
   s.position = q;
-  s.status.fill(hal::DriveStatus::enabled);
+  s.status.fill(hal::DriveStatus::kEnabled);
   return s;
 }
 
@@ -40,14 +40,14 @@ class MockedTick : public ::testing::Test {
 
   void SetUp() override {
     config.telemetry.enabled = false;
-    hapticState.status = hal::HapticLinkStatus::ok;
+    hapticState.status = hal::HapticLinkStatus::kOk;
     hapticState.buttons.deadman = true;
     ON_CALL(haptic, read()).WillByDefault([this] { return hapticState; });
     ON_CALL(gripper, read()).WillByDefault(Return(enabledAt(config.sim.gripperQ0)));
     ON_CALL(camera, read()).WillByDefault(Return(enabledAt(config.sim.cameraQ0)));
     hal::VisionReading reading;
-    reading.status = hal::VisionReadStatus::newSample;
-    reading.sample.cToQuality = reading.sample.cTgQuality = hal::PoseQuality::ok;
+    reading.status = hal::VisionReadStatus::kNewSample;
+    reading.sample.cToQuality = reading.sample.cTgQuality = hal::PoseQuality::kOk;
     reading.sample.cTo.p = Vec3(0.0, 0.2, 0.9);
     reading.sample.cTg.p = Vec3(0.1, -0.2, 0.8);
     ON_CALL(vision, latest()).WillByDefault([this, reading]() mutable {
@@ -86,14 +86,14 @@ TEST_F(MockedTick, GivenHealthyDevicesThenEveryTickWritesFiniteCommandsToEveryDe
 /// small motion; a trajectory from FK(0) moves it by tenths of a radian).
 TEST_F(MockedTick, GivenDrivesNotYetReportingThenVisionIsNotCombinedWithTheirPlaceholders) {
   hal::JointDriveState placeholder;
-  placeholder.status.fill(hal::DriveStatus::linkLost);
+  placeholder.status.fill(hal::DriveStatus::kLinkLost);
   int calls = 0;
   ON_CALL(gripper, read()).WillByDefault([&] { return calls++ < 5 ? placeholder : enabledAt(config.sim.gripperQ0); });
   ON_CALL(camera, read()).WillByDefault([&] { return calls < 5 ? placeholder : enabledAt(config.sim.cameraQ0); });
   JointVector last = JointVector::Zero();
   ON_CALL(gripper, writePositionTargets(_)).WillByDefault([&](const JointVector& q) {
     last = q;
-    return hal::DriveResult::ok;
+    return hal::DriveResult::kOk;
   });
   FirmwareLoop loop(config, devices(), nullptr);
   loop.start();
@@ -115,7 +115,7 @@ TEST_F(MockedTick, GivenADriveFaultWhenTheTickReadsItThenBothArmsQuickStopOnce) 
   loop.start();
   ticks(loop, 50);
   hal::JointDriveState faulted = enabledAt(config.sim.gripperQ0);
-  faulted.status[2] = hal::DriveStatus::fault;
+  faulted.status[2] = hal::DriveStatus::kFault;
   EXPECT_CALL(gripper, read()).WillRepeatedly(Return(faulted));
   EXPECT_CALL(gripper, quickStop()).Times(1);
   EXPECT_CALL(camera, quickStop()).Times(1);
@@ -154,8 +154,8 @@ TEST_F(MockedTick, GivenAVisionSampleStampedInTheFutureThenItIsRejectedAndVision
   bool first = true;
   ON_CALL(vision, latest()).WillByDefault([this, &first]() {
     hal::VisionReading r;
-    r.status = first ? hal::VisionReadStatus::newSample : hal::VisionReadStatus::noNewSample;
-    r.sample.cToQuality = r.sample.cTgQuality = hal::PoseQuality::ok;
+    r.status = first ? hal::VisionReadStatus::kNewSample : hal::VisionReadStatus::kNoNewSample;
+    r.sample.cToQuality = r.sample.cTgQuality = hal::PoseQuality::kOk;
     r.sample.cTo.p = Vec3(0.0, 0.2, 0.9);
     r.sample.cTg.p = Vec3(0.1, -0.2, 0.8);
     r.sample.captureTime = clock.now() + 1e6;
@@ -180,7 +180,7 @@ TEST_F(MockedTick, GivenAFailingWriteThenItIsAFaultAndAPersistentOneAStop) {
   loop.start();
   ticks(loop, 50);
   ASSERT_EQ(loop.safety().state(), SafetyState::kNormal);
-  ON_CALL(gripper, writePositionTargets(_)).WillByDefault(Return(hal::DriveResult::ioError));
+  ON_CALL(gripper, writePositionTargets(_)).WillByDefault(Return(hal::DriveResult::kIoError));
   ticks(loop, 2);
   EXPECT_EQ(loop.safety().activeFault(), FaultCode::kWriteFailed);
   EXPECT_EQ(loop.safety().state(), SafetyState::kNormal);
@@ -195,9 +195,9 @@ TEST_F(MockedTick, GivenAShutdownThenBothArmsAreAskedToQuickStopThenToDisableAnd
   loop.start();
   ticks(loop, 20);
   hal::JointDriveState stopped = enabledAt(config.sim.gripperQ0);
-  stopped.status.fill(hal::DriveStatus::quickStop);
+  stopped.status.fill(hal::DriveStatus::kQuickStop);
   hal::JointDriveState disabled = stopped;
-  disabled.status.fill(hal::DriveStatus::disabled);
+  disabled.status.fill(hal::DriveStatus::kDisabled);
   {
     ::testing::InSequence order;
     EXPECT_CALL(gripper, quickStop()).Times(1);
@@ -233,7 +233,7 @@ TEST_F(MockedTick, GivenALatchedStopWhenTheArmsAreHeldWhereTheyStandThenTheFault
   offset[0] = 0.05;
   offset[3] = -0.05;
   hal::JointDriveState gripperFaulted = enabledAt(config.sim.gripperQ0 + offset);
-  gripperFaulted.status[2] = hal::DriveStatus::fault;
+  gripperFaulted.status[2] = hal::DriveStatus::kFault;
   hal::JointDriveState cameraAway = enabledAt(config.sim.cameraQ0 - offset);
   ON_CALL(gripper, read()).WillByDefault(Return(gripperFaulted));
   ON_CALL(camera, read()).WillByDefault(Return(cameraAway));
@@ -241,11 +241,11 @@ TEST_F(MockedTick, GivenALatchedStopWhenTheArmsAreHeldWhereTheyStandThenTheFault
   JointVector lastCamera = JointVector::Constant(1e9);
   ON_CALL(gripper, writePositionTargets(_)).WillByDefault([&](const JointVector& q) {
     lastGripper = q;
-    return hal::DriveResult::ok;
+    return hal::DriveResult::kOk;
   });
   ON_CALL(camera, writePositionTargets(_)).WillByDefault([&](const JointVector& q) {
     lastCamera = q;
-    return hal::DriveResult::ok;
+    return hal::DriveResult::kOk;
   });
   ticks(loop, 1);
   ASSERT_EQ(loop.safety().state(), SafetyState::kSafeStop);
@@ -254,10 +254,10 @@ TEST_F(MockedTick, GivenALatchedStopWhenTheArmsAreHeldWhereTheyStandThenTheFault
   EXPECT_EQ(lastCamera, config.sim.cameraQ0 - offset);
   // The drives acknowledge the quick stop and hold; the loop goes on holding.
   hal::JointDriveState gripperHeld = gripperFaulted;
-  gripperHeld.status.fill(hal::DriveStatus::quickStop);
-  gripperHeld.status[2] = hal::DriveStatus::fault;
+  gripperHeld.status.fill(hal::DriveStatus::kQuickStop);
+  gripperHeld.status[2] = hal::DriveStatus::kFault;
   hal::JointDriveState cameraHeld = cameraAway;
-  cameraHeld.status.fill(hal::DriveStatus::quickStop);
+  cameraHeld.status.fill(hal::DriveStatus::kQuickStop);
   ON_CALL(gripper, read()).WillByDefault(Return(gripperHeld));
   ON_CALL(camera, read()).WillByDefault(Return(cameraHeld));
   ticks(loop, 200);

@@ -44,11 +44,11 @@ struct Bench {
                                                                   config.sim.cameraQ0);
     proxy.connect(cameraSim->localPort(), cameraDrives->localPort());
     hal::HapticState h;
-    h.status = hal::HapticLinkStatus::ok;
+    h.status = hal::HapticLinkStatus::kOk;
     h.buttons.deadman = true;
     h.roundTripDelay = 0.001;
     haptic.setState(h);
-    EXPECT_EQ(bus.start(), hal::DriveResult::ok);
+    EXPECT_EQ(bus.start(), hal::DriveResult::kOk);
     loop = std::make_unique<FirmwareLoop>(config, Devices{haptic, bus, *cameraDrives, vision, clock}, nullptr);
     loop->start();
   }
@@ -76,7 +76,7 @@ struct Bench {
     hal::VisionSample v;  // the camera keeps seeing the object and the gripper
     v.cTo.p = Vec3(0.0, 0.0, 0.6);
     v.cTg.p = Vec3(-0.05, 0.03, 0.45);
-    v.cToQuality = v.cTgQuality = hal::PoseQuality::ok;
+    v.cToQuality = v.cTgQuality = hal::PoseQuality::kOk;
     v.captureTime = clock.now();
     v.sequence = ++visionSequence;
     vision.publish(v);
@@ -97,8 +97,8 @@ struct Bench {
 
   bool everyDriveEnabled() {
     for (std::size_t j = 0; j < 6; ++j) {
-      if (transport.node(j).state() != State::operationEnabled) return false;
-      if (cameraSim->drives().read().status[j] != hal::DriveStatus::enabled) return false;
+      if (transport.node(j).state() != State::kOperationEnabled) return false;
+      if (cameraSim->drives().read().status[j] != hal::DriveStatus::kEnabled) return false;
     }
     return true;
   }
@@ -143,14 +143,14 @@ TEST(StopAtTheDrives, GivenRunningDrivesWhenTheFirmwareShutsDownThenEveryDriveQu
   for (std::size_t j = 0; j < 6; ++j) {
     const auto can = Bench::since(b.canStates[j], requested + 1);
     ASSERT_EQ(can.size(), 2u) << "CiA 402 node " << j + 1;
-    EXPECT_EQ(can[0].first, State::quickStopActive) << "node " << j + 1;
-    EXPECT_EQ(can[1].first, State::switchOnDisabled) << "node " << j + 1;
+    EXPECT_EQ(can[0].first, State::kQuickStopActive) << "node " << j + 1;
+    EXPECT_EQ(can[1].first, State::kSwitchOnDisabled) << "node " << j + 1;
     EXPECT_LE(can[0].second - requested, kStatedTicks);
     EXPECT_LE(can[1].second - requested, kStatedTicks);
     const auto udp = Bench::since(b.udpStates[j], requested + 1);
     ASSERT_EQ(udp.size(), 2u) << "UDP drive " << j + 1;
-    EXPECT_EQ(udp[0].first, hal::DriveStatus::quickStop);
-    EXPECT_EQ(udp[1].first, hal::DriveStatus::disabled);
+    EXPECT_EQ(udp[0].first, hal::DriveStatus::kQuickStop);
+    EXPECT_EQ(udp[1].first, hal::DriveStatus::kDisabled);
     EXPECT_LE(udp[1].second - requested, kStatedTicks);
   }
   EXPECT_FALSE(b.haptic.lastCommand().forcesEnabled);
@@ -167,9 +167,9 @@ TEST(StopAtTheDrives, GivenADriveFaultThenEveryDriveQuickStopsAndHoldsUntilTheRe
   for (int k = 0; k < 40; ++k) b.tick();
   EXPECT_EQ(b.loop->safety().latchedCause(), FaultCode::kDriveFault);
   for (std::size_t j = 0; j < 6; ++j) {
-    const State expected = j == 2 ? State::fault : State::quickStopActive;
+    const State expected = j == 2 ? State::kFault : State::kQuickStopActive;
     EXPECT_EQ(b.transport.node(j).state(), expected) << "node " << j + 1;
-    EXPECT_EQ(b.cameraSim->drives().read().status[j], hal::DriveStatus::quickStop) << "UDP drive " << j + 1;
+    EXPECT_EQ(b.cameraSim->drives().read().status[j], hal::DriveStatus::kQuickStop) << "UDP drive " << j + 1;
     if (j != 2) {
       const auto can = Bench::since(b.canStates[j], injected + 1);
       ASSERT_FALSE(can.empty());
@@ -203,8 +203,8 @@ TEST(StopAtTheDrives, GivenTheJointUdpLinksRoundTripBeyondItsBoundThenTheArmsSto
   ASSERT_EQ(b.loop->safety().state(), SafetyState::kNormal) << faultName(b.loop->safety().latchedCause());
   ASSERT_FALSE(b.loop->safety().everRaised(FaultCode::kDriveDelay));
   using A = test::UdpProxy::Action;
-  b.proxy.script({A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold, A::hold,
-                  A::hold, A::hold, A::hold, A::hold, A::hold});
+  b.proxy.script({A::kHold, A::kHold, A::kHold, A::kHold, A::kHold, A::kHold, A::kHold, A::kHold, A::kHold, A::kHold,
+                  A::kHold, A::kHold, A::kHold, A::kHold, A::kHold});
   for (int k = 0; k < 15; ++k) b.tick();
   EXPECT_EQ(b.loop->safety().state(), SafetyState::kNormal) << "15 ms of silence is not a link loss";
   b.proxy.releaseHeld();  // the late states arrive, the oldest echoing a send time 15 ms old
@@ -215,8 +215,8 @@ TEST(StopAtTheDrives, GivenTheJointUdpLinksRoundTripBeyondItsBoundThenTheArmsSto
   EXPECT_FALSE(b.loop->safety().everRaised(FaultCode::kDriveLinkLost));
   for (int k = 0; k < kStatedTicks; ++k) b.tick();
   for (std::size_t j = 0; j < 6; ++j) {
-    EXPECT_EQ(b.cameraSim->drives().read().status[j], hal::DriveStatus::quickStop) << "UDP drive " << j + 1;
-    EXPECT_EQ(b.transport.node(j).state(), State::quickStopActive) << "node " << j + 1;
+    EXPECT_EQ(b.cameraSim->drives().read().status[j], hal::DriveStatus::kQuickStop) << "UDP drive " << j + 1;
+    EXPECT_EQ(b.transport.node(j).state(), State::kQuickStopActive) << "node " << j + 1;
     const auto udp = Bench::since(b.udpStates[j], late + 1);
     ASSERT_FALSE(udp.empty());
     EXPECT_LE(udp[0].second - late, kStatedTicks);

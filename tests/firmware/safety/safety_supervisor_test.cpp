@@ -22,7 +22,7 @@ SafetyInputs healthy(double t) {
   in.t = t;
   in.hapticLinkOk = true;
   in.deadman = true;
-  in.drives = all(hal::DriveStatus::enabled);
+  in.drives = all(hal::DriveStatus::kEnabled);
   in.qGripper << 0.0, -1.2, 2.6, 0.0, 1.2, 0.0;
   in.qCamera = in.qGripper;
   in.visionAge = 0.01;
@@ -43,10 +43,10 @@ class Supervisor : public ::testing::Test {
     for (double t = from; t < to; t += 0.001) {
       base.t = t;
       const SafetyDecision d = s.evaluate(base);
-      if (d.drives == DriveRequest::kQuickStop) base.drives = all(hal::DriveStatus::quickStop);
-      if (d.drives == DriveRequest::kDisable) base.drives = all(hal::DriveStatus::disabled);
-      if (d.drives == DriveRequest::kFaultReset) base.drives = all(hal::DriveStatus::disabled);
-      if (d.drives == DriveRequest::kEnable) base.drives = all(hal::DriveStatus::enabled);
+      if (d.drives == DriveRequest::kQuickStop) base.drives = all(hal::DriveStatus::kQuickStop);
+      if (d.drives == DriveRequest::kDisable) base.drives = all(hal::DriveStatus::kDisabled);
+      if (d.drives == DriveRequest::kFaultReset) base.drives = all(hal::DriveStatus::kDisabled);
+      if (d.drives == DriveRequest::kEnable) base.drives = all(hal::DriveStatus::kEnabled);
     }
   }
 };
@@ -62,7 +62,7 @@ TEST_F(Supervisor, AllowsEverythingWhenHealthy) {
 TEST_F(Supervisor, TheDrivesAreNotEnabledBeforeTheLoopHoldsValidTargets) {
   SafetyInputs in = healthy(0.0);
   in.targetsValid = false;
-  in.drives = all(hal::DriveStatus::disabled);
+  in.drives = all(hal::DriveStatus::kDisabled);
   EXPECT_EQ(s.evaluate(in).drives, DriveRequest::kNone);
   in.targetsValid = true;
   EXPECT_EQ(s.evaluate(in).drives, DriveRequest::kEnable);
@@ -94,12 +94,12 @@ TEST_F(Supervisor, ALatchedStopQuickStopsTheDrivesAndNeedsTheResetGesture) {
   EXPECT_EQ(s.state(), SafetyState::kSafeStop);
   EXPECT_EQ(d.drives, DriveRequest::kQuickStop);
   EXPECT_FALSE(d.commandsFlow || d.forcesEnabled);
-  in.drives = all(hal::DriveStatus::quickStop);
+  in.drives = all(hal::DriveStatus::kQuickStop);
   in.t = 0.001;
   s.evaluate(in);
   EXPECT_EQ(s.stopPhase(), StopPhase::kHolding);  // acknowledged: held, powered
   in = healthy(0.002);                              // vision back: still stopped
-  in.drives = all(hal::DriveStatus::quickStop);
+  in.drives = all(hal::DriveStatus::kQuickStop);
   EXPECT_FALSE(s.evaluate(in).allow.moveArms);
   in.deadman = false;
   in.t = 0.003;
@@ -117,10 +117,10 @@ TEST_F(Supervisor, TheEStopDisablesTheDrivesAfterTheQuickStop) {
   SafetyInputs in = healthy(0.0);
   in.estop = true;
   EXPECT_EQ(s.evaluate(in).drives, DriveRequest::kQuickStop);
-  in.drives = all(hal::DriveStatus::quickStop);
+  in.drives = all(hal::DriveStatus::kQuickStop);
   in.t = 0.001;
   EXPECT_EQ(s.evaluate(in).drives, DriveRequest::kDisable);  // category 1
-  in.drives = all(hal::DriveStatus::disabled);
+  in.drives = all(hal::DriveStatus::kDisabled);
   in.t = 0.002;
   s.evaluate(in);
   EXPECT_EQ(s.stopPhase(), StopPhase::kStopped);
@@ -229,7 +229,7 @@ TEST_F(Supervisor, AFailedWriteIsAFaultAndAPersistentOneASafeStop) {
 
 TEST_F(Supervisor, DrivesNotHeardFromYetAreNotLostDuringStartUpButAreAfterwards) {
   SafetyInputs in = healthy(0.0);
-  in.drives = all(hal::DriveStatus::linkLost);
+  in.drives = all(hal::DriveStatus::kLinkLost);
   s.evaluate(in);
   EXPECT_EQ(s.state(), SafetyState::kNormal);  // booting nodes, first datagrams not there yet
   in.t = 2.5;
@@ -254,10 +254,10 @@ TEST_F(Supervisor, ShutdownRunsCategoryOneAndIsFinal) {
   s.requestShutdown(0.001);
   SafetyInputs in = healthy(0.001);
   EXPECT_EQ(s.evaluate(in).drives, DriveRequest::kQuickStop);
-  in.drives = all(hal::DriveStatus::quickStop);
+  in.drives = all(hal::DriveStatus::kQuickStop);
   in.t = 0.002;
   EXPECT_EQ(s.evaluate(in).drives, DriveRequest::kDisable);
-  in.drives = all(hal::DriveStatus::disabled);
+  in.drives = all(hal::DriveStatus::kDisabled);
   in.t = 0.003;
   const SafetyDecision d = s.evaluate(in);
   EXPECT_TRUE(s.shutdownComplete());

@@ -50,7 +50,7 @@ TEST(BenchCellEvents, AStateChangeSeenAfterAStopIsDatedWhenSeenNotWhenTheWakeUpB
   // joint UDP link between the cell's bridge and a host end of our own.
   b.haptic.localPort = 0;
   b.gripperArm.canUdp.localPort = 0;
-  ASSERT_EQ(b.cameraArm.bus, sim::BenchArmConfig::Bus::jointUdp);
+  ASSERT_EQ(b.cameraArm.bus, sim::BenchArmConfig::Bus::kJointUdp);
   const std::uint16_t bridgePort = freePort();
   const std::uint16_t hostPort = freePort();
   b.cameraArm.jointUdp.localPort = bridgePort;
@@ -66,8 +66,8 @@ TEST(BenchCellEvents, AStateChangeSeenAfterAStopIsDatedWhenSeenNotWhenTheWakeUpB
   {
     sim::BenchCell cell(b, clock, start);
     drivers::JointUdpDrives pc(host, clock);
-    ASSERT_EQ(pc.enable(), hal::DriveResult::ok);
-    ASSERT_EQ(pc.writePositionTargets(JointVector::Zero()), hal::DriveResult::ok);
+    ASSERT_EQ(pc.enable(), hal::DriveResult::kOk);
+    ASSERT_EQ(pc.writePositionTargets(JointVector::Zero()), hal::DriveResult::kOk);
     // The wake-up read t = 1 s, then the process stood still for 2 s: the enable it reads
     // now arrived during the stop.
     clock.set(start + 3.0);

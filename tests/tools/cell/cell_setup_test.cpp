@@ -18,12 +18,12 @@ TEST(CellSetup, EveryPeerIsPlayedFromItsFarEnd) {
   EXPECT_EQ(b.haptic.localPort, c.hardware.haptic.peerPort);
   EXPECT_EQ(b.haptic.peerPort, c.hardware.haptic.localPort);
   EXPECT_EQ(b.haptic.localAddress, c.hardware.haptic.peerAddress);
-  ASSERT_EQ(b.gripperArm.bus, sim::BenchArmConfig::Bus::cia402);
+  ASSERT_EQ(b.gripperArm.bus, sim::BenchArmConfig::Bus::kCia402);
   EXPECT_FALSE(b.gripperArm.socketCan);
   EXPECT_EQ(b.gripperArm.canUdp.localPort, c.hardware.gripperArm.canUdp.peerPort);
   EXPECT_EQ(b.gripperArm.canUdp.peerPort, c.hardware.gripperArm.canUdp.localPort);
   EXPECT_EQ(b.gripperArm.nodeIds[5], c.hardware.gripperArm.nodeIds[5]);
-  ASSERT_EQ(b.cameraArm.bus, sim::BenchArmConfig::Bus::jointUdp);
+  ASSERT_EQ(b.cameraArm.bus, sim::BenchArmConfig::Bus::kJointUdp);
   EXPECT_EQ(b.cameraArm.jointUdp.localPort, c.hardware.cameraArm.udp.peerPort);
   EXPECT_EQ(b.cameraArm.jointUdp.peerPort, c.hardware.cameraArm.udp.localPort);
   EXPECT_EQ(b.visionShm, c.hardware.visionShm);
@@ -55,7 +55,7 @@ kind = "loop_stall"
   EXPECT_DOUBLE_EQ(b.cell.baseToObject.p.x(), 0.5);
   ASSERT_EQ(b.hand.size(), 1u);
   ASSERT_EQ(b.faults.size(), 1u);  // loop_stall is run-bench's (SIGSTOP of the firmware)
-  EXPECT_EQ(b.faults[0].kind, sim::BenchFaultKind::datagramLoss);
+  EXPECT_EQ(b.faults[0].kind, sim::BenchFaultKind::kDatagramLoss);
   EXPECT_DOUBLE_EQ(b.faults[0].loss, 0.25);
 }
 
@@ -67,11 +67,11 @@ TEST(CellSetup, TheHapticLinksDelayAndLossAreAppliedOnTheWire) {
                                    "d.toml", ".");
   const sim::BenchCellConfig b = benchCellConfig(c, &s);
   ASSERT_EQ(b.faults.size(), 2u);
-  EXPECT_EQ(b.faults[0].kind, sim::BenchFaultKind::hapticDelay);
+  EXPECT_EQ(b.faults[0].kind, sim::BenchFaultKind::kHapticDelay);
   EXPECT_DOUBLE_EQ(b.faults[0].delayDown, 0.030);
   EXPECT_DOUBLE_EQ(b.faults[0].delayUp, 0.040);
   EXPECT_DOUBLE_EQ(b.faults[0].jitter, 0.002);
-  EXPECT_EQ(b.faults[1].kind, sim::BenchFaultKind::hapticLoss);
+  EXPECT_EQ(b.faults[1].kind, sim::BenchFaultKind::kHapticLoss);
   EXPECT_DOUBLE_EQ(b.faults[1].loss, 0.5);
   EXPECT_EQ(b.faults[1].seed, 7u);
 }

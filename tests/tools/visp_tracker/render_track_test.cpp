@@ -29,8 +29,8 @@ TEST(VispRenderTrack, GivenTagsAtAKnownPoseWhenRenderedAndTrackedThenThePoseCome
   const GrayImage image = renderer.render(truth, 0);
   const TrackResult r = tracker.track(image, 12.0);
   EXPECT_EQ(r.captureTime, 12.0);
-  ASSERT_EQ(r.object.quality, hal::PoseQuality::ok);
-  ASSERT_EQ(r.gripper.quality, hal::PoseQuality::ok);
+  ASSERT_EQ(r.object.quality, hal::PoseQuality::kOk);
+  ASSERT_EQ(r.gripper.quality, hal::PoseQuality::kOk);
   EXPECT_EQ(r.gripper.tagsUsed, 2);
   // Within the sweep's worst p95 at 0.6 m (docs/vision.md: 0.8 mm, 1.4 deg face-on): a
   // flipped planar solution (tens of degrees) or a frame convention error fails here.
@@ -64,7 +64,7 @@ TEST(VispRenderTrack, GivenTheSameSeedAndFrameWhenRenderedTwiceThenTheBytesAndTh
 
   TagTracker t1(config), t2(config);
   const TrackResult r1 = t1.track(first, 1.0), r2 = t2.track(second, 1.0);
-  ASSERT_EQ(r1.object.quality, hal::PoseQuality::ok);
+  ASSERT_EQ(r1.object.quality, hal::PoseQuality::kOk);
   EXPECT_EQ(r1.object.pose.p, r2.object.pose.p);
   EXPECT_EQ(r1.object.pose.R, r2.object.pose.R);
   EXPECT_EQ(r1.gripper.pose.p, r2.gripper.pose.p);
@@ -85,8 +85,8 @@ TEST(VispRenderTrack, GivenCornersThatFitWorseThanTheBoundWhenTrackedThenTheTagI
     EXPECT_FALSE(t.accepted) << t.id;
     EXPECT_GT(t.reprojectionErrorPx, strict.maxReprojectionErrorPx);
   }
-  EXPECT_EQ(r.object.quality, hal::PoseQuality::lost);  // ... none used
-  EXPECT_EQ(r.gripper.quality, hal::PoseQuality::lost);
+  EXPECT_EQ(r.object.quality, hal::PoseQuality::kLost);  // ... none used
+  EXPECT_EQ(r.gripper.quality, hal::PoseQuality::kLost);
   EXPECT_EQ(r.object.tagsUsed, 0);
 }
 
@@ -99,12 +99,12 @@ TEST(VispRenderTrack, GivenABodysTagsThatDisagreeWhenTrackedThenTheJointFitIsRej
   const SceneTruth truth = twoBodies();
   const TrackResult r = tracker.track(renderer.render(truth, 0), 3.0);
   int accepted = 0;
-  for (const TagObservation& t : r.tags) accepted += t.owner == TagOwner::gripper && t.accepted ? 1 : 0;
+  for (const TagObservation& t : r.tags) accepted += t.owner == TagOwner::kGripper && t.accepted ? 1 : 0;
   ASSERT_EQ(accepted, 2);  // each tag alone fits ...
-  EXPECT_EQ(r.gripper.quality, hal::PoseQuality::degraded);  // ... together they do not
+  EXPECT_EQ(r.gripper.quality, hal::PoseQuality::kDegraded);  // ... together they do not
   EXPECT_EQ(r.gripper.tagsUsed, 1);
   EXPECT_LT((r.gripper.pose.p - truth.cTg.p).norm(), 0.04);  // one tag's pose, off by at most the misplacement
-  EXPECT_EQ(r.object.quality, hal::PoseQuality::ok);
+  EXPECT_EQ(r.object.quality, hal::PoseQuality::kOk);
 }
 
 TEST(VispRenderTrack, GivenABodyOutOfViewOrAbsentWhenTrackedThenItIsLostAndKeepsItsLastPose) {
@@ -113,13 +113,13 @@ TEST(VispRenderTrack, GivenABodyOutOfViewOrAbsentWhenTrackedThenItIsLostAndKeeps
   TagTracker tracker(config);
   SceneTruth truth = twoBodies();
   const TrackResult seen = tracker.track(renderer.render(truth, 0), 1.0);
-  ASSERT_EQ(seen.gripper.quality, hal::PoseQuality::ok);
+  ASSERT_EQ(seen.gripper.quality, hal::PoseQuality::kOk);
   truth.gripperPresent = false;
   truth.cTo = facing(0.7, 0.6, Vec3(0.0, 0.0, -1.0));  // behind the camera
   const TrackResult r = tracker.track(renderer.render(truth, 1), 1.1);
   EXPECT_TRUE(r.tags.empty());
-  EXPECT_EQ(r.object.quality, hal::PoseQuality::lost);
-  EXPECT_EQ(r.gripper.quality, hal::PoseQuality::lost);
+  EXPECT_EQ(r.object.quality, hal::PoseQuality::kLost);
+  EXPECT_EQ(r.gripper.quality, hal::PoseQuality::kLost);
   EXPECT_EQ(r.gripper.pose.p, seen.gripper.pose.p);
 }
 

@@ -96,11 +96,11 @@ TEST(IscVispTracker, GivenASimulatorsSceneTruthWhenTheTrackerRunsThenTheFirmware
     }
     if (reader) {
       const hal::VisionReading r = reader->latest();
-      if (r.status == hal::VisionReadStatus::newSample) {
+      if (r.status == hal::VisionReadStatus::kNewSample) {
         samples.push_back(r.sample);
         readAt.push_back(isc_vision_clock_now());
       }
-      EXPECT_NE(r.status, hal::VisionReadStatus::invalid);
+      EXPECT_NE(r.status, hal::VisionReadStatus::kInvalid);
     }
     if (done == child) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
@@ -120,10 +120,10 @@ TEST(IscVispTracker, GivenASimulatorsSceneTruthWhenTheTrackerRunsThenTheFirmware
     if (i > 0) {
       EXPECT_GT(s.captureTime, samples[i - 1].captureTime) << i;
     }
-    EXPECT_EQ(s.cToQuality, hal::PoseQuality::ok) << i;
+    EXPECT_EQ(s.cToQuality, hal::PoseQuality::kOk) << i;
     // The first image of a lone tag may fit both planar solutions: degraded until tracked.
     if (i > 0) {
-      EXPECT_EQ(s.cTgQuality, hal::PoseQuality::ok) << i;
+      EXPECT_EQ(s.cTgQuality, hal::PoseQuality::kOk) << i;
     }
     EXPECT_LT((s.cTo.p - cTo.p).norm(), 0.005) << i;
     EXPECT_LT((s.cTg.p - cTg.p).norm(), 0.005) << i;
