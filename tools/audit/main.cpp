@@ -29,8 +29,8 @@
 namespace {
 
 const char* const kFooter =
-    "Exit codes: 0 every audited goal met (0 heap allocations, 0 page faults, 0 deadline misses in the\n"
-    "loop); 1 a goal failed (named on stderr; --no-gate reports without failing) or the run failed;\n"
+    "Exit codes: 0 every audited goal met (0 heap allocations, 0 page faults, 0 deadline misses and\n"
+    "0 missed periods in the loop); 1 a goal failed (named on stderr; --no-gate reports without failing) or the run failed;\n"
     "2 bad arguments. In --fast mode a deadline miss is a tick whose compute exceeded the period.";
 
 /// Every cost active: wide joint-limit bands, a singularity threshold above the
@@ -173,9 +173,11 @@ int main(int argc, char** argv) {
     const unsigned long long alloc0 = isc::heap::allocations();
     const long faults0 = pageFaults();
     std::uint64_t misses = 0;
+    std::uint64_t missedPeriods = 0;  // periods with no tick at all (a stopped or preempted process)
     if (realtime) {
       const isc::RunnerStatistics s = runner.run(tickOnce, record);
       misses = s.deadlineMisses;
+      missedPeriods = s.skippedSlots;
     } else {
       for (; k < n; ++k) {
         sim.tick();
@@ -194,6 +196,8 @@ int main(int argc, char** argv) {
     if (allocations > 0) failedGoals.push_back(std::to_string(allocations) + " heap allocations");
     if (faults > 0) failedGoals.push_back(std::to_string(faults) + " page faults");
     if (misses > 0) failedGoals.push_back(std::to_string(misses) + " deadline misses");
+    // A period in which no tick ran missed its deadline as surely as a late tick did.
+    if (missedPeriods > 0) failedGoals.push_back(std::to_string(missedPeriods) + " missed periods");
     const bool goalsMet = failedGoals.empty();
 
     const Stats tickStats = statsOf(total);
@@ -218,6 +222,7 @@ int main(int argc, char** argv) {
           realtime ? nlohmann::ordered_json{{"median", wakeStats.median}, {"p99", wakeStats.p99}, {"max", wakeStats.max}}
                    : nlohmann::ordered_json(nullptr);
       report["deadline_misses"] = misses;
+      report["missed_periods"] = realtime ? nlohmann::ordered_json(missedPeriods) : nlohmann::ordered_json(nullptr);
       report["heap_allocations"] = allocations;
       report["page_faults"] = faults;
       report["stack_high_water_bytes"] = stack;
@@ -247,8 +252,10 @@ int main(int argc, char** argv) {
       if (realtime) {
         std::printf("wake-up latency        median %.2f  p99 %.2f  max %.2f us\n", wakeStats.median, wakeStats.p99, wakeStats.max);
       }
-      std::printf("deadline misses %llu, heap allocations %llu, page faults %ld, stack high-water %zu bytes\n",
-                  static_cast<unsigned long long>(misses), allocations, faults, stack);
+      std::printf("deadline misses %llu, missed periods %llu, heap allocations %llu, page faults %ld, stack high-water "
+                  "%zu bytes\n",
+                  static_cast<unsigned long long>(misses), static_cast<unsigned long long>(missedPeriods), allocations,
+                  faults, stack);
       std::printf("worst tick #%zu: %.2f us =", worstTick, total[worstTick]);
       for (int p = 0; p < isc::kTickPhases; ++p) {
         std::printf(" %s %.1f", isc::phaseName(static_cast<isc::TickPhase>(p)),
