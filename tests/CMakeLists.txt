@@ -305,7 +305,8 @@ if(ISC_BUILD_TESTS)
                    ${PROJECT_SOURCE_DIR}/config/systemd/isc-record.service record
                    $<TARGET_FILE:isc-firmware> ${PROJECT_SOURCE_DIR}/config/sim.toml $<TARGET_FILE:isc-record>)
   set_tests_properties(Systemd.isc-firmware.SystemCallsAllowedByTheUnit Systemd.isc-record.SystemCallsAllowedByTheUnit
-                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+                       PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "ISC_SANITIZED=$<IF:$<BOOL:${ISC_SANITIZE}>,1,0>")
   # RemoveIPC stays off in both: it would delete shared memory still in use (docs/deploy.md).
   foreach(unit isc-firmware isc-record)
     add_test(NAME Systemd.${unit}.KeepsRemoveIpcOff

@@ -233,7 +233,13 @@ try:
     check(len(calls) > 20, f"{len(calls)} distinct system calls traced")
     if kind == "firmware":
         # The paths the unit must let through were taken: the ring's group, the loop's sleep.
+        # AddressSanitizer intercepts mlockall as a no-op (its shadow memory cannot be locked),
+        # so a sanitized build never makes the call: the release tree's run asks for it.
+        sanitized = os.environ.get("ISC_SANITIZED") == "1"
         for needed in ("fchown", "clock_nanosleep", "mlockall", "sched_setscheduler", "bind", "sendto", "recvfrom"):
+            if needed == "mlockall" and sanitized:
+                print("  --   mlockall not asked of a sanitized build (ASan makes it a no-op)")
+                continue
             check(needed in calls, f"the trace holds {needed}")
     refused = sorted(c for c in calls if (c not in filtered) == allow_list)
     check(not refused, "every call is allowed by the unit's SystemCallFilter" +
